@@ -1,0 +1,56 @@
+# swarm-zoo: every target sets up .venv itself (torch 2.13.0 CPU first, then the rest).
+PYTHON ?= python3
+VENV := .venv
+PY := $(VENV)/bin/python
+STAMP := $(VENV)/.installed
+ALGO ?= ppo
+EXP ?= nav_circle3_fig6_1
+EPISODES ?= 1000
+TRIALS ?= 40
+FOLDER ?= logs
+ARGS ?=
+
+.PHONY: help venv test test-all lint format train enjoy reproduce-table bench clean
+
+help:
+	@echo "make test              run the test suite (fast; slow training checks: make test-all)"
+	@echo "make reproduce-table   evaluate the shipped agents, write results/tables and figures"
+	@echo "make train EXP=...     train one experiment of zoo_configs/$(ALGO).yml into $(FOLDER)/"
+	@echo "make enjoy EXP=...     run a shipped agent and write a GIF to results/figures/"
+	@echo "make bench             env and training speed, written to results/bench.json"
+
+$(STAMP): pyproject.toml
+	test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install -q --upgrade pip
+	$(PY) -m pip install -q torch==2.13.0
+	$(PY) -m pip install -q -e ".[dev]"
+	touch $(STAMP)
+
+venv: $(STAMP)
+
+test: $(STAMP)
+	$(PY) -m pytest -q -m "not slow"
+
+test-all: $(STAMP)
+	$(PY) -m pytest -q
+
+lint: $(STAMP)
+	$(VENV)/bin/ruff check . && $(VENV)/bin/ruff format --check .
+
+format: $(STAMP)
+	$(VENV)/bin/ruff check --fix . && $(VENV)/bin/ruff format .
+
+train: $(STAMP)
+	$(PY) -m experiments.train --algo $(ALGO) --env $(EXP) -f $(FOLDER) $(ARGS)
+
+enjoy: $(STAMP)
+	$(PY) -m experiments.enjoy --algo $(ALGO) --env $(EXP) $(ARGS)
+
+reproduce-table: $(STAMP)
+	$(PY) -m experiments.reproduce -n $(EPISODES) $(ARGS)
+
+bench: $(STAMP)
+	$(PY) -m experiments.bench $(ARGS)
+
+clean:
+	rm -rf $(VENV) .pytest_cache .ruff_cache

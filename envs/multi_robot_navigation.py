@@ -1,0 +1,383 @@
+"""``multi_robot_navigation_v0``: PPO navigation of circle and car-like robots (seed 001).
+
+Bekbolinov, "Reinforcement learning for multi-robot navigation", bachelor
+thesis, CTU Prague 2024, after Long et al. (ICRA 2018). Equation and table
+numbers below are the thesis's. Every robot of an episode is of one kind
+and all share one policy; a robot that reaches its goal or collides stops
+and stays where it is, an obstacle for the others.
+
+Choices where the thesis is silent (all in :class:`NavigationParams` or the map files):
+- 16 beams spread evenly over 360 degrees, the first along the heading.
+- Arrival: body centre within 25 px (circle) / 50 px (car) of the goal.
+- Eq. 4.3 uses ``r_collision`` as a length: we read it as the robot's own
+  extent along each beam (the radius for the circle; front axle to outline
+  for the car), ``l_laser`` as a safety margin of 25 px, and lengths in metres:
+  r_laser = -l_neg * (l_laser - min_b(l_b - e_b)) when that minimum is below l_laser.
+- A robot touching another robot and a wall in one step counts as a
+  collision with an agent (the worse one, eq. 4.6); a collision in the step
+  that reaches the goal counts as a collision.
+"""
+
+from dataclasses import asdict, dataclass
+
+import gymnasium
+import numpy as np
+from gymnasium.utils import EzPickle, seeding
+from pettingzoo import ParallelEnv
+
+from envs.core.maps import available_maps, draw_layout, load_map
+from envs.core.render import draw_frame
+from envs.core.robots import ROBOT_KINDS
+from envs.core.sensors import LaserScanner
+from envs.core.units import DT, px
+from envs.core.world import World
+
+ACTIONS = np.array(
+    [
+        [0.0, 0.0],  # a1
+        [1.0, 0.0],  # a2
+        [1.0, 0.25],  # a3
+        [1.0, -0.25],  # a4
+        [1.0, 0.5],  # a5
+        [1.0, -0.5],  # a6
+        [1.0, 0.75],  # a7
+        [1.0, -0.75],  # a8
+        [1.0, 1.0],  # a9
+        [1.0, -1.0],  # a10, read as the mirror of a9 (the thesis prints (v_max, w_max))
+    ]
+)
+"""Table 3.1: the 10 actions as (v / v_max, w / w_max)."""
+
+OUTCOMES = ("success", "collision_world", "collision_agent", "timeout")
+DISTANCE_REWARDS = ("per_step", "progress")
+
+
+@dataclass(frozen=True)
+class NavigationParams:
+    """The environment's parameters; lengths in thesis pixels as the thesis gives them.
+
+    :param map_name: one of the map files in ``envs/core/maps``.
+    :param max_steps: iterations per episode; None takes the map's (126, or 256 for ``difficult``).
+    :param n_beams: laser beams per robot (3.2).
+    :param n_frames: laser frames stacked in the observation (eq. 3.4).
+    :param laser_range_px: beam length l_max [px] (3.2).
+    :param r_goal: reward on arrival (eq. 4.2, Table 6.1).
+    :param c_world: penalty for a collision with the world (eq. 4.6, Table 6.1).
+    :param c_agent: penalty for a collision with another robot (eq. 4.6, Table 6.1).
+    :param r_dir_max: scale of the direction reward (eq. 4.4, Table 6.1).
+    :param r_dist_max: scale of the distance reward (eq. 4.5, Table 6.1).
+    :param l_neg: scale of the laser penalty (eq. 4.3, Table 6.1).
+    :param l_laser_px: safety margin of the laser penalty [px] (eq. 4.3; our choice).
+    :param distance_reward: ``"per_step"`` pays eq. 4.5 as printed at every step (so
+        hovering near the goal pays more than arriving); ``"progress"`` pays its
+        change since the last step, r_dist_max (d^{t-1} - d^t) / d^0 (potential-based
+        shaping, which leaves the best policy unchanged).
+    """
+
+    map_name: str = "fig6_1"
+    max_steps: int | None = None
+    n_beams: int = 16
+    n_frames: int = 4
+    laser_range_px: float = 500.0
+    r_goal: float = 2.0
+    c_world: float = 1.2
+    c_agent: float = 1.5
+    r_dir_max: float = 1.0
+    r_dist_max: float = 0.75
+    l_neg: float = 0.2
+    l_laser_px: float = 25.0
+    distance_reward: str = "per_step"
+
+    def __post_init__(self) -> None:
+        if self.distance_reward not in DISTANCE_REWARDS:
+            raise ValueError(
+                f"distance_reward={self.distance_reward!r} must be one of {DISTANCE_REWARDS}"
+            )
+        if self.map_name not in available_maps():
+            raise ValueError(f"map_name={self.map_name!r} is unknown; known: {available_maps()}")
+        ranges = {
+            "max_steps": (1, 10_000),
+            "n_beams": (1, 1024),
+            "n_frames": (1, 64),
+            "laser_range_px": (1.0, 1e5),
+            "r_goal": (0.0, 1e3),
+            "c_world": (0.0, 1e3),
+            "c_agent": (0.0, 1e3),
+            "r_dir_max": (0.0, 1e3),
+            "r_dist_max": (0.0, 1e3),
+            "l_neg": (0.0, 1e3),
+            "l_laser_px": (0.0, 1e4),
+        }
+        for name, (lo, hi) in ranges.items():
+            value = getattr(self, name)
+            if value is None and name == "max_steps":
+                continue
+            if not isinstance(value, int | float) or not lo <= value <= hi:
+                raise ValueError(f"{name}={value!r} is out of range: it must be in [{lo}, {hi}]")
+        for name in ("max_steps", "n_beams", "n_frames"):
+            value = getattr(self, name)
+            if value is not None and int(value) != value:
+                raise ValueError(f"{name}={value!r} must be a whole number")
+
+
+class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
+    """Circle or car-like robots driving to their goals past obstacles and each other.
+
+    Observation per robot (eqs. 3.4-3.7): the last ``n_frames`` laser scans
+    divided by l_max, newest first, then the unit vector to the goal and the
+    heading / 2 pi. Actions: Table 3.1. Each robot's last ``info`` holds its
+    ``outcome`` (one of :data:`OUTCOMES`), ``steps`` and ``navigation_time`` [s].
+
+    :param render_mode: None or ``"rgb_array"``.
+    :param record_trajectories: put each robot's path (k, 2) [m] in its last ``info``.
+    :param kwargs: the fields of :class:`NavigationParams`.
+    """
+
+    metadata = {
+        "name": "multi_robot_navigation_v0",
+        "render_modes": ["rgb_array"],
+        "is_parallelizable": True,
+        "render_fps": int(1 / DT),
+    }
+
+    def __init__(
+        self, render_mode: str | None = None, record_trajectories: bool = False, **kwargs
+    ) -> None:
+        EzPickle.__init__(
+            self, render_mode=render_mode, record_trajectories=record_trajectories, **kwargs
+        )
+        unknown = set(kwargs) - set(NavigationParams.__dataclass_fields__)
+        if unknown:
+            raise ValueError(
+                f"unknown argument(s) {sorted(unknown)} for multi_robot_navigation_v0; "
+                f"known: {sorted(NavigationParams.__dataclass_fields__)}"
+            )
+        if render_mode not in (None, *self.metadata["render_modes"]):
+            raise ValueError(f"render_mode={render_mode!r} must be None or 'rgb_array'")
+        self.params = NavigationParams(**kwargs)
+        self.map = load_map(self.params.map_name)
+        self.robot = ROBOT_KINDS[self.map.robot]
+        self.max_steps = self.params.max_steps or self.map.max_steps
+        self.render_mode = render_mode
+        self.record_trajectories = record_trajectories
+
+        n = self.map.n_robots
+        self.possible_agents = [f"{self.robot.kind}_{i}" for i in range(n)]
+        self.agents: list[str] = []
+        self.scanner = LaserScanner(self.params.n_beams, px(self.params.laser_range_px))
+        self.beam_extent = self.robot.beam_extent(self.scanner.beam_angles)
+        self.l_laser = px(self.params.l_laser_px)
+        self.world = World(self.robot, n)
+        self.world.set_obstacles(self.map.obstacles)
+        obs_dim = self.params.n_frames * self.params.n_beams + 3
+        self._observation_space = gymnasium.spaces.Box(-1.0, 1.0, (obs_dim,), np.float32)
+        self._action_space = gymnasium.spaces.Discrete(len(ACTIONS))
+        self.np_random, _ = seeding.np_random(None)
+
+        self.pose = np.zeros((n, 3))
+        self.goals = np.zeros((n, 2))
+        self.active = np.zeros(n, dtype=bool)
+        self.frames = np.zeros((n, self.params.n_frames, self.params.n_beams))
+        self.d0 = np.ones(n)
+        self.d_prev = np.ones(n)
+        self.steps = 0
+        self.outcomes: list[str | None] = [None] * n
+        self.paths: list[list[np.ndarray]] = [[] for _ in range(n)]
+        self._robot_owner = np.arange(n)
+        self._segment_owner = np.concatenate(
+            [np.full(len(self.world.obstacle_segments), -1), np.repeat(self._robot_owner, 4)]
+        )
+
+    def observation_space(self, agent: str) -> gymnasium.spaces.Box:
+        return self._observation_space
+
+    def action_space(self, agent: str) -> gymnasium.spaces.Discrete:
+        return self._action_space
+
+    # --- reset -------------------------------------------------------------------------------
+    def reset(self, seed: int | None = None, options: dict | None = None):
+        if seed is not None:
+            self.np_random, _ = seeding.np_random(seed)
+        layout = draw_layout(self.map, self.np_random)
+        if self.map.random_obstacles is not None:
+            self.world.set_obstacles(layout.obstacles)
+            self._segment_owner = np.concatenate(
+                [np.full(len(self.world.obstacle_segments), -1), np.repeat(self._robot_owner, 4)]
+            )
+        n = self.map.n_robots
+        for i in range(n):
+            self.world.park(i)
+        for i in range(n):
+            self.pose[i] = self._place_jittered(i, layout.starts[i])
+        self.goals[:] = layout.goals
+        self.d0 = np.linalg.norm(self.goals - self.pose[:, :2], axis=1)
+        self.d_prev = self.d0.copy()
+        self.active[:] = True
+        self.steps = 0
+        self.outcomes = [None] * n
+        self.agents = self.possible_agents[:]
+        self.frames[:] = self._scan(np.arange(n))[:, None, :]
+        if self.record_trajectories:
+            self.paths = [[self.pose[i, :2].copy()] for i in range(n)]
+        obs = self._observe(np.arange(n))
+        return {a: obs[i] for i, a in enumerate(self.agents)}, {a: {} for a in self.agents}
+
+    def _place_jittered(self, i: int, start: np.ndarray, tries: int = 100) -> np.ndarray:
+        """A start pose jittered within the map's radius and heading range, free of overlaps."""
+        for _ in range(tries):
+            r = self.map.start_jitter * np.sqrt(self.np_random.uniform())
+            a = self.np_random.uniform(-np.pi, np.pi)
+            dphi = self.np_random.uniform(-self.map.heading_jitter, self.map.heading_jitter)
+            pose = start + np.array([r * np.cos(a), r * np.sin(a), dphi])
+            self.world.place(i, *pose)
+            hit_world, hit_robots = self.world.contacts(i)
+            if not hit_world and not hit_robots:
+                return pose
+        self.world.place(i, *start)
+        return start.copy()
+
+    # --- step --------------------------------------------------------------------------------
+    def step(self, actions: dict):
+        idx = np.flatnonzero(self.active)
+        missing = [self.possible_agents[i] for i in idx if self.possible_agents[i] not in actions]
+        if missing:
+            raise KeyError(f"no action given for active agent(s) {missing}")
+        a = np.array([actions[self.possible_agents[i]] for i in idx], dtype=int)
+        frac = ACTIONS[a]
+        x, y, phi = self.robot.move(*self.pose[idx].T, frac[:, 0], frac[:, 1])
+        new_pose = np.stack([x, y, phi], axis=1)
+        self.world.move(idx, new_pose)
+        self.pose[idx] = new_pose
+        self.steps += 1
+        if self.record_trajectories:
+            for i in idx:
+                self.paths[i].append(self.pose[i, :2].copy())
+
+        hit_world = np.zeros(len(idx), dtype=bool)
+        hit_agent = np.zeros(len(idx), dtype=bool)
+        for k, i in enumerate(idx):
+            w, robots = self.world.contacts(i)
+            hit_world[k], hit_agent[k] = w, bool(robots)
+        d = np.linalg.norm(self.goals[idx] - self.pose[idx, :2], axis=1)
+        collided = hit_world | hit_agent
+        arrived = (d < self.robot.goal_tolerance) & ~collided
+        timed_out = (self.steps >= self.max_steps) & ~collided & ~arrived
+
+        lasers = self._scan(idx)
+        self.frames[idx, 1:] = self.frames[idx, :-1]
+        self.frames[idx, 0] = lasers
+        reward = self._reward(idx, d, lasers, arrived, hit_world, hit_agent, timed_out)
+        self.d_prev[idx] = d
+        obs = self._observe(idx)
+
+        observations, rewards, terms, truncs, infos = {}, {}, {}, {}, {}
+        for k, i in enumerate(idx):
+            agent = self.possible_agents[i]
+            observations[agent] = obs[k]
+            rewards[agent] = float(reward[k])
+            terms[agent] = bool(collided[k] or arrived[k])
+            truncs[agent] = bool(timed_out[k])
+            infos[agent] = {}
+            if terms[agent] or truncs[agent]:
+                outcome = (
+                    "collision_agent"
+                    if hit_agent[k]
+                    else "collision_world"
+                    if hit_world[k]
+                    else "success"
+                    if arrived[k]
+                    else "timeout"
+                )
+                self.outcomes[i] = outcome
+                self.active[i] = False
+                infos[agent] = self._final_info(i, outcome)
+        self.agents = [self.possible_agents[i] for i in np.flatnonzero(self.active)]
+        return observations, rewards, terms, truncs, infos
+
+    def _final_info(self, i: int, outcome: str) -> dict:
+        info = {"outcome": outcome, "steps": self.steps, "navigation_time": self.steps * DT}
+        if self.record_trajectories:
+            info["trajectory"] = np.array(self.paths[i])
+            info["goal"] = self.goals[i].copy()
+        return info
+
+    # --- reward: eqs. 4.2-4.6 ----------------------------------------------------------------
+    def _reward(
+        self,
+        idx: np.ndarray,
+        d: np.ndarray,
+        lasers: np.ndarray,
+        arrived: np.ndarray,
+        hit_world: np.ndarray,
+        hit_agent: np.ndarray,
+        timed_out: np.ndarray,
+    ) -> np.ndarray:
+        p = self.params
+        clearance = (lasers - self.beam_extent).min(axis=1)  # eq. 4.3: l_min - r_collision
+        r_laser = np.where(clearance < self.l_laser, -p.l_neg * (self.l_laser - clearance), 0.0)
+        r_direction = p.r_dir_max * (self.d_prev[idx] - d) / (self.robot.v_max * DT)  # eq. 4.4
+        if p.distance_reward == "per_step":
+            r_distance = p.r_dist_max * (self.d0[idx] - d) / self.d0[idx]  # eq. 4.5
+        else:
+            r_distance = p.r_dist_max * (self.d_prev[idx] - d) / self.d0[idx]  # change of eq. 4.5
+        r_collision = np.where(hit_agent, -p.c_agent, -p.c_world)  # eq. 4.6
+        reward = r_laser + r_direction + r_distance  # eq. 4.2, from the last case up
+        reward = np.where(timed_out, 0.0, reward)
+        reward = np.where(arrived, p.r_goal, reward)
+        return np.where(hit_world | hit_agent, r_collision, reward)
+
+    # --- observation: eqs. 3.4-3.7 -----------------------------------------------------------
+    def _scan(self, idx: np.ndarray) -> np.ndarray:
+        """Laser distances [m] of robots ``idx``, seeing the world and every robot."""
+        pose = self.pose
+        heading = np.stack([np.cos(pose[idx, 2]), np.sin(pose[idx, 2])], axis=1)
+        origins = pose[idx, :2] + self.robot.laser_offset * heading
+        if self.robot.kind == "circle":
+            circles = np.column_stack([pose[:, :2], np.full(len(pose), self.robot.radius)])
+            segments, circle_owner = self.world.obstacle_segments, self._robot_owner
+            segment_owner = self._segment_owner[: len(segments)]
+        else:
+            corners = self.robot.corners(pose[:, 0], pose[:, 1], pose[:, 2])
+            edges = np.stack([corners, np.roll(corners, -1, axis=1)], axis=2).reshape(-1, 2, 2)
+            segments = np.concatenate([self.world.obstacle_segments, edges])
+            circles, circle_owner = np.zeros((0, 3)), self._robot_owner[:0]
+            segment_owner = self._segment_owner
+        return self.scanner.scan(
+            origins, pose[idx, 2], segments, segment_owner, circles, circle_owner, idx
+        )
+
+    def _observe(self, idx: np.ndarray) -> np.ndarray:
+        lasers = self.frames[idx].reshape(len(idx), -1) / self.scanner.max_range  # eq. 3.5
+        to_goal = self.goals[idx] - self.pose[idx, :2]
+        norm = np.linalg.norm(to_goal, axis=1, keepdims=True)
+        direction = to_goal / np.maximum(norm, 1e-9)  # eq. 3.6
+        orientation = np.mod(self.pose[idx, 2:3], 2 * np.pi) / (2 * np.pi)  # eq. 3.7
+        return np.concatenate([lasers, direction, orientation], axis=1).astype(np.float32)
+
+    # --- rendering ---------------------------------------------------------------------------
+    def render(self) -> np.ndarray | None:
+        if self.render_mode != "rgb_array":
+            return None
+        lasers = self.frames[:, 0]
+        return draw_frame(
+            self.map,
+            self.world,
+            self.robot,
+            self.pose,
+            self.goals,
+            self.active,
+            lasers,
+            self.scanner,
+        )
+
+    def close(self) -> None:
+        pass
+
+    def describe(self) -> dict:
+        """The parameters in force, for configs and result files."""
+        return {**asdict(self.params), "max_steps": self.max_steps}
+
+
+def parallel_env(**kwargs) -> MultiRobotNavigationEnv:
+    """PettingZoo-style constructor: ``multi_robot_navigation_v0.parallel_env(...)``."""
+    return MultiRobotNavigationEnv(**kwargs)

@@ -1,0 +1,10 @@
+table: fig_6_4
+title: "Fig. 6.4 / chapter 7: one circle robot, no obstacles"
+source: "seed 001 (Bekbolinov 2024), chapter 7: 'a success rate of 100% for the Circle agent'"
+metrics: [success, collision_world, collision_agent, timeout]
+rows:
+  - row: 1 circle robot, empty map
+    experiment: nav_circle1_empty
+    algo: ppo
+    agent: results/trained_agents/ppo/nav_circle1_empty_1/nav_circle1_empty.zip
+    paper: {success: 1.0}

@@ -1,0 +1,10 @@
+table: table_6_4
+title: "Table 6.4: two car-like robots on the random maps of Fig. 6.9"
+source: "seed 001 (Bekbolinov 2024), Table 6.4: 100 episodes"
+metrics: [success, collision_world, collision_agent, timeout]
+rows:
+  - row: 2 cars, random maps of Fig. 6.9
+    experiment: nav_car2_random
+    algo: ppo
+    agent: results/trained_agents/ppo/nav_car2_random_1/nav_car2_random.zip
+    paper: {success: 0.345, collision_world: 0.07, collision_agent: 0.05, timeout: 0.535}

@@ -1,0 +1,155 @@
+"""The one way from a registered env to an SB3 VecEnv: PettingZoo -> SuperSuit -> SB3.
+
+Parameter sharing: every robot is one slot of the VecEnv and all slots feed
+one policy. SuperSuit 3.11.0 needs four thin fixes, each below where it applies:
+
+- ``black_death_v3`` ends an episode only when every agent is terminated
+  *and* truncated (fixed upstream in Farama-Foundation/SuperSuit PR #265,
+  not yet released), so it runs one step late, and it hides each agent's own
+  end from the learner. :class:`PerAgentBlackDeath` reports each robot's end
+  in its own slot and pads the slot until the episode ends.
+- SuperSuit never sets ``TimeLimit.truncated``, so SB3 would treat timeouts
+  as terminal; :class:`SeededSB3VecEnv` sets it.
+- ``ConcatVecEnv`` has no ``seed()`` (SB3 calls it when given a seed);
+  :class:`SeededSB3VecEnv` passes the seed to the next ``reset``.
+- VecMonitor counts every ``done`` as an episode, padding included;
+  :class:`AgentVecMonitor` counts the robots' episodes only.
+
+Env copies are rebuilt from constructor arguments (EzPickle), so seeding an
+env before vectorizing does nothing: pass ``seed`` here. With ``num_cpus``
+>= 2 the caller needs an ``if __name__ == "__main__"`` guard and must
+``close()`` the VecEnv, or the process hangs at exit.
+"""
+
+import time
+
+import numpy as np
+import supersuit as ss
+from pettingzoo import ParallelEnv
+from stable_baselines3.common.vec_env import VecEnv, VecMonitor
+from supersuit.multiagent_wrappers.black_death import black_death_par
+from supersuit.vector.sb3_vector_wrapper import SB3VecEnvWrapper
+
+import envs
+
+PADDING = "padding"
+"""Info key marking a slot whose robot already finished its episode."""
+
+
+class PerAgentBlackDeath(black_death_par):
+    """Black death that keeps each robot's own termination and truncation.
+
+    The step a robot ends, its slot gets that robot's true flags (its last
+    observation in ``info["terminal_observation"]``, a zero observation as
+    the next one); afterwards the slot is padding: zero observation, zero
+    reward, not done, until the whole episode ends, when it is terminated.
+    """
+
+    def step(self, actions: dict):
+        live = self.env.agents[:]
+        obss, rews, terms, truncs, infos = self.env.step({a: actions[a] for a in live})
+        episode_over = not self.env.agents
+        obs_out, rew_out, term_out, trunc_out, info_out = {}, {}, {}, {}, {}
+        for agent in self.possible_agents:
+            if agent in obss:
+                ended = terms[agent] or truncs[agent]
+                info = infos.get(agent, {})
+                if ended and not episode_over:
+                    info = {**info, "terminal_observation": obss[agent]}
+                    obs_out[agent] = np.zeros_like(obss[agent])
+                else:
+                    obs_out[agent] = obss[agent]
+                rew_out[agent], info_out[agent] = rews[agent], info
+                term_out[agent], trunc_out[agent] = terms[agent], truncs[agent]
+            else:
+                obs_out[agent] = np.zeros_like(self.observation_space(agent).low)
+                rew_out[agent], info_out[agent] = 0.0, {PADDING: True}
+                term_out[agent], trunc_out[agent] = episode_over, False
+        return obs_out, rew_out, term_out, trunc_out, info_out
+
+
+class SeededSB3VecEnv(SB3VecEnvWrapper):
+    """SuperSuit's SB3 adapter with ``seed()`` and ``TimeLimit.truncated``."""
+
+    def __init__(self, venv) -> None:
+        super().__init__(venv)
+        self._next_seed: int | None = None
+
+    def seed(self, seed: int | None = None) -> list[int | None]:
+        self._next_seed = seed
+        return [None if seed is None else seed + i for i in range(self.num_envs)]
+
+    def reset(self, seed: int | None = None, options: dict | None = None) -> np.ndarray:
+        if seed is not None:
+            self._next_seed = seed
+        observations, self.reset_infos = self.venv.reset(seed=self._next_seed, options=options)
+        self._next_seed = None
+        return observations
+
+    def step_wait(self):
+        observations, rewards, terminations, truncations, infos = self.venv.step_wait()
+        for info, term, trunc in zip(infos, terminations, truncations, strict=True):
+            info["TimeLimit.truncated"] = bool(trunc and not term)
+        return observations, rewards, (terminations | truncations).astype(bool), infos
+
+
+class AgentVecMonitor(VecMonitor):
+    """VecMonitor that logs each robot's episode and skips padding slots."""
+
+    def step_wait(self):
+        obs, rewards, dones, infos = self.venv.step_wait()
+        padding = np.fromiter((PADDING in info for info in infos), dtype=bool, count=len(infos))
+        self.episode_returns += rewards
+        self.episode_lengths += ~padding
+        new_infos = list(infos)
+        for i in np.flatnonzero(dones):
+            if not padding[i]:
+                episode = {
+                    "r": round(float(self.episode_returns[i]), 6),
+                    "l": int(self.episode_lengths[i]),
+                    "t": round(time.time() - self.t_start, 6),
+                }
+                for key in self.info_keywords:
+                    episode[key] = infos[i].get(key)
+                new_infos[i] = {**infos[i], "episode": episode}
+                self.episode_count += 1
+                if self.results_writer:
+                    self.results_writer.write_row(episode)
+            self.episode_returns[i] = 0
+            self.episode_lengths[i] = 0
+        return obs, rewards, dones, new_infos
+
+
+def make_parallel_env(env_id: str, env_kwargs: dict | None = None) -> ParallelEnv:
+    """The raw PettingZoo env; raises ``ValueError`` naming a bad name or argument."""
+    return envs.make(env_id, **(env_kwargs or {}))
+
+
+def make_vec_env(
+    env_id: str,
+    env_kwargs: dict | None = None,
+    n_envs: int = 1,
+    seed: int | None = None,
+    num_cpus: int = 0,
+    monitor_file: str | None = None,
+) -> VecEnv:
+    """A parameter-shared SB3 VecEnv with ``n_envs`` copies x robots slots.
+
+    :param env_id: registered env name, e.g. ``multi_robot_navigation_v0``.
+    :param env_kwargs: the env's constructor arguments.
+    :param n_envs: copies of the env (the thesis trains on 20).
+    :param seed: copy k is reset with ``seed + k`` at the first reset; None leaves it random.
+    :param num_cpus: worker processes (0 or 1: all copies in this process).
+    :param monitor_file: path of the monitor CSV (one row per robot episode), or None.
+    """
+    if n_envs < 1:
+        raise ValueError(f"n_envs={n_envs} must be at least 1")
+    env = PerAgentBlackDeath(make_parallel_env(env_id, env_kwargs))
+    markov = ss.pettingzoo_env_to_vec_env_v1(env)
+    concat = ss.concat_vec_envs_v1(markov, n_envs, num_cpus=num_cpus, base_class="gymnasium")
+    venv = AgentVecMonitor(
+        SeededSB3VecEnv(concat), filename=monitor_file, info_keywords=("outcome",)
+    )
+    if seed is not None:
+        venv.seed(seed)
+    return venv

@@ -1,0 +1,15 @@
+algo: ppo
+conf_file: null
+eval_episodes: 20
+eval_freq: 100000
+exp: nav_circle3_fig6_1
+log_folder: /tmp/runs
+n_timesteps: 600000
+no_progress: true
+num_threads: 1
+save_freq: 200000
+seed: 0
+tensorboard_log: ''
+trained_agent: ''
+vec_env_cpus: 0
+verbose: 1

@@ -1,0 +1,110 @@
+import numpy as np
+import pytest
+from stable_baselines3 import PPO
+
+from experiments.vectorize import PADDING, make_vec_env
+
+ENV = "multi_robot_navigation_v0"
+
+
+def test_timeouts_are_marked_truncated_with_terminal_observation():
+    venv = make_vec_env(ENV, {"map_name": "empty", "max_steps": 3}, n_envs=2, seed=0)
+    venv.reset()
+    for _step in range(3):
+        _, _, dones, infos = venv.step(np.zeros(2, dtype=int))  # a1: stand still
+    assert dones.all()
+    for info in infos:
+        assert info["TimeLimit.truncated"] is True
+        assert info["terminal_observation"].shape == (67,)
+        assert info["outcome"] == "timeout"
+    venv.close()
+
+
+def test_finished_robot_slot_is_padded_until_the_episode_ends():
+    venv = make_vec_env(ENV, {"map_name": "fig6_1", "max_steps": 40}, n_envs=1, seed=0)
+    venv.reset()
+    env = venv.unwrapped.vec_envs[0].par_env.env  # the raw env inside SuperSuit
+    # robot 0 drives into the corridor wall (turning right); the others stand still
+    ended_at, padding_seen, episode_end = None, 0, None
+    for t in range(40):
+        obs, rew, dones, infos = venv.step(np.array([9, 0, 0]))
+        if ended_at is None and dones[0]:
+            ended_at = t
+            assert infos[0]["outcome"] == "collision_world"
+            assert infos[0]["TimeLimit.truncated"] is False
+            assert not dones[1:].any()
+        elif ended_at is not None and not dones.all():
+            assert infos[0].get(PADDING) and rew[0] == 0 and not dones[0]
+            assert not obs[0].any()
+            padding_seen += 1
+        if dones.all():
+            episode_end = t
+            break
+    assert ended_at is not None and padding_seen > 0 and episode_end == 39
+    assert infos[1]["TimeLimit.truncated"] and not infos[0]["TimeLimit.truncated"]
+    # the monitor counted three robot episodes, not a padding one
+    assert venv.episode_count == 3
+    assert env.steps == 0  # reset for the next episode
+    venv.close()
+
+
+def test_seed_through_sb3_is_reproducible():
+    def first_obs():
+        venv = make_vec_env(ENV, {"map_name": "fig6_1"}, n_envs=2)
+        model = PPO("MlpPolicy", venv, seed=11, n_steps=8, batch_size=16, device="cpu")
+        obs = venv.reset()  # SB3 seeded the VecEnv through seed()
+        model.set_random_seed(11)
+        obs = venv.reset()
+        venv.close()
+        return obs
+
+    a, b = first_obs(), first_obs()
+    np.testing.assert_array_equal(a, b)
+
+
+def test_vectorized_trajectory_is_bit_for_bit_reproducible():
+    def trace(seed):
+        venv = make_vec_env(ENV, {"map_name": "car2_random"}, n_envs=3, seed=seed)
+        out = [venv.reset()]
+        rng = np.random.default_rng(0)
+        for _ in range(150):
+            obs, rew, dones, _ = venv.step(rng.integers(10, size=venv.num_envs))
+            out += [obs, rew, dones]
+        venv.close()
+        return out
+
+    a, b, c = trace(5), trace(5), trace(6)
+    assert all(np.array_equal(x, y) for x, y in zip(a, b, strict=True))
+    assert not all(np.array_equal(x, y) for x, y in zip(a, c, strict=True))
+
+
+def test_multiprocess_matches_single_process():
+    single = make_vec_env(ENV, {"map_name": "fig6_1"}, n_envs=2, seed=3)
+    multi = make_vec_env(ENV, {"map_name": "fig6_1"}, n_envs=2, seed=3, num_cpus=2)
+    try:
+        np.testing.assert_array_equal(single.reset(), multi.reset())
+        for _ in range(20):
+            actions = np.ones(single.num_envs, dtype=int)
+            a, b = single.step(actions), multi.step(actions)
+            np.testing.assert_array_equal(a[0], b[0])
+            np.testing.assert_array_equal(a[1], b[1])
+    finally:
+        single.close()
+        multi.close()
+
+
+def test_seeded_ppo_learns_the_same_weights_twice():
+    def learn():
+        venv = make_vec_env(ENV, {"map_name": "empty"}, n_envs=2)
+        model = PPO("MlpPolicy", venv, seed=4, n_steps=32, batch_size=32, n_epochs=2, device="cpu")
+        model.learn(64)
+        venv.close()
+        return [p.detach().clone() for p in model.policy.parameters()]
+
+    for x, y in zip(learn(), learn(), strict=True):
+        assert (x == y).all()
+
+
+def test_bad_n_envs():
+    with pytest.raises(ValueError, match="n_envs"):
+        make_vec_env(ENV, {}, n_envs=0)

@@ -1,0 +1,129 @@
+# PPO experiments of seed 001 (the thesis's Table 5.1: lr 3e-4, gamma 0.99,
+# GAE 0.95, clip 0.2, c1 = vf_coef 0.5; 20 envs per update). The thesis does
+# not give n_steps, batch size, epochs or the entropy bonus: n_steps 128 is
+# its 126-step epoch, the rest are SB3 / RL Zoo defaults for PPO.
+# `env` and `env_kwargs` name the environment; everything else is RL Zoo.
+#
+# The shipped agents train with distance_reward: progress. Eq. 4.5 as printed
+# pays r_dist_max (d0 - d) / d0 at every step, so circling just outside the
+# goal pays more than arriving (+2, then nothing): agents trained with it time
+# out instead of arriving (the *_printed experiments; results/tables/ reports them).
+
+nav_circle3_fig6_1:           # Table 6.2: three circle robots, Fig. 6.1 map
+  env: multi_robot_navigation_v0
+  env_kwargs: {map_name: fig6_1, distance_reward: progress}
+  n_timesteps: !!float 3e6
+  policy: MlpPolicy
+  n_envs: 20
+  n_steps: 128
+  batch_size: 960
+  n_epochs: 10
+  learning_rate: !!float 3e-4
+  gamma: 0.99
+  gae_lambda: 0.95
+  clip_range: 0.2
+  vf_coef: 0.5
+  ent_coef: 0.01
+  policy_kwargs: "dict(features_extractor_class=LaserCNN, net_arch=[], share_features_extractor=True)"
+
+nav_circle1_empty:            # Fig. 6.4: one circle robot, no obstacles
+  env: multi_robot_navigation_v0
+  env_kwargs: {map_name: empty, distance_reward: progress}
+  n_timesteps: !!float 3e5
+  policy: MlpPolicy
+  n_envs: 20
+  n_steps: 128
+  batch_size: 640
+  n_epochs: 10
+  learning_rate: !!float 3e-4
+  gamma: 0.99
+  gae_lambda: 0.95
+  clip_range: 0.2
+  vf_coef: 0.5
+  ent_coef: 0.01
+  policy_kwargs: "dict(features_extractor_class=LaserCNN, net_arch=[], share_features_extractor=True)"
+
+nav_circle4_difficult:        # Fig. 6.6: four circle robots, narrow passages, 256 steps
+  env: multi_robot_navigation_v0
+  env_kwargs: {map_name: difficult, distance_reward: progress}
+  n_timesteps: !!float 5e6
+  policy: MlpPolicy
+  n_envs: 20
+  n_steps: 256
+  batch_size: 1280
+  n_epochs: 10
+  learning_rate: !!float 3e-4
+  gamma: 0.99
+  gae_lambda: 0.95
+  clip_range: 0.2
+  vf_coef: 0.5
+  ent_coef: 0.01
+  policy_kwargs: "dict(features_extractor_class=LaserCNN, net_arch=[], share_features_extractor=True)"
+
+nav_car1_corridor:            # Table 6.3: one car-like robot, corridor of Fig. 6.7
+  env: multi_robot_navigation_v0
+  env_kwargs: {map_name: corridor, distance_reward: progress}
+  n_timesteps: !!float 6e5
+  policy: MlpPolicy
+  n_envs: 20
+  n_steps: 128
+  batch_size: 640
+  n_epochs: 10
+  learning_rate: !!float 3e-4
+  gamma: 0.99
+  gae_lambda: 0.95
+  clip_range: 0.2
+  vf_coef: 0.5
+  ent_coef: 0.01
+  policy_kwargs: "dict(features_extractor_class=LaserCNN, net_arch=[], share_features_extractor=True)"
+
+nav_car2_random:              # Table 6.4: two car-like robots, random maps of Fig. 6.9
+  env: multi_robot_navigation_v0
+  env_kwargs: {map_name: car2_random, distance_reward: progress}
+  n_timesteps: !!float 3e6
+  policy: MlpPolicy
+  n_envs: 20
+  n_steps: 128
+  batch_size: 640
+  n_epochs: 10
+  learning_rate: !!float 3e-4
+  gamma: 0.99
+  gae_lambda: 0.95
+  clip_range: 0.2
+  vf_coef: 0.5
+  ent_coef: 0.01
+  policy_kwargs: "dict(features_extractor_class=LaserCNN, net_arch=[], share_features_extractor=True)"
+
+nav_circle3_fig6_1_printed:   # Table 6.2 with eq. 4.5 as printed
+  env: multi_robot_navigation_v0
+  env_kwargs: {map_name: fig6_1, distance_reward: per_step}
+  n_timesteps: !!float 6e5
+  policy: MlpPolicy
+  n_envs: 20
+  n_steps: 128
+  batch_size: 960
+  n_epochs: 10
+  learning_rate: !!float 3e-4
+  gamma: 0.99
+  gae_lambda: 0.95
+  clip_range: 0.2
+  vf_coef: 0.5
+  ent_coef: 0.01
+  policy_kwargs: "dict(features_extractor_class=LaserCNN, net_arch=[], share_features_extractor=True)"
+
+nav_circle1_empty_printed:    # Fig. 6.4 with eq. 4.5 as printed
+  env: multi_robot_navigation_v0
+  env_kwargs: {map_name: empty, distance_reward: per_step}
+  n_timesteps: !!float 3e5
+  policy: MlpPolicy
+  n_envs: 20
+  n_steps: 128
+  batch_size: 640
+  n_epochs: 10
+  learning_rate: !!float 3e-4
+  gamma: 0.99
+  gae_lambda: 0.95
+  clip_range: 0.2
+  vf_coef: 0.5
+  ent_coef: 0.01
+  policy_kwargs: "dict(features_extractor_class=LaserCNN, net_arch=[], share_features_extractor=True)"
