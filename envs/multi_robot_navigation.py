@@ -182,8 +182,12 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
         self.d_prev = np.ones(n)
         self.steps = 0
         self.outcomes: list[str | None] = [None] * n
+        self._live: list[int] = []
         self.paths: list[list[np.ndarray]] = [[] for _ in range(n)]
         self._robot_owner = np.arange(n)
+        self._circles = np.column_stack(
+            [np.zeros((n, 2)), np.full(n, getattr(self.robot, "radius", 0.0))]
+        )
         self._segment_owner = np.concatenate(
             [np.full(len(self.world.obstacle_segments), -1), np.repeat(self._robot_owner, 4)]
         )
@@ -216,11 +220,12 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
         self.steps = 0
         self.outcomes = [None] * n
         self.agents = self.possible_agents[:]
-        self.frames[:] = self._scan(np.arange(n))[:, None, :]
+        self._live = list(range(n))
+        self.frames[:] = self._scan(slice(None), self._live)[:, None, :]
         if self.record_trajectories:
             self.paths = [[self.pose[i, :2].copy()] for i in range(n)]
-        obs = self._observe(np.arange(n))
-        return {a: obs[i] for i, a in enumerate(self.agents)}, {a: {} for a in self.agents}
+        obs = self._observe(slice(None))
+        return dict(zip(self.agents, obs, strict=True)), {a: {} for a in self.agents}
 
     def _place_jittered(self, i: int, start: np.ndarray, tries: int = 100) -> np.ndarray:
         """A start pose jittered within the map's radius and heading range, free of overlaps."""
@@ -238,47 +243,45 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
 
     # --- step --------------------------------------------------------------------------------
     def step(self, actions: dict):
-        idx = np.flatnonzero(self.active)
-        missing = [self.possible_agents[i] for i in idx if self.possible_agents[i] not in actions]
-        if missing:
-            raise KeyError(f"no action given for active agent(s) {missing}")
-        a = np.array([actions[self.possible_agents[i]] for i in idx], dtype=int)
-        frac = ACTIONS[a]
-        x, y, phi = self.robot.move(*self.pose[idx].T, frac[:, 0], frac[:, 1])
-        new_pose = np.stack([x, y, phi], axis=1)
-        self.world.move(idx, new_pose)
-        self.pose[idx] = new_pose
+        live = self._live
+        names = self.agents
+        idx = slice(None) if len(live) == len(self.possible_agents) else np.array(live)
+        try:
+            frac = ACTIONS[[actions[a] for a in names]]
+        except KeyError as exc:
+            raise KeyError(f"no action given for active agent {exc}") from None
+        pose = self.pose[idx]
+        x, y, phi = self.robot.move(pose[:, 0], pose[:, 1], pose[:, 2], frac[:, 0], frac[:, 1])
+        pose[:, 0], pose[:, 1], pose[:, 2] = x, y, phi
+        self.pose[idx] = pose
+        self.world.move(live, pose.tolist())
         self.steps += 1
         if self.record_trajectories:
-            for i in idx:
+            for i in live:
                 self.paths[i].append(self.pose[i, :2].copy())
 
-        hit_world = np.zeros(len(idx), dtype=bool)
-        hit_agent = np.zeros(len(idx), dtype=bool)
-        for k, i in enumerate(idx):
-            w, robots = self.world.contacts(i)
-            hit_world[k], hit_agent[k] = w, bool(robots)
-        d = np.linalg.norm(self.goals[idx] - self.pose[idx, :2], axis=1)
+        contacts = [self.world.contacts(i) for i in live]
+        hit_world = np.array([w for w, _ in contacts], dtype=bool)
+        hit_agent = np.array([bool(r) for _, r in contacts], dtype=bool)
+        d = np.hypot(self.goals[idx, 0] - x, self.goals[idx, 1] - y)
         collided = hit_world | hit_agent
         arrived = (d < self.robot.goal_tolerance) & ~collided
         timed_out = (self.steps >= self.max_steps) & ~collided & ~arrived
 
-        lasers = self._scan(idx)
-        self.frames[idx, 1:] = self.frames[idx, :-1]
-        self.frames[idx, 0] = lasers
+        lasers = self._scan(idx, live)
+        frames = self.frames[idx]
+        frames[:, 1:] = frames[:, :-1].copy()
+        frames[:, 0] = lasers
+        self.frames[idx] = frames
         reward = self._reward(idx, d, lasers, arrived, hit_world, hit_agent, timed_out)
         self.d_prev[idx] = d
         obs = self._observe(idx)
 
-        observations, rewards, terms, truncs, infos = {}, {}, {}, {}, {}
-        for k, i in enumerate(idx):
-            agent = self.possible_agents[i]
-            observations[agent] = obs[k]
-            rewards[agent] = float(reward[k])
-            terms[agent] = bool(collided[k] or arrived[k])
-            truncs[agent] = bool(timed_out[k])
-            infos[agent] = {}
-            if terms[agent] or truncs[agent]:
+        terminated = collided | arrived
+        infos = {a: {} for a in names}
+        ended = terminated | timed_out
+        if ended.any():
+            for k in np.flatnonzero(ended):
                 outcome = (
                     "collision_agent"
                     if hit_agent[k]
@@ -288,11 +291,19 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
                     if arrived[k]
                     else "timeout"
                 )
+                i = live[k]
                 self.outcomes[i] = outcome
                 self.active[i] = False
-                infos[agent] = self._final_info(i, outcome)
-        self.agents = [self.possible_agents[i] for i in np.flatnonzero(self.active)]
-        return observations, rewards, terms, truncs, infos
+                infos[names[k]] = self._final_info(i, outcome)
+            self._live = [int(i) for i in np.flatnonzero(self.active)]
+            self.agents = [self.possible_agents[i] for i in self._live]
+        return (
+            dict(zip(names, obs, strict=True)),
+            dict(zip(names, reward.tolist(), strict=True)),
+            dict(zip(names, terminated.tolist(), strict=True)),
+            dict(zip(names, timed_out.tolist(), strict=True)),
+            infos,
+        )
 
     def _final_info(self, i: int, outcome: str) -> dict:
         info = {"outcome": outcome, "steps": self.steps, "navigation_time": self.steps * DT}
@@ -314,45 +325,53 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
     ) -> np.ndarray:
         p = self.params
         clearance = (lasers - self.beam_extent).min(axis=1)  # eq. 4.3: l_min - r_collision
-        r_laser = np.where(clearance < self.l_laser, -p.l_neg * (self.l_laser - clearance), 0.0)
-        r_direction = p.r_dir_max * (self.d_prev[idx] - d) / (self.robot.v_max * DT)  # eq. 4.4
+        r_laser = p.l_neg * np.minimum(clearance - self.l_laser, 0.0)  # eq. 4.3
+        progress = self.d_prev[idx] - d
+        r_direction = p.r_dir_max / (self.robot.v_max * DT) * progress  # eq. 4.4
         if p.distance_reward == "per_step":
             r_distance = p.r_dist_max * (self.d0[idx] - d) / self.d0[idx]  # eq. 4.5
         else:
-            r_distance = p.r_dist_max * (self.d_prev[idx] - d) / self.d0[idx]  # change of eq. 4.5
-        r_collision = np.where(hit_agent, -p.c_agent, -p.c_world)  # eq. 4.6
+            r_distance = p.r_dist_max * progress / self.d0[idx]  # change of eq. 4.5
         reward = r_laser + r_direction + r_distance  # eq. 4.2, from the last case up
-        reward = np.where(timed_out, 0.0, reward)
-        reward = np.where(arrived, p.r_goal, reward)
-        return np.where(hit_world | hit_agent, r_collision, reward)
+        reward[timed_out] = 0.0
+        reward[arrived] = p.r_goal
+        reward[hit_world] = -p.c_world  # eq. 4.6
+        reward[hit_agent] = -p.c_agent  # the worse collision wins
+        return reward
 
     # --- observation: eqs. 3.4-3.7 -----------------------------------------------------------
-    def _scan(self, idx: np.ndarray) -> np.ndarray:
-        """Laser distances [m] of robots ``idx``, seeing the world and every robot."""
+    def _scan(self, idx, live: list[int]) -> np.ndarray:
+        """Laser distances [m] of robots ``live`` (indexed by ``idx``), seeing everything."""
         pose = self.pose
-        heading = np.stack([np.cos(pose[idx, 2]), np.sin(pose[idx, 2])], axis=1)
-        origins = pose[idx, :2] + self.robot.laser_offset * heading
+        phi = pose[idx, 2]
+        origins = pose[idx, :2]
+        if self.robot.laser_offset:
+            origins = origins + self.robot.laser_offset * np.column_stack(
+                (np.cos(phi), np.sin(phi))
+            )
         if self.robot.kind == "circle":
-            circles = np.column_stack([pose[:, :2], np.full(len(pose), self.robot.radius)])
-            segments, circle_owner = self.world.obstacle_segments, self._robot_owner
+            self._circles[:, :2] = pose[:, :2]
+            segments, circles = self.world.obstacle_segments, self._circles
             segment_owner = self._segment_owner[: len(segments)]
         else:
             corners = self.robot.corners(pose[:, 0], pose[:, 1], pose[:, 2])
             edges = np.stack([corners, np.roll(corners, -1, axis=1)], axis=2).reshape(-1, 2, 2)
             segments = np.concatenate([self.world.obstacle_segments, edges])
-            circles, circle_owner = np.zeros((0, 3)), self._robot_owner[:0]
-            segment_owner = self._segment_owner
+            circles, segment_owner = self._circles[:0], self._segment_owner
         return self.scanner.scan(
-            origins, pose[idx, 2], segments, segment_owner, circles, circle_owner, idx
+            origins, phi, segments, segment_owner, circles, self._robot_owner, np.asarray(live)
         )
 
-    def _observe(self, idx: np.ndarray) -> np.ndarray:
-        lasers = self.frames[idx].reshape(len(idx), -1) / self.scanner.max_range  # eq. 3.5
+    def _observe(self, idx) -> np.ndarray:
+        n_laser = self.params.n_frames * self.params.n_beams
+        obs = np.empty((len(self.pose[idx]), n_laser + 3), dtype=np.float32)
+        frames = self.frames[idx]
+        obs[:, :n_laser] = frames.reshape(len(frames), -1) * (1.0 / self.scanner.max_range)  # 3.5
         to_goal = self.goals[idx] - self.pose[idx, :2]
-        norm = np.linalg.norm(to_goal, axis=1, keepdims=True)
-        direction = to_goal / np.maximum(norm, 1e-9)  # eq. 3.6
-        orientation = np.mod(self.pose[idx, 2:3], 2 * np.pi) / (2 * np.pi)  # eq. 3.7
-        return np.concatenate([lasers, direction, orientation], axis=1).astype(np.float32)
+        norm = np.hypot(to_goal[:, 0], to_goal[:, 1]) + 1e-12
+        obs[:, n_laser : n_laser + 2] = to_goal / norm[:, None]  # eq. 3.6
+        obs[:, -1] = np.mod(self.pose[idx, 2], 2 * np.pi) * (1 / (2 * np.pi))  # eq. 3.7
+        return obs
 
     # --- rendering ---------------------------------------------------------------------------
     def render(self) -> np.ndarray | None:

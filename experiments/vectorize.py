@@ -54,6 +54,8 @@ class PerAgentBlackDeath(black_death_par):
             if agent in obss:
                 ended = terms[agent] or truncs[agent]
                 info = infos.get(agent, {})
+                if "outcome" in info:  # read by SB3's EvalCallback into evaluations.npz
+                    info = {**info, "is_success": info["outcome"] == "success"}
                 if ended and not episode_over:
                     info = {**info, "terminal_observation": obss[agent]}
                     obs_out[agent] = np.zeros_like(obss[agent])

@@ -1,12 +1,56 @@
-"""A 2-D laser scanner vectorised over every beam of every robot (3.2.1).
+"""A 2-D laser scanner over every beam of every robot at once (3.2.1).
 
-All beams of all robots are intersected with all segments and circles in a
-few NumPy operations: one pymunk ``segment_query_first`` per beam costs
-about as much as intersecting a whole scan here. A beam ignores the shapes
-of the robot that casts it, marked by an owner index (-1 for the world).
+The beams are cast by one compiled loop (numba) against all segments and
+circles of the scene: one pymunk ``segment_query_first`` per beam would cost
+about 2.3 us each, NumPy broadcasting about 1 us a beam, this loop a few
+tens of nanoseconds. A beam ignores the shapes of the robot that casts it,
+marked by an owner index (-1 for the world).
 """
 
+import math
+
 import numpy as np
+from numba import njit
+
+
+@njit(cache=True)
+def _cast(origins, headings, beam_angles, max_range, seg, seg_owner, circ, circ_owner, ray_owner):
+    n, n_beams = origins.shape[0], beam_angles.shape[0]
+    out = np.empty((n, n_beams))
+    for i in range(n):
+        ox, oy, own = origins[i, 0], origins[i, 1], ray_owner[i]
+        for b in range(n_beams):
+            angle = headings[i] + beam_angles[b]
+            dx, dy = math.cos(angle), math.sin(angle)
+            best = max_range
+            for s in range(seg.shape[0]):
+                if seg_owner[s] == own:
+                    continue
+                ax, ay = seg[s, 0, 0], seg[s, 0, 1]
+                ex, ey = seg[s, 1, 0] - ax, seg[s, 1, 1] - ay
+                denom = dx * ey - dy * ex
+                if denom == 0.0:
+                    continue
+                aox, aoy = ax - ox, ay - oy
+                t = (aox * ey - aoy * ex) / denom
+                if t < 0.0 or t >= best:
+                    continue
+                u = (aox * dy - aoy * dx) / denom
+                if 0.0 <= u <= 1.0:
+                    best = t
+            for c in range(circ.shape[0]):
+                if circ_owner[c] == own:
+                    continue
+                ocx, ocy = ox - circ[c, 0], oy - circ[c, 1]
+                half_b = dx * ocx + dy * ocy
+                disc = half_b * half_b - (ocx * ocx + ocy * ocy - circ[c, 2] * circ[c, 2])
+                if disc < 0.0:
+                    continue
+                t = -half_b - math.sqrt(disc)
+                if 0.0 <= t < best:
+                    best = t
+            out[i, b] = best
+    return out
 
 
 class LaserScanner:
@@ -18,7 +62,7 @@ class LaserScanner:
 
     def __init__(self, n_beams: int, max_range: float) -> None:
         self.n_beams = n_beams
-        self.max_range = max_range
+        self.max_range = float(max_range)
         self.beam_angles = 2 * np.pi * np.arange(n_beams) / n_beams
 
     def scan(
@@ -42,34 +86,14 @@ class LaserScanner:
         :param ray_owner: robot index of each origin, shape (n,).
         :return: distances, shape (n, n_beams) [m].
         """
-        n = len(origins)
-        ang = headings[:, None] + self.beam_angles[None, :]
-        dx = np.cos(ang).reshape(-1, 1)
-        dy = np.sin(ang).reshape(-1, 1)
-        ox = np.repeat(origins[:, 0], self.n_beams)[:, None]
-        oy = np.repeat(origins[:, 1], self.n_beams)[:, None]
-        owner = np.repeat(ray_owner, self.n_beams)[:, None]
-        best = np.full(n * self.n_beams, self.max_range)
-
-        if len(segments):
-            ax, ay = segments[:, 0, 0], segments[:, 0, 1]
-            ex, ey = segments[:, 1, 0] - ax, segments[:, 1, 1] - ay
-            aox, aoy = ax - ox, ay - oy
-            denom = dx * ey - dy * ex
-            with np.errstate(divide="ignore", invalid="ignore"):
-                t = (aox * ey - aoy * ex) / denom
-                u = (aox * dy - aoy * dx) / denom
-            hit = (t >= 0) & (u >= 0) & (u <= 1) & (segment_owner != owner)
-            best = np.minimum(best, np.where(hit, t, np.inf).min(axis=1))
-
-        if len(circles):
-            cx, cy, r = circles[:, 0], circles[:, 1], circles[:, 2]
-            ocx, ocy = ox - cx, oy - cy
-            b = dx * ocx + dy * ocy
-            disc = b * b - (ocx * ocx + ocy * ocy - r * r)
-            with np.errstate(invalid="ignore"):
-                t = -b - np.sqrt(disc)
-            hit = (disc >= 0) & (t >= 0) & (circle_owner != owner)
-            best = np.minimum(best, np.where(hit, t, np.inf).min(axis=1))
-
-        return best.reshape(n, self.n_beams)
+        return _cast(
+            np.ascontiguousarray(origins, dtype=np.float64),
+            np.ascontiguousarray(headings, dtype=np.float64),
+            self.beam_angles,
+            self.max_range,
+            np.ascontiguousarray(segments, dtype=np.float64).reshape(-1, 2, 2),
+            np.ascontiguousarray(segment_owner, dtype=np.int64),
+            np.ascontiguousarray(circles, dtype=np.float64).reshape(-1, 3),
+            np.ascontiguousarray(circle_owner, dtype=np.int64),
+            np.ascontiguousarray(ray_owner, dtype=np.int64),
+        )

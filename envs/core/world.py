@@ -1,8 +1,9 @@
 """The pymunk scene: static obstacles, kinematic robots, collision bookkeeping.
 
-Robots are kinematic bodies: their motion comes from the kinematic models,
-and pymunk moves them (``Space.step``) and reports which shapes overlap
-(``Space.shape_query``), so a collision is a real shape intersection.
+Robots are kinematic bodies: their poses come from the kinematic models
+(exact over one iteration, so they are set, not integrated), ``Space.step``
+brings pymunk's spatial index up to date, and ``Space.shape_query`` reports
+which shapes overlap, so a collision is a real shape intersection.
 """
 
 import numpy as np
@@ -69,18 +70,13 @@ class World:
         """Move robot ``i`` out of the scene."""
         self.place(i, *PARKED, 0.0)
 
-    def move(self, moving: np.ndarray, new_pose: np.ndarray) -> None:
-        """Drive the ``moving`` robots to ``new_pose`` (rows ``x, y, phi``) in one pymunk step."""
+    def move(self, moving: list[int], new_pose: list[list[float]]) -> None:
+        """Put the ``moving`` robots at ``new_pose`` (rows ``x, y, phi``) and step the space."""
         for i, (x, y, phi) in zip(moving, new_pose, strict=True):
             body = self.bodies[i]
-            px, py = body.position
-            body.velocity = ((x - px) / DT, (y - py) / DT)
-            body.angular_velocity = (phi - body.angle) / DT
+            body.position = (x, y)
+            body.angle = phi
         self.space.step(DT)
-        for i in moving:
-            body = self.bodies[i]
-            body.velocity = (0.0, 0.0)
-            body.angular_velocity = 0.0
 
     def contacts(self, i: int) -> tuple[bool, list[int]]:
         """Whether robot ``i`` overlaps the world, and the robots it overlaps."""

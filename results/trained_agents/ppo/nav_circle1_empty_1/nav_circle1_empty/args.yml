@@ -1,0 +1,15 @@
+algo: ppo
+conf_file: null
+eval_episodes: 20
+eval_freq: 50000
+exp: nav_circle1_empty
+log_folder: /tmp/agents
+n_timesteps: -1
+no_progress: true
+num_threads: 1
+save_freq: 200000
+seed: 0
+tensorboard_log: ''
+trained_agent: ''
+vec_env_cpus: 0
+verbose: 1
