@@ -107,12 +107,17 @@ def load_config(algo: str, config_file: Path | None = None) -> dict:
 
 def get_experiment(algo: str, name: str, config_file: Path | None = None) -> Experiment:
     """The checked entry ``name`` of ``zoo_configs/<algo>.yml`` (or ``config_file``)."""
-    algo_class: type[BaseAlgorithm] = get_algo(algo)
+    get_algo(algo)
     data = load_config(algo, config_file)
     if name not in data:
         raise ConfigError(f"experiment {name!r} is not in the {algo} config; known: {sorted(data)}")
-    entry = dict(data[name])
-    where = f"{algo}.yml:{name}"
+    return parse_entry(algo, name, data[name], f"{algo}.yml:{name}")
+
+
+def parse_entry(algo: str, name: str, raw: dict, where: str) -> Experiment:
+    """Check and parse one config entry; ``where`` names it in error messages."""
+    algo_class: type[BaseAlgorithm] = get_algo(algo)
+    entry = dict(raw)
     allowed = ZOO_KEYS | set(inspect.signature(algo_class.__init__).parameters) - {"self", "env"}
     unknown = sorted(set(entry) - allowed)
     if unknown:
@@ -146,5 +151,21 @@ def get_experiment(algo: str, name: str, config_file: Path | None = None) -> Exp
         policy=entry["policy"],
         normalize=(normalize if isinstance(normalize, dict) else {}) if normalize else None,
         algo_kwargs=algo_kwargs,
-        raw=data[name],
+        raw=dict(raw),
     )
+
+
+def with_overrides(exp: Experiment, overrides: list[str] | None) -> Experiment:
+    """The experiment with RL Zoo ``-params key:value`` overrides applied and checked again."""
+    if not overrides:
+        return exp
+    raw = dict(exp.raw)
+    for item in overrides:
+        key, sep, value = item.partition(":")
+        if not sep or not key:
+            raise ConfigError(f"-params {item!r} must be written key:value")
+        try:
+            raw[key] = yaml.safe_load(value)
+        except yaml.YAMLError as exc:
+            raise ConfigError(f"-params {item!r}: {exc}") from None
+    return parse_entry(exp.algo, exp.name, raw, f"{exp.algo}.yml:{exp.name} with -params")

@@ -19,7 +19,7 @@ from stable_baselines3.common.callbacks import CheckpointCallback, EvalCallback
 from stable_baselines3.common.vec_env import VecNormalize
 
 from experiments.agents import load_model, next_run_dir, save_model_atomic, write_yaml_atomic
-from experiments.config import ConfigError, get_experiment
+from experiments.config import ConfigError, get_experiment, with_overrides
 from experiments.registry import ALGOS, get_algo
 from experiments.vectorize import make_vec_env
 
@@ -41,6 +41,14 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
         "--eval-freq", type=int, default=100_000, help="evaluate every N steps, -1 never"
     )
     p.add_argument("--eval-episodes", type=int, default=20, help="episodes per evaluation")
+    p.add_argument(
+        "-params",
+        "--hyperparams",
+        nargs="+",
+        default=None,
+        metavar="KEY:VALUE",
+        help="override config entries, e.g. n_envs:4 learning_rate:1e-4",
+    )
     p.add_argument("-conf", "--conf-file", default=None, help="config file instead of zoo_configs/")
     p.add_argument("--num-threads", type=int, default=1, help="torch threads")
     p.add_argument("--vec-env-cpus", type=int, default=0, help="env worker processes")
@@ -57,7 +65,7 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
 
 def train(args: argparse.Namespace) -> Path:
     """Run one training; returns the run folder."""
-    exp = get_experiment(args.algo, args.exp, args.conf_file)
+    exp = with_overrides(get_experiment(args.algo, args.exp, args.conf_file), args.hyperparams)
     algo_class = get_algo(args.algo)
     torch.set_num_threads(args.num_threads)
     n_timesteps = exp.n_timesteps if args.n_timesteps < 0 else args.n_timesteps

@@ -1,7 +1,7 @@
 """The one way from a registered env to an SB3 VecEnv: PettingZoo -> SuperSuit -> SB3.
 
 Parameter sharing: every robot is one slot of the VecEnv and all slots feed
-one policy. SuperSuit 3.11.0 needs four thin fixes, each below where it applies:
+one policy. SuperSuit 3.11.0 needs five thin fixes, each below where it applies:
 
 - ``black_death_v3`` ends an episode only when every agent is terminated
   *and* truncated (fixed upstream in Farama-Foundation/SuperSuit PR #265,
@@ -12,6 +12,8 @@ one policy. SuperSuit 3.11.0 needs four thin fixes, each below where it applies:
   as terminal; :class:`SeededSB3VecEnv` sets it.
 - ``ConcatVecEnv`` has no ``seed()`` (SB3 calls it when given a seed);
   :class:`SeededSB3VecEnv` passes the seed to the next ``reset``.
+- ``render_mode`` was lost on the way to SB3 (gymnasium's VectorEnv has no
+  ``get_attr``); :class:`SeededSB3VecEnv` answers it.
 - VecMonitor counts every ``done`` as an episode, padding included;
   :class:`AgentVecMonitor` counts the robots' episodes only.
 
@@ -87,6 +89,12 @@ class SeededSB3VecEnv(SB3VecEnvWrapper):
         observations, self.reset_infos = self.venv.reset(seed=self._next_seed, options=options)
         self._next_seed = None
         return observations
+
+    def get_attr(self, attr_name: str, indices=None) -> list:
+        # gymnasium's VectorEnv (under ConcatVecEnv) has no get_attr, so SB3 lost render_mode
+        if attr_name == "render_mode":
+            return [self.render_mode] * self.num_envs
+        return super().get_attr(attr_name, indices)
 
     def step_wait(self):
         observations, rewards, terminations, truncations, infos = self.venv.step_wait()

@@ -108,3 +108,12 @@ def test_seeded_ppo_learns_the_same_weights_twice():
 def test_bad_n_envs():
     with pytest.raises(ValueError, match="n_envs"):
         make_vec_env(ENV, {}, n_envs=0)
+
+
+def test_render_mode_survives_vectorization():
+    venv = make_vec_env(ENV, {"map_name": "empty", "render_mode": "rgb_array"}, n_envs=1, seed=0)
+    assert venv.render_mode == "rgb_array"
+    venv.reset()
+    frame = venv.venv.venv.render()
+    assert frame.ndim == 3
+    venv.close()

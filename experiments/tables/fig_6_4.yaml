@@ -8,3 +8,8 @@ rows:
     algo: ppo
     agent: results/trained_agents/ppo/nav_circle1_empty_1/nav_circle1_empty.zip
     paper: {success: 1.0}
+  - row: 1 circle robot, empty map, eq. 4.5 as printed (per-step distance reward)
+    experiment: nav_circle1_empty_printed
+    algo: ppo
+    agent: results/trained_agents/ppo/nav_circle1_empty_printed_1/nav_circle1_empty_printed.zip
+    paper: {success: 1.0}

@@ -1,0 +1,15 @@
+algo: ppo
+conf_file: null
+eval_episodes: 20
+eval_freq: 100000
+exp: nav_car1_corridor
+log_folder: /tmp/agents
+n_timesteps: -1
+no_progress: true
+num_threads: 1
+save_freq: 200000
+seed: 0
+tensorboard_log: ''
+trained_agent: ''
+vec_env_cpus: 0
+verbose: 1
