@@ -3,6 +3,7 @@ import pytest
 from stable_baselines3 import PPO
 
 from experiments.vectorize import PADDING, make_vec_env
+from tests.conftest import place
 
 ENV = "multi_robot_navigation_v0"
 
@@ -24,10 +25,11 @@ def test_finished_robot_slot_is_padded_until_the_episode_ends():
     venv = make_vec_env(ENV, {"map_name": "fig6_1", "max_steps": 40}, n_envs=1, seed=0)
     venv.reset()
     env = venv.unwrapped.vec_envs[0].par_env.env  # the raw env inside SuperSuit
-    # robot 0 drives into the corridor wall (turning right); the others stand still
+    place(env, 0, 3.0, 3.0 + 0.6 + 0.05, -np.pi / 2, (12.0, 6.0))  # facing the corridor wall
+    # robot 0 drives into the wall; the others stand still
     ended_at, padding_seen, episode_end = None, 0, None
     for t in range(40):
-        obs, rew, dones, infos = venv.step(np.array([9, 0, 0]))
+        obs, rew, dones, infos = venv.step(np.array([1, 0, 0]))
         if ended_at is None and dones[0]:
             ended_at = t
             assert infos[0]["outcome"] == "collision_world"
