@@ -10,7 +10,7 @@ TRIALS ?= 40
 FOLDER ?= logs
 ARGS ?=
 
-.PHONY: help venv test test-all lint format train enjoy reproduce-table bench clean
+.PHONY: help venv test test-all lint format train enjoy reproduce-table bench tune clean
 
 help:
 	@echo "make test              run the test suite (fast; slow training checks: make test-all)"
@@ -18,6 +18,7 @@ help:
 	@echo "make train EXP=...     train one experiment of zoo_configs/$(ALGO).yml into $(FOLDER)/"
 	@echo "make enjoy EXP=...     run a shipped agent and write a GIF to results/figures/"
 	@echo "make bench             env and training speed, written to results/bench.json"
+	@echo "make tune EXP=... TRIALS=N   Optuna study of the experiment's reward weights"
 
 $(STAMP): pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
@@ -48,6 +49,9 @@ enjoy: $(STAMP)
 
 reproduce-table: $(STAMP)
 	$(PY) -m experiments.reproduce -n $(EPISODES) $(ARGS)
+
+tune: $(STAMP)
+	$(PY) -m experiments.tune --exp $(EXP) --n-trials $(TRIALS) $(ARGS)
 
 bench: $(STAMP)
 	$(PY) -m experiments.bench $(ARGS)

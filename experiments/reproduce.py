@@ -21,9 +21,10 @@ from pathlib import Path
 
 import numpy as np
 import yaml
+from stable_baselines3.common.base_class import BaseAlgorithm
 
 from experiments.agents import load_model
-from experiments.config import get_experiment
+from experiments.config import Experiment, get_experiment
 from experiments.evaluate import TEST_SEED, run_episodes
 from experiments.figures import plot_trajectories
 from experiments.stats import clustered_rate
@@ -57,9 +58,11 @@ def load_specs(names: list[str] | None = None) -> list[dict]:
     return [yaml.safe_load(p.read_text()) for p in paths]
 
 
-def evaluate_row(row: dict, metrics: list[str], n_episodes: int) -> tuple[RowResult, list[dict]]:
+def evaluate_row(
+    row: dict, metrics: list[str], n_episodes: int
+) -> tuple[RowResult, Experiment, BaseAlgorithm]:
     """Evaluate one row's shipped agent on ``n_episodes`` test episodes."""
-    exp = get_experiment(row["algo"], row["experiment"])
+    exp = get_experiment(row["algo"], row["experiment"], _config_file(row))
     agent = ROOT / row["agent"]
     model = load_model(row["algo"], agent)
     episodes = run_episodes(model, exp.env_id, exp.env_kwargs, n_episodes, TEST_SEED)
@@ -72,7 +75,12 @@ def evaluate_row(row: dict, metrics: list[str], n_episodes: int) -> tuple[RowRes
         rates[metric] = clustered_rate(hits, robots)
     info_path = agent.parent / "train_info.yml"
     train_info = yaml.safe_load(info_path.read_text()) if info_path.is_file() else {}
-    return RowResult(row, rates, n_episodes, train_info), episodes
+    return RowResult(row, rates, n_episodes, train_info), exp, model
+
+
+def _config_file(row: dict) -> Path | None:
+    """A row may name its own config file (e.g. a tuned config in results/optuna/)."""
+    return ROOT / row["config"] if "config" in row else None
 
 
 def write_atomic(path: Path, text: str) -> None:
@@ -158,13 +166,11 @@ def reproduce(names: list[str] | None, n_episodes: int, out: Path) -> list[Path]
     """Evaluate every row of the chosen tables; write Markdown, CSV and figures under ``out``."""
     written = []
     for spec in load_specs(names):
-        results, figure_episodes = [], []
+        results = []
         for row in spec["rows"]:
-            res, episodes = evaluate_row(row, spec["metrics"], n_episodes)
+            res, exp, model = evaluate_row(row, spec["metrics"], n_episodes)
             results.append(res)
-            exp = get_experiment(row["algo"], row["experiment"])
-            model = load_model(row["algo"], ROOT / row["agent"])
-            figure_episodes = run_episodes(
+            shown = run_episodes(
                 model,
                 exp.env_id,
                 exp.env_kwargs,
@@ -172,20 +178,19 @@ def reproduce(names: list[str] | None, n_episodes: int, out: Path) -> list[Path]
                 TEST_SEED,
                 record_trajectories=True,
             )
+            figure = out / "figures" / f"{spec['table']}_{row['experiment']}_trajectories.png"
             plot_trajectories(
-                exp.env_kwargs.get("map_name", "fig6_1"),
-                figure_episodes,
-                f"{spec['title']} - {row['row']} (first test seeds)",
-                out / "figures" / f"{spec['table']}_trajectories.png",
+                exp.env_kwargs["map_name"], shown, f"{row['row']} (first test seeds)", figure
             )
-        md, csv_text = table_markdown(spec, results), table_csv(spec, results)
+            written.append(figure)
+        folder = out / spec.get("folder", "tables")
         for path, text in (
-            (out / "tables" / f"{spec['table']}.md", md),
-            (out / "tables" / f"{spec['table']}.csv", csv_text),
+            (folder / f"{spec['table']}.md", table_markdown(spec, results)),
+            (folder / f"{spec['table']}.csv", table_csv(spec, results)),
         ):
             write_atomic(path, text)
             written.append(path)
-        print(md)
+        print(table_markdown(spec, results))
     return written
 
 

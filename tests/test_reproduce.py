@@ -41,7 +41,9 @@ def test_tiny_reproduce_fills_every_row(tiny_tables):
         assert all(t == pytest.approx(1.0, abs=1e-3) for t in total.values())  # outcomes partition
         md = (tiny_tables / "tables" / f"{spec['table']}.md").read_text()
         assert "make reproduce-table" in md
-        assert (tiny_tables / "figures" / f"{spec['table']}_trajectories.png").stat().st_size > 0
+        for row in spec["rows"]:
+            figure = f"{spec['table']}_{row['experiment']}_trajectories.png"
+            assert (tiny_tables / "figures" / figure).stat().st_size > 0
 
 
 def test_reproduce_is_deterministic(tiny_tables, tmp_path):
