@@ -23,6 +23,7 @@ from dataclasses import asdict, dataclass
 import gymnasium
 import numpy as np
 from gymnasium.utils import EzPickle, seeding
+from numba import njit
 from pettingzoo import ParallelEnv
 
 from envs.core.maps import available_maps, draw_layout, load_map
@@ -313,31 +314,28 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
         return info
 
     # --- reward: eqs. 4.2-4.6 ----------------------------------------------------------------
-    def _reward(
-        self,
-        idx: np.ndarray,
-        d: np.ndarray,
-        lasers: np.ndarray,
-        arrived: np.ndarray,
-        hit_world: np.ndarray,
-        hit_agent: np.ndarray,
-        timed_out: np.ndarray,
-    ) -> np.ndarray:
+    def _reward(self, idx, d, lasers, arrived, hit_world, hit_agent, timed_out) -> np.ndarray:
         p = self.params
-        clearance = (lasers - self.beam_extent).min(axis=1)  # eq. 4.3: l_min - r_collision
-        r_laser = p.l_neg * np.minimum(clearance - self.l_laser, 0.0)  # eq. 4.3
-        progress = self.d_prev[idx] - d
-        r_direction = p.r_dir_max / (self.robot.v_max * DT) * progress  # eq. 4.4
-        if p.distance_reward == "per_step":
-            r_distance = p.r_dist_max * (self.d0[idx] - d) / self.d0[idx]  # eq. 4.5
-        else:
-            r_distance = p.r_dist_max * progress / self.d0[idx]  # change of eq. 4.5
-        reward = r_laser + r_direction + r_distance  # eq. 4.2, from the last case up
-        reward[timed_out] = 0.0
-        reward[arrived] = p.r_goal
-        reward[hit_world] = -p.c_world  # eq. 4.6
-        reward[hit_agent] = -p.c_agent  # the worse collision wins
-        return reward
+        return reward_eq_4_2(
+            d,
+            self.d_prev[idx],
+            self.d0[idx],
+            lasers,
+            self.beam_extent,
+            hit_world,
+            hit_agent,
+            arrived,
+            timed_out,
+            p.distance_reward == "per_step",
+            self.robot.v_max * DT,
+            p.r_goal,
+            p.c_world,
+            p.c_agent,
+            p.r_dir_max,
+            p.r_dist_max,
+            p.l_neg,
+            self.l_laser,
+        )
 
     # --- observation: eqs. 3.4-3.7 -----------------------------------------------------------
     def _scan(self, idx, live: list[int]) -> np.ndarray:
@@ -363,15 +361,9 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
         )
 
     def _observe(self, idx) -> np.ndarray:
-        n_laser = self.params.n_frames * self.params.n_beams
-        obs = np.empty((len(self.pose[idx]), n_laser + 3), dtype=np.float32)
-        frames = self.frames[idx]
-        obs[:, :n_laser] = frames.reshape(len(frames), -1) * (1.0 / self.scanner.max_range)  # 3.5
-        to_goal = self.goals[idx] - self.pose[idx, :2]
-        norm = np.hypot(to_goal[:, 0], to_goal[:, 1]) + 1e-12
-        obs[:, n_laser : n_laser + 2] = to_goal / norm[:, None]  # eq. 3.6
-        obs[:, -1] = np.mod(self.pose[idx, 2], 2 * np.pi) * (1 / (2 * np.pi))  # eq. 3.7
-        return obs
+        return observation_eq_3_4(
+            self.frames[idx], self.goals[idx], self.pose[idx], self.scanner.max_range
+        )
 
     # --- rendering ---------------------------------------------------------------------------
     def render(self) -> np.ndarray | None:
@@ -395,6 +387,61 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
     def describe(self) -> dict:
         """The parameters in force, for configs and result files."""
         return {**asdict(self.params), "max_steps": self.max_steps}
+
+
+@njit(cache=True)
+def reward_eq_4_2(
+    d, d_prev, d0, lasers, beam_extent, hit_world, hit_agent, arrived, timed_out, per_step,
+    v_step, r_goal, c_world, c_agent, r_dir_max, r_dist_max, l_neg, l_laser,
+):  # fmt: skip
+    """Eqs. 4.2-4.6 for every robot (a compiled loop: the env's hot path).
+
+    ``d``, ``d_prev``, ``d0``: goal distances now, one step ago, at the start [m];
+    ``lasers`` (n, beams) [m] and ``beam_extent`` the robot's own extent per beam [m];
+    the flags say how each robot's step ended; ``per_step`` chooses eq. 4.5 as printed
+    over its change; ``v_step`` is v_max per iteration [m]; the rest are Table 6.1's
+    weights and the laser margin l_laser [m].
+    """
+    reward = np.empty(d.shape[0])
+    for k in range(d.shape[0]):
+        if hit_agent[k]:
+            reward[k] = -c_agent  # eq. 4.6 (the worse collision wins)
+        elif hit_world[k]:
+            reward[k] = -c_world  # eq. 4.6
+        elif arrived[k]:
+            reward[k] = r_goal  # eq. 4.2
+        elif timed_out[k]:
+            reward[k] = 0.0  # eq. 4.2
+        else:
+            l_min = np.min(lasers[k] - beam_extent)  # l_min - r_collision, per beam
+            r_laser = -l_neg * (l_laser - l_min) if l_min < l_laser else 0.0  # eq. 4.3
+            r_direction = r_dir_max * (d_prev[k] - d[k]) / v_step  # eq. 4.4
+            if per_step:
+                r_distance = r_dist_max * (d0[k] - d[k]) / d0[k]  # eq. 4.5
+            else:
+                r_distance = r_dist_max * (d_prev[k] - d[k]) / d0[k]  # change of eq. 4.5
+            reward[k] = r_laser + r_direction + r_distance  # eq. 4.2
+    return reward
+
+
+@njit(cache=True)
+def observation_eq_3_4(frames, goals, pose, l_max):
+    """Eq. 3.4 per robot: laser frames newest first / l_max (3.5), unit goal vector (3.6),
+    heading / 2 pi (3.7); ``frames`` (n, frames, beams) [m], ``goals`` (n, 2), ``pose`` (n, 3).
+    """
+    n, n_frames, n_beams = frames.shape
+    n_laser = n_frames * n_beams
+    obs = np.empty((n, n_laser + 3), dtype=np.float32)
+    for k in range(n):
+        for f in range(n_frames):
+            for b in range(n_beams):
+                obs[k, f * n_beams + b] = frames[k, f, b] / l_max  # eq. 3.5
+        gx, gy = goals[k, 0] - pose[k, 0], goals[k, 1] - pose[k, 1]
+        norm = max(np.hypot(gx, gy), 1e-12)
+        obs[k, n_laser] = gx / norm  # eq. 3.6
+        obs[k, n_laser + 1] = gy / norm
+        obs[k, n_laser + 2] = (pose[k, 2] % (2 * np.pi)) / (2 * np.pi)  # eq. 3.7
+    return obs
 
 
 def parallel_env(**kwargs) -> MultiRobotNavigationEnv:

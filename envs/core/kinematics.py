@@ -3,11 +3,14 @@
 Both are integrated exactly over one iteration for constant inputs, so a
 step is the closed-form solution of the model's ODE, not an Euler guess.
 Headings ``phi`` are measured from the world x axis, counter-clockwise.
+Both are compiled (numba): they run for every robot at every step.
 """
 
 import numpy as np
+from numba import njit
 
 
+@njit(cache=True)
 def circle_step(
     x: np.ndarray, y: np.ndarray, phi: np.ndarray, v: np.ndarray, w: np.ndarray, dt: float
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -25,6 +28,7 @@ def circle_step(
     return x + v * dt * np.cos(phi_new), y + v * dt * np.sin(phi_new), phi_new
 
 
+@njit(cache=True)
 def bicycle_step(
     x: np.ndarray,
     y: np.ndarray,

@@ -87,13 +87,13 @@ class LaserScanner:
         :return: distances, shape (n, n_beams) [m].
         """
         return _cast(
-            np.ascontiguousarray(origins, dtype=np.float64),
-            np.ascontiguousarray(headings, dtype=np.float64),
+            np.asarray(origins, dtype=np.float64),
+            np.asarray(headings, dtype=np.float64),
             self.beam_angles,
             self.max_range,
-            np.ascontiguousarray(segments, dtype=np.float64).reshape(-1, 2, 2),
-            np.ascontiguousarray(segment_owner, dtype=np.int64),
-            np.ascontiguousarray(circles, dtype=np.float64).reshape(-1, 3),
-            np.ascontiguousarray(circle_owner, dtype=np.int64),
-            np.ascontiguousarray(ray_owner, dtype=np.int64),
+            np.asarray(segments, dtype=np.float64).reshape(-1, 2, 2),
+            np.asarray(segment_owner, dtype=np.int64),
+            np.asarray(circles, dtype=np.float64).reshape(-1, 3),
+            np.asarray(circle_owner, dtype=np.int64),
+            np.asarray(ray_owner, dtype=np.int64),
         )
