@@ -169,7 +169,6 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
         self.beam_extent = self.robot.beam_extent(self.scanner.beam_angles)
         self.l_laser = px(self.params.l_laser_px)
         self.world = World(self.robot, n)
-        self.world.set_obstacles(self.map.obstacles)
         obs_dim = self.params.n_frames * self.params.n_beams + 3
         self._observation_space = gymnasium.spaces.Box(-1.0, 1.0, (obs_dim,), np.float32)
         self._action_space = gymnasium.spaces.Discrete(len(ACTIONS))
@@ -182,13 +181,17 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
         self.d0 = np.ones(n)
         self.d_prev = np.ones(n)
         self.steps = 0
-        self.outcomes: list[str | None] = [None] * n
         self._live: list[int] = []
         self.paths: list[list[np.ndarray]] = [[] for _ in range(n)]
         self._robot_owner = np.arange(n)
         self._circles = np.column_stack(
             [np.zeros((n, 2)), np.full(n, getattr(self.robot, "radius", 0.0))]
         )
+        self._set_obstacles(self.map.obstacles)
+
+    def _set_obstacles(self, polygons: list[np.ndarray]) -> None:
+        """Put the obstacles in the world; lasers see their edges (owner -1), then the cars'."""
+        self.world.set_obstacles(polygons)
         self._segment_owner = np.concatenate(
             [np.full(len(self.world.obstacle_segments), -1), np.repeat(self._robot_owner, 4)]
         )
@@ -205,10 +208,7 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
             self.np_random, _ = seeding.np_random(seed)
         layout = draw_layout(self.map, self.np_random)
         if self.map.random_obstacles is not None:
-            self.world.set_obstacles(layout.obstacles)
-            self._segment_owner = np.concatenate(
-                [np.full(len(self.world.obstacle_segments), -1), np.repeat(self._robot_owner, 4)]
-            )
+            self._set_obstacles(layout.obstacles)
         n = self.map.n_robots
         for i in range(n):
             self.world.park(i)
@@ -219,7 +219,6 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
         self.d_prev = self.d0.copy()
         self.active[:] = True
         self.steps = 0
-        self.outcomes = [None] * n
         self.agents = self.possible_agents[:]
         self._live = list(range(n))
         self.frames[:] = self._scan(slice(None), self._live)[:, None, :]
@@ -293,7 +292,6 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
                     else "timeout"
                 )
                 i = live[k]
-                self.outcomes[i] = outcome
                 self.active[i] = False
                 infos[names[k]] = self._final_info(i, outcome)
             self._live = [int(i) for i in np.flatnonzero(self.active)]
