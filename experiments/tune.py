@@ -267,9 +267,13 @@ def write_report(study: optuna.Study, exp: Experiment, out: Path, storage_url: s
         else:
             entry[name] = value
     entry["env_kwargs"] = env_kwargs
-    entry["n_timesteps"] = int(study.user_attrs.get("n_timesteps", exp.n_timesteps))
+    entry["n_timesteps"] = exp.n_timesteps  # the experiment's full budget, not the tuning one
     path = out / f"{study.study_name}_best.yml"
     write_yaml_atomic(path, {f"{exp.name}_tuned": entry})
+    if len(study.directions) == 2:
+        print("Pareto front (" + ", ".join(objectives) + "):")
+        for t in sorted(study.best_trials, key=lambda t: t.values):
+            print(f"  trial {t.number}: {t.values}")
     print(f"best trial {best.number}: {dict(zip(objectives, best.values, strict=True))}")
     print(f"  params {best.params}\n  config {path}")
 

@@ -38,7 +38,7 @@ def test_tiny_study_writes_best_config_and_figures(tmp_path):
     name = "nav_circle1_empty_rewards"
     best = yaml.safe_load((tmp_path / f"{name}_best.yml").read_text())
     entry = best["nav_circle1_empty_tuned"]
-    assert entry["env"] == "multi_robot_navigation_v0" and entry["n_timesteps"] == 256
+    assert entry["env"] == "multi_robot_navigation_v0" and entry["n_timesteps"] == 300_000
     assert set(entry["env_kwargs"]) >= {"map_name", "r_goal", "c_world", "l_neg"}
     for fig in ("history_success", "importances_success", "parallel_success"):
         assert (tmp_path / f"{name}_{fig}.png").stat().st_size > 0
@@ -196,3 +196,25 @@ def test_workers_on_postgresql(tmp_path):
     assert len(done) == 4 and all(t.state == TrialState.COMPLETE for t in done)
     assert len({t.user_attrs["worker"] for t in done}) == 2
     optuna.delete_study(study_name=name, storage=url)
+
+
+def test_a_crashing_trial_fails_and_the_study_goes_on(tmp_path):
+    space = tmp_path / "space.yml"
+    space.write_text(yaml.safe_dump({"hyperparams": {"ppo": {"batch_size": {"choices": [1]}}}}))
+    url = f"sqlite:///{tmp_path}/crash.db"
+    args = [
+        *FAST,
+        "--n-trials",
+        "2",
+        "--tune",
+        "hyperparams",
+        "--search-space",
+        str(space),
+        "--storage",
+        url,
+        "--out",
+        str(tmp_path),
+    ]
+    assert tune.main(args) == 0  # SB3 rejects batch_size 1 in every trial
+    done = trials(url, "nav_circle1_empty_hyperparams")
+    assert [t.state for t in done] == [TrialState.FAIL, TrialState.FAIL]
