@@ -51,6 +51,7 @@ ACTIONS = np.array(
 
 OUTCOMES = ("success", "collision_world", "collision_agent", "timeout")
 DISTANCE_REWARDS = ("per_step", "progress")
+HEADING_RANGES = ("0_2pi", "pm_pi")
 
 
 @dataclass(frozen=True)
@@ -73,6 +74,9 @@ class NavigationParams:
         hovering near the goal pays more than arriving); ``"progress"`` pays its
         change since the last step, r_dist_max (d^{t-1} - d^t) / d^0 (potential-based
         shaping, which leaves the best policy unchanged).
+    :param heading_range: the range eq. 3.7's angle is wrapped to before dividing by 2 pi:
+        ``"0_2pi"`` gives [0, 1), jumping at heading 0; ``"pm_pi"`` gives [-0.5, 0.5),
+        jumping at heading pi (the thesis does not say which).
     """
 
     map_name: str = "fig6_1"
@@ -88,8 +92,13 @@ class NavigationParams:
     l_neg: float = 0.2
     l_laser_px: float = 25.0
     distance_reward: str = "per_step"
+    heading_range: str = "0_2pi"
 
     def __post_init__(self) -> None:
+        if self.heading_range not in HEADING_RANGES:
+            raise ValueError(
+                f"heading_range={self.heading_range!r} must be one of {HEADING_RANGES}"
+            )
         if self.distance_reward not in DISTANCE_REWARDS:
             raise ValueError(
                 f"distance_reward={self.distance_reward!r} must be one of {DISTANCE_REWARDS}"
@@ -360,7 +369,11 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
 
     def _observe(self, idx) -> np.ndarray:
         return observation_eq_3_4(
-            self.frames[idx], self.goals[idx], self.pose[idx], self.scanner.max_range
+            self.frames[idx],
+            self.goals[idx],
+            self.pose[idx],
+            self.scanner.max_range,
+            self.params.heading_range == "pm_pi",
         )
 
     # --- rendering ---------------------------------------------------------------------------
@@ -423,9 +436,10 @@ def reward_eq_4_2(
 
 
 @njit(cache=True)
-def observation_eq_3_4(frames, goals, pose, l_max):
+def observation_eq_3_4(frames, goals, pose, l_max, centred):
     """Eq. 3.4 per robot: laser frames newest first / l_max (3.5), unit goal vector (3.6),
-    heading / 2 pi (3.7); ``frames`` (n, frames, beams) [m], ``goals`` (n, 2), ``pose`` (n, 3).
+    heading / 2 pi (3.7), the heading in [-pi, pi) if ``centred`` else [0, 2 pi);
+    ``frames`` (n, frames, beams) [m], ``goals`` (n, 2), ``pose`` (n, 3).
     """
     n, n_frames, n_beams = frames.shape
     n_laser = n_frames * n_beams
@@ -438,7 +452,10 @@ def observation_eq_3_4(frames, goals, pose, l_max):
         norm = max(np.hypot(gx, gy), 1e-12)
         obs[k, n_laser] = gx / norm  # eq. 3.6
         obs[k, n_laser + 1] = gy / norm
-        obs[k, n_laser + 2] = (pose[k, 2] % (2 * np.pi)) / (2 * np.pi)  # eq. 3.7
+        heading = (
+            (pose[k, 2] + np.pi) % (2 * np.pi) - np.pi if centred else pose[k, 2] % (2 * np.pi)
+        )
+        obs[k, n_laser + 2] = heading / (2 * np.pi)  # eq. 3.7
     return obs
 
 

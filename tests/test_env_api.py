@@ -104,3 +104,14 @@ def test_random_maps_change_per_episode(make_env):
     assert len(first) != len(env.world.obstacles) or any(
         not np.array_equal(a, b) for a, b in zip(first, env.world.obstacles, strict=False)
     )
+
+
+def test_heading_range_choice_of_eq_3_7(make_env):
+    from tests.conftest import place
+
+    for heading_range, expected in (("0_2pi", 1 - 0.1 / (2 * np.pi)), ("pm_pi", -0.1 / (2 * np.pi))):
+        env = make_env(map_name="empty", heading_range=heading_range)
+        env.reset(seed=0)
+        place(env, 0, 8.0, 8.0, -0.1, (12.0, 8.0))
+        obs, *_ = env.step({"circle_0": 0})  # a1: stand still, heading -0.1 rad
+        assert obs["circle_0"][-1] == pytest.approx(expected, abs=1e-6)
