@@ -10,13 +10,14 @@ TRIALS ?= 40
 FOLDER ?= logs
 ARGS ?=
 
-.PHONY: help venv test test-all lint format train enjoy reproduce-table bench tune clean
+.PHONY: help venv test test-all lint format train enjoy reproduce-table gifs bench tune clean
 
 help:
 	@echo "make test              run the test suite (fast; slow training checks: make test-all)"
 	@echo "make reproduce-table   evaluate the shipped agents, write results/tables and figures"
 	@echo "make train EXP=...     train one experiment of zoo_configs/$(ALGO).yml into $(FOLDER)/"
 	@echo "make enjoy EXP=...     run a shipped agent and write a GIF to results/figures/"
+	@echo "make gifs              a GIF of every shipped agent (results/figures/<exp>.gif)"
 	@echo "make bench             env and training speed, written to results/bench.json"
 	@echo "make tune EXP=... TRIALS=N   Optuna study of the experiment's reward weights"
 
@@ -52,6 +53,10 @@ reproduce-table: $(STAMP)
 
 tune: $(STAMP)
 	$(PY) -m experiments.tune --exp $(EXP) --n-trials $(TRIALS) $(ARGS)
+
+SHIPPED := nav_circle3_fig6_1 nav_circle1_empty nav_car1_corridor nav_car2_random
+gifs: $(STAMP)
+	for e in $(SHIPPED); do $(PY) -m experiments.enjoy --env $$e || exit 1; done
 
 bench: $(STAMP)
 	$(PY) -m experiments.bench $(ARGS)

@@ -159,6 +159,8 @@ def table_markdown(spec: dict, results: list[RowResult]) -> str:
                 f"| {metric} | {'' if paper is None else f'{paper:.2%}'} | "
                 f"{r['rate']:.2%} | [{r['ci_low']:.2%}, {r['ci_high']:.2%}] | {verdict} |"
             )
+    if spec.get("notes"):
+        lines += ["", "## Notes", "", spec["notes"].strip()]
     return "\n".join(lines) + "\n"
 
 

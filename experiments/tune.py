@@ -182,7 +182,7 @@ class Objective:
                 values = metric_values(episodes)
                 if len(args.objective) == 1:
                     trial.report(values[args.objective[0]], k)
-                    if trial.should_prune():
+                    if "reference" not in trial.user_attrs and trial.should_prune():
                         raise optuna.TrialPruned()
         finally:
             venv.close()
@@ -218,10 +218,37 @@ def run_worker(args: argparse.Namespace, worker: int, n_trials: int) -> None:
     )
 
 
+def enqueue_reference(study: optuna.Study, exp: Experiment, space: dict) -> None:
+    """Queue the experiment's own values (Table 6.1's weights) once, as a reference trial."""
+    from envs.multi_robot_navigation import NavigationParams
+
+    fields = NavigationParams.__dataclass_fields__
+    params = {}
+    for key, spec in space.items():
+        kind, name = key.split(":", 1)
+        if kind == "env":
+            value = exp.env_kwargs.get(name, fields[name].default)
+        else:
+            value = exp.algo_kwargs.get(name)
+        inside = (
+            value in spec["choices"]
+            if "choices" in spec
+            else (isinstance(value, int | float) and spec["low"] <= value <= spec["high"])
+        )
+        if not inside:
+            return  # the reference lies outside the search space: nothing to queue
+        params[key] = value
+    queued = (
+        t.system_attrs.get("fixed_params", t.params) for t in study.get_trials(deepcopy=False)
+    )
+    if params not in queued:
+        study.enqueue_trial(params, user_attrs={"reference": "the experiment's own values"})
+
+
 def create_study(args: argparse.Namespace) -> tuple[optuna.Study, Experiment]:
     """Check everything, then create (or load) the study; errors come before any trial."""
     exp = with_overrides(get_experiment(args.algo, args.exp), args.hyperparams)
-    load_search_space(exp, args.tune, args.search_space)
+    space = load_search_space(exp, args.tune, args.search_space)
     storage = make_storage(args.storage, args.heartbeat_interval, args.grace_period)
     directions = [METRICS[name] for name in args.objective]
     study = optuna.create_study(
@@ -231,6 +258,8 @@ def create_study(args: argparse.Namespace) -> tuple[optuna.Study, Experiment]:
         raise ConfigError(
             f"study {args.study_name!r} exists with other objectives; choose another --study-name"
         )
+    if not args.report:
+        enqueue_reference(study, exp, space)
     for key, value in {
         "experiment": exp.name,
         "algo": exp.algo,

@@ -109,7 +109,10 @@ def test_random_maps_change_per_episode(make_env):
 def test_heading_range_choice_of_eq_3_7(make_env):
     from tests.conftest import place
 
-    for heading_range, expected in (("0_2pi", 1 - 0.1 / (2 * np.pi)), ("pm_pi", -0.1 / (2 * np.pi))):
+    for heading_range, expected in (
+        ("0_2pi", 1 - 0.1 / (2 * np.pi)),
+        ("pm_pi", -0.1 / (2 * np.pi)),
+    ):
         env = make_env(map_name="empty", heading_range=heading_range)
         env.reset(seed=0)
         place(env, 0, 8.0, 8.0, -0.1, (12.0, 8.0))

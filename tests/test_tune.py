@@ -45,6 +45,9 @@ def test_tiny_study_writes_best_config_and_figures(tmp_path):
     done = trials(f"sqlite:///{tmp_path / name}.db", name)
     assert [t.state for t in done] == [TrialState.COMPLETE] * 2
     assert all(0.0 <= t.value <= 1.0 for t in done)
+    reference = done[0]  # Table 6.1's weights are queued first, once
+    assert reference.user_attrs["reference"] and reference.params["env:r_goal"] == 2.0
+    assert reference.params["env:c_agent"] == 1.5 and reference.params["env:l_neg"] == 0.2
 
 
 def test_two_objectives_give_a_pareto_front(tmp_path):

@@ -13,3 +13,6 @@ rows:
     algo: ppo
     agent: results/trained_agents/ppo/nav_circle1_empty_printed_1/nav_circle1_empty_printed.zip
     paper: {success: 1.0}
+notes: >-
+  With eq. 4.5 as printed the robot learns to circle just outside the goal, which
+  pays about 0.7 a step, instead of arriving (+2 once): every episode times out.

@@ -13,3 +13,14 @@ rows:
     algo: ppo
     agent: results/trained_agents/ppo/nav_circle3_fig6_1_printed_1/nav_circle3_fig6_1_printed.zip
     paper: {success: 0.78, collision_world: 0.0066, collision_agent: 0.04, timeout: 0.1733}
+notes: >-
+  Map: the thesis's Fig. 6.1 is not published in enough detail; ours is a corridor
+  300 px wide (the thin part) opening into a room (the thick part), robots 90 px
+  apart, goals in random order. With eq. 4.5 as printed the robots learn to hover
+  near the goal (second row). The first row trains with eq. 4.5's step-to-step
+  change for 3M agent-steps (the thesis: 1300 epochs x 20 envs x 126 steps x 3
+  robots, about 9.8M). What we tried: an earlier corridor 220 px wide (robots
+  collided at the start; widened); wrapping eq. 3.7's heading to [-pi, pi)
+  instead of [0, 2 pi) (41% success after 1.1M steps either way, so not kept);
+  Optuna over Table 6.1's weights (results/optuna/). Most failures left are
+  timeouts where two robots' paths cross near their goals.

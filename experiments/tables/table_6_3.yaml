@@ -8,3 +8,7 @@ rows:
     algo: ppo
     agent: results/trained_agents/ppo/nav_car1_corridor_1/nav_car1_corridor.zip
     paper: {success: 0.97, collision_world: 0.02, timeout: 0.01}
+notes: >-
+  Ours: a corridor 500 px wide with three blocks jutting out from alternate sides;
+  the car starts jittered by 30 px and 30 degrees. Trained 600k agent-steps with
+  eq. 4.5's step-to-step change and Table 6.1's weights.

@@ -8,3 +8,9 @@ rows:
     algo: ppo
     agent: results/trained_agents/ppo/nav_car2_random_1/nav_car2_random.zip
     paper: {success: 0.345, collision_world: 0.07, collision_agent: 0.05, timeout: 0.535}
+notes: >-
+  The thesis's random maps (Fig. 6.9) are not described beyond "selected randomly";
+  ours draw one to three boxes (60-140 px) between the cars' starts and goals every
+  episode, and goals in random order, so the cars' paths cross in half of the
+  episodes. Cars cannot reverse, as in the thesis. Trained 3M agent-steps with
+  eq. 4.5's step-to-step change and Table 6.1's weights.

@@ -1,8 +1,8 @@
 algo: ppo
 cpu: x86_64
-experiment: nav_circle3_fig6_1
+experiment: nav_circle3_fig6_1_printed
 n_timesteps: 606720
 resumed_from: null
 seed: 0
 torch_threads: 1
-wall_time_s: 347.2
+wall_time_s: 353.1

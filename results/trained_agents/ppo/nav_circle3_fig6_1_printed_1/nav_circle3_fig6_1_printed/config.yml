@@ -3,6 +3,7 @@ clip_range: 0.2
 ent_coef: 0.01
 env: multi_robot_navigation_v0
 env_kwargs:
+  distance_reward: per_step
   map_name: fig6_1
 gae_lambda: 0.95
 gamma: 0.99
