@@ -12,6 +12,7 @@ from pathlib import Path
 
 import imageio.v2 as imageio
 import numpy as np
+import torch
 
 from experiments.agents import load_model
 from experiments.config import get_experiment
@@ -46,6 +47,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--seed", type=int, default=TEST_SEED, help="episode seed")
     p.add_argument("-o", "--output", default=None, help="GIF path (default results/figures/)")
     args = p.parse_args(argv)
+    torch.set_num_threads(1)  # batches are small: threads only contend
     model_path = Path(args.folder) / args.algo / f"{args.exp}_{args.exp_id}" / f"{args.exp}.zip"
     try:
         exp = get_experiment(args.algo, args.exp)

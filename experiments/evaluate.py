@@ -12,6 +12,7 @@ from collections import Counter
 from pathlib import Path
 
 import numpy as np
+import torch
 from stable_baselines3.common.base_class import BaseAlgorithm
 from stable_baselines3.common.vec_env import VecNormalize
 
@@ -29,7 +30,7 @@ def run_episodes(
     env_kwargs: dict,
     n_episodes: int,
     seed: int = TEST_SEED,
-    n_parallel: int = 16,
+    n_parallel: int = 32,
     normalizer: VecNormalize | None = None,
     record_trajectories: bool = False,
 ) -> list[dict]:
@@ -101,6 +102,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("-n", "--n-episodes", type=int, default=100)
     p.add_argument("--seed", type=int, default=TEST_SEED)
     args = p.parse_args(argv)
+    torch.set_num_threads(1)  # batches are small: threads only contend
     try:
         exp = get_experiment(args.algo, args.exp)
         model = load_model(args.algo, Path(args.model))

@@ -20,6 +20,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+import torch
 import yaml
 from stable_baselines3.common.base_class import BaseAlgorithm
 
@@ -202,6 +203,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--tables", nargs="*", default=None, help="table names (default: all)")
     p.add_argument("--out", default=str(ROOT / "results"), help="results folder")
     args = p.parse_args(argv)
+    torch.set_num_threads(1)  # batches are small: threads only contend
     if args.n_episodes < 1:
         p.error("--n-episodes must be at least 1")
     try:
