@@ -50,6 +50,8 @@ ACTIONS = np.array(
 """Table 3.1: the 10 actions as (v / v_max, w / w_max)."""
 
 OUTCOMES = ("success", "collision_world", "collision_agent", "timeout")
+RUNNING, SUCCESS, COLLISION_WORLD, COLLISION_AGENT, TIMEOUT = range(5)
+"""Outcome codes: 0 while a robot runs, else 1 + its index in OUTCOMES."""
 DISTANCE_REWARDS = ("per_step", "progress")
 HEADING_RANGES = ("0_2pi", "pm_pi")
 
@@ -191,6 +193,7 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
         self.d_prev = np.ones(n)
         self.steps = 0
         self._live: list[int] = []
+        self._live_array = np.zeros(0, dtype=np.int64)
         self.paths: list[list[np.ndarray]] = [[] for _ in range(n)]
         self._robot_owner = np.arange(n)
         self._circles = np.column_stack(
@@ -229,7 +232,8 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
         self.active[:] = True
         self.steps = 0
         self.agents = self.possible_agents[:]
-        self._live = list(range(n))
+        self._live_array = np.arange(n)
+        self._live = self._live_array.tolist()
         self.frames[:] = self._scan(slice(None), self._live)[:, None, :]
         if self.record_trajectories:
             self.paths = [[self.pose[i, :2].copy()] for i in range(n)]
@@ -272,38 +276,21 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
         contacts = [self.world.contacts(i) for i in live]
         hit_world = np.array([w for w, _ in contacts], dtype=bool)
         hit_agent = np.array([bool(r) for _, r in contacts], dtype=bool)
-        d = np.hypot(self.goals[idx, 0] - x, self.goals[idx, 1] - y)
-        collided = hit_world | hit_agent
-        arrived = (d < self.robot.goal_tolerance) & ~collided
-        timed_out = (self.steps >= self.max_steps) & ~collided & ~arrived
-
         lasers = self._scan(idx, live)
-        frames = self.frames[idx]
-        frames[:, 1:] = frames[:, :-1].copy()
-        frames[:, 0] = lasers
-        self.frames[idx] = frames
-        reward = self._reward(idx, d, lasers, arrived, hit_world, hit_agent, timed_out)
+        reward, d, outcome = self._reward(idx, lasers, hit_world, hit_agent)
         self.d_prev[idx] = d
-        obs = self._observe(idx)
+        obs = self._observe(idx, lasers)
 
-        terminated = collided | arrived
+        timed_out = outcome == TIMEOUT
+        terminated = (outcome != RUNNING) & ~timed_out
         infos = {a: {} for a in names}
-        ended = terminated | timed_out
-        if ended.any():
-            for k in np.flatnonzero(ended):
-                outcome = (
-                    "collision_agent"
-                    if hit_agent[k]
-                    else "collision_world"
-                    if hit_world[k]
-                    else "success"
-                    if arrived[k]
-                    else "timeout"
-                )
+        if outcome.any():
+            for k in np.flatnonzero(outcome):
                 i = live[k]
                 self.active[i] = False
-                infos[names[k]] = self._final_info(i, outcome)
-            self._live = [int(i) for i in np.flatnonzero(self.active)]
+                infos[names[k]] = self._final_info(i, OUTCOMES[outcome[k] - 1])
+            self._live_array = np.flatnonzero(self.active)
+            self._live = self._live_array.tolist()
             self.agents = [self.possible_agents[i] for i in self._live]
         return (
             dict(zip(names, obs, strict=True)),
@@ -321,28 +308,14 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
         return info
 
     # --- reward: eqs. 4.2-4.6 ----------------------------------------------------------------
-    def _reward(self, idx, d, lasers, arrived, hit_world, hit_agent, timed_out) -> np.ndarray:
+    def _reward(self, idx, lasers, hit_world, hit_agent) -> tuple[np.ndarray, ...]:
         p = self.params
         return reward_eq_4_2(
-            d,
-            self.d_prev[idx],
-            self.d0[idx],
-            lasers,
-            self.beam_extent,
-            hit_world,
-            hit_agent,
-            arrived,
-            timed_out,
-            p.distance_reward == "per_step",
-            self.robot.v_max * DT,
-            p.r_goal,
-            p.c_world,
-            p.c_agent,
-            p.r_dir_max,
-            p.r_dist_max,
-            p.l_neg,
-            self.l_laser,
-        )
+            self.pose[idx], self.goals[idx], self.d_prev[idx], self.d0[idx], lasers,
+            self.beam_extent, hit_world, hit_agent, self.robot.goal_tolerance,
+            self.steps >= self.max_steps, p.distance_reward == "per_step", self.robot.v_max * DT,
+            p.r_goal, p.c_world, p.c_agent, p.r_dir_max, p.r_dist_max, p.l_neg, self.l_laser,
+        )  # fmt: skip
 
     # --- observation: eqs. 3.4-3.7 -----------------------------------------------------------
     def _scan(self, idx, live: list[int]) -> np.ndarray:
@@ -364,17 +337,20 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
             segments = np.concatenate([self.world.obstacle_segments, edges])
             circles, segment_owner = self._circles[:0], self._segment_owner
         return self.scanner.scan(
-            origins, phi, segments, segment_owner, circles, self._robot_owner, np.asarray(live)
+            origins, phi, segments, segment_owner, circles, self._robot_owner, self._live_array
         )
 
-    def _observe(self, idx) -> np.ndarray:
-        return observation_eq_3_4(
-            self.frames[idx],
-            self.goals[idx],
-            self.pose[idx],
-            self.scanner.max_range,
+    def _observe(self, idx, lasers: np.ndarray | None = None) -> np.ndarray:
+        """Push ``lasers`` as the newest frame (none at reset), then eq. 3.4."""
+        frames = self.frames[idx]
+        obs = observation_eq_3_4(
+            frames, lasers if lasers is not None else frames[:, 0], lasers is not None,
+            self.goals[idx], self.pose[idx], self.scanner.max_range,
             self.params.heading_range == "pm_pi",
-        )
+        )  # fmt: skip
+        if not isinstance(idx, slice):
+            self.frames[idx] = frames
+        return obs
 
     # --- rendering ---------------------------------------------------------------------------
     def render(self) -> np.ndarray | None:
@@ -402,27 +378,32 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
 
 @njit(cache=True)
 def reward_eq_4_2(
-    d, d_prev, d0, lasers, beam_extent, hit_world, hit_agent, arrived, timed_out, per_step,
-    v_step, r_goal, c_world, c_agent, r_dir_max, r_dist_max, l_neg, l_laser,
+    pose, goals, d_prev, d0, lasers, beam_extent, hit_world, hit_agent, goal_tolerance,
+    last_step, per_step, v_step, r_goal, c_world, c_agent, r_dir_max, r_dist_max, l_neg, l_laser,
 ):  # fmt: skip
-    """Eqs. 4.2-4.6 for every robot (a compiled loop: the env's hot path).
+    """Each robot's outcome and its reward by eqs. 4.2-4.6 (a compiled loop: the hot path).
 
-    ``d``, ``d_prev``, ``d0``: goal distances now, one step ago, at the start [m];
-    ``lasers`` (n, beams) [m] and ``beam_extent`` the robot's own extent per beam [m];
-    the flags say how each robot's step ended; ``per_step`` chooses eq. 4.5 as printed
-    over its change; ``v_step`` is v_max per iteration [m]; the rest are Table 6.1's
-    weights and the laser margin l_laser [m].
+    ``pose`` (n, 3) and ``goals`` (n, 2) after the move; ``d_prev``, ``d0``: goal distances
+    one step ago and at the start [m]; ``lasers`` (n, beams) [m] and ``beam_extent`` the
+    robot's own extent along each beam [m]; ``hit_world``/``hit_agent`` the contacts;
+    ``last_step`` whether the episode's time is up; ``per_step`` chooses eq. 4.5 as printed
+    over its change; ``v_step`` is v_max per iteration [m]; then Table 6.1's weights and
+    the laser margin l_laser [m]. Returns the rewards, the distances and outcome codes
+    (0 running, else 1 + the index in :data:`OUTCOMES`).
     """
-    reward = np.empty(d.shape[0])
-    for k in range(d.shape[0]):
+    n = pose.shape[0]
+    reward, d = np.empty(n), np.empty(n)
+    outcome = np.zeros(n, dtype=np.int64)
+    for k in range(n):
+        d[k] = np.hypot(goals[k, 0] - pose[k, 0], goals[k, 1] - pose[k, 1])
         if hit_agent[k]:
-            reward[k] = -c_agent  # eq. 4.6 (the worse collision wins)
+            outcome[k], reward[k] = COLLISION_AGENT, -c_agent  # eq. 4.6, the worse one wins
         elif hit_world[k]:
-            reward[k] = -c_world  # eq. 4.6
-        elif arrived[k]:
-            reward[k] = r_goal  # eq. 4.2
-        elif timed_out[k]:
-            reward[k] = 0.0  # eq. 4.2
+            outcome[k], reward[k] = COLLISION_WORLD, -c_world  # eq. 4.6
+        elif d[k] < goal_tolerance:
+            outcome[k], reward[k] = SUCCESS, r_goal  # eq. 4.2
+        elif last_step:
+            outcome[k], reward[k] = TIMEOUT, 0.0  # eq. 4.2
         else:
             l_min = np.min(lasers[k] - beam_extent)  # l_min - r_collision, per beam
             r_laser = -l_neg * (l_laser - l_min) if l_min < l_laser else 0.0  # eq. 4.3
@@ -432,19 +413,25 @@ def reward_eq_4_2(
             else:
                 r_distance = r_dist_max * (d_prev[k] - d[k]) / d0[k]  # change of eq. 4.5
             reward[k] = r_laser + r_direction + r_distance  # eq. 4.2
-    return reward
+    return reward, d, outcome
 
 
 @njit(cache=True)
-def observation_eq_3_4(frames, goals, pose, l_max, centred):
+def observation_eq_3_4(frames, lasers, push, goals, pose, l_max, centred):
     """Eq. 3.4 per robot: laser frames newest first / l_max (3.5), unit goal vector (3.6),
-    heading / 2 pi (3.7), the heading in [-pi, pi) if ``centred`` else [0, 2 pi);
-    ``frames`` (n, frames, beams) [m], ``goals`` (n, 2), ``pose`` (n, 3).
+    heading / 2 pi (3.7), the heading in [-pi, pi) if ``centred`` else [0, 2 pi).
+
+    ``frames`` (n, frames, beams) [m] get ``lasers`` (n, beams) pushed in front first
+    when ``push``; ``goals`` (n, 2), ``pose`` (n, 3).
     """
     n, n_frames, n_beams = frames.shape
     n_laser = n_frames * n_beams
     obs = np.empty((n, n_laser + 3), dtype=np.float32)
     for k in range(n):
+        if push:
+            for f in range(n_frames - 1, 0, -1):
+                frames[k, f] = frames[k, f - 1]
+            frames[k, 0] = lasers[k]
         for f in range(n_frames):
             for b in range(n_beams):
                 obs[k, f * n_beams + b] = frames[k, f, b] / l_max  # eq. 3.5

@@ -77,6 +77,8 @@ class LaserScanner:
     ) -> np.ndarray:
         """Distance along every beam to the closest hit, capped at ``max_range``.
 
+        All arrays are float64, owners int64 (the compiled loop takes them as they are).
+
         :param origins: laser origins, shape (n, 2) [m].
         :param headings: robot headings, shape (n,) [rad].
         :param segments: segments, shape (s, 2, 2): start and end points [m].
@@ -87,13 +89,6 @@ class LaserScanner:
         :return: distances, shape (n, n_beams) [m].
         """
         return _cast(
-            np.asarray(origins, dtype=np.float64),
-            np.asarray(headings, dtype=np.float64),
-            self.beam_angles,
-            self.max_range,
-            np.asarray(segments, dtype=np.float64).reshape(-1, 2, 2),
-            np.asarray(segment_owner, dtype=np.int64),
-            np.asarray(circles, dtype=np.float64).reshape(-1, 3),
-            np.asarray(circle_owner, dtype=np.int64),
-            np.asarray(ray_owner, dtype=np.int64),
-        )
+            origins, headings, self.beam_angles, self.max_range, segments, segment_owner,
+            circles, circle_owner, ray_owner,
+        )  # fmt: skip
