@@ -101,10 +101,11 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--model", required=True, help="the agent's .zip")
     p.add_argument("-n", "--n-episodes", type=int, default=100)
     p.add_argument("--seed", type=int, default=TEST_SEED)
+    p.add_argument("-conf", "--conf-file", default=None, help="config file instead of zoo_configs/")
     args = p.parse_args(argv)
     torch.set_num_threads(1)  # batches are small: threads only contend
     try:
-        exp = get_experiment(args.algo, args.exp)
+        exp = get_experiment(args.algo, args.exp, args.conf_file)
         model = load_model(args.algo, Path(args.model))
     except (ValueError, FileNotFoundError) as exc:
         print(f"error: {exc}", file=sys.stderr)

@@ -138,10 +138,15 @@ def table_markdown(spec: dict, results: list[RowResult]) -> str:
             f"{next(iter(res.rates.values()))['n_robots']} robot-episodes.",
         ]
         if ti:
+            minutes, parent = ti.get("wall_time_s", 0) / 60, ti.get("resumed_from")
+            earlier = (ROOT / parent).parent / "train_info.yml" if parent else None
+            if earlier is not None and earlier.is_file():
+                minutes += yaml.safe_load(earlier.read_text()).get("wall_time_s", 0) / 60
+            resumed = f", resumed from `{parent}`" if parent else ""
             lines.append(
-                f"Trained {ti.get('n_timesteps')} agent-steps in "
-                f"{ti.get('wall_time_s', 0) / 60:.1f} min on this 2-core machine "
-                f"({ti.get('torch_threads')} torch thread), seed {ti.get('seed')}."
+                f"Trained {ti.get('n_timesteps')} agent-steps in {minutes:.1f} min in all "
+                f"on this 2-core machine ({ti.get('torch_threads')} torch thread), "
+                f"seed {ti.get('seed')}{resumed}."
             )
         lines += [
             "",

@@ -1,0 +1,16 @@
+algo: ppo
+conf_file: null
+eval_episodes: 30
+eval_freq: 300000
+exp: nav_circle3_fig6_1
+hyperparams: null
+log_folder: /tmp/agents
+n_timesteps: 3000000
+no_progress: true
+num_threads: 1
+save_freq: 200000
+seed: 0
+tensorboard_log: ''
+trained_agent: results/trained_agents/ppo/nav_circle3_fig6_1_1/nav_circle3_fig6_1.zip
+vec_env_cpus: 0
+verbose: 1

@@ -1,0 +1,16 @@
+algo: ppo
+conf_file: results/optuna/nav_circle3_fig6_1_rewards_best.yml
+eval_episodes: 30
+eval_freq: 150000
+exp: nav_circle3_fig6_1_tuned
+hyperparams: null
+log_folder: /tmp/agents
+n_timesteps: -1
+no_progress: true
+num_threads: 1
+save_freq: 200000
+seed: 0
+tensorboard_log: ''
+trained_agent: ''
+vec_env_cpus: 0
+verbose: 1
