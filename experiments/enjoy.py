@@ -14,7 +14,7 @@ import imageio.v2 as imageio
 import numpy as np
 import torch
 
-from experiments.agents import load_model
+from experiments.agents import load_model, next_run_dir
 from experiments.config import get_experiment
 from experiments.evaluate import TEST_SEED
 from experiments.vectorize import make_parallel_env
@@ -43,12 +43,16 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--algo", default="ppo")
     p.add_argument("--env", "--exp", dest="exp", required=True, help="experiment in the config")
     p.add_argument("-f", "--folder", default=str(ROOT / "results" / "trained_agents"))
-    p.add_argument("--exp-id", type=int, default=1, help="run number N of <exp>_<N>")
+    p.add_argument("--exp-id", type=int, default=0, help="run N of <exp>_<N>; 0: the latest")
     p.add_argument("--seed", type=int, default=TEST_SEED, help="episode seed")
     p.add_argument("-o", "--output", default=None, help="GIF path (default results/figures/)")
     args = p.parse_args(argv)
     torch.set_num_threads(1)  # batches are small: threads only contend
-    model_path = Path(args.folder) / args.algo / f"{args.exp}_{args.exp_id}" / f"{args.exp}.zip"
+    exp_id = (
+        args.exp_id
+        or int(next_run_dir(Path(args.folder), args.algo, args.exp).name.rsplit("_", 1)[1]) - 1
+    )
+    model_path = Path(args.folder) / args.algo / f"{args.exp}_{exp_id}" / f"{args.exp}.zip"
     try:
         exp = get_experiment(args.algo, args.exp)
         model = load_model(args.algo, model_path)

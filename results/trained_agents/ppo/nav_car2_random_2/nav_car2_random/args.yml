@@ -1,0 +1,16 @@
+algo: ppo
+conf_file: null
+eval_episodes: 30
+eval_freq: 300000
+exp: nav_car2_random
+hyperparams: null
+log_folder: /tmp/agents
+n_timesteps: 3000000
+no_progress: true
+num_threads: 1
+save_freq: 200000
+seed: 0
+tensorboard_log: ''
+trained_agent: results/trained_agents/ppo/nav_car2_random_1/nav_car2_random.zip
+vec_env_cpus: 0
+verbose: 1
