@@ -15,7 +15,7 @@ def test_every_spec_names_a_shipped_agent_and_a_config():
     for spec in specs:
         for row in spec["rows"]:
             assert (ROOT / row["agent"]).is_file(), row["agent"]
-            get_experiment(row["algo"], row["experiment"])
+            get_experiment(row["algo"], row["experiment"], reproduce._config_file(row))
             assert set(row["paper"]) <= set(spec["metrics"])
 
 
@@ -28,7 +28,8 @@ def tiny_tables(tmp_path_factory):
 
 def test_tiny_reproduce_fills_every_row(tiny_tables):
     for spec in load_specs():
-        rows = list(csv.DictReader((tiny_tables / "tables" / f"{spec['table']}.csv").open()))
+        folder = tiny_tables / spec.get("folder", "tables")
+        rows = list(csv.DictReader((folder / f"{spec['table']}.csv").open()))
         assert list(rows[0]) == CSV_COLUMNS
         assert len(rows) == len(spec["rows"]) * len(spec["metrics"])
         for r in rows:
@@ -39,7 +40,7 @@ def test_tiny_reproduce_fills_every_row(tiny_tables):
         for r in rows:
             total[r["row"]] = total.get(r["row"], 0.0) + float(r["ours"])
         assert all(t == pytest.approx(1.0, abs=1e-3) for t in total.values())  # outcomes partition
-        md = (tiny_tables / "tables" / f"{spec['table']}.md").read_text()
+        md = (folder / f"{spec['table']}.md").read_text()
         assert "make reproduce-table" in md
         for row in spec["rows"]:
             figure = f"{spec['table']}_{row['experiment']}_trajectories.png"
