@@ -6,16 +6,18 @@ STAMP := $(VENV)/.installed
 ALGO ?= ppo
 EXP ?= nav_circle3_fig6_1
 EPISODES ?= 1000
+TABLE ?= seed004_obstacle_avoidance
 TRIALS ?= 40
 FOLDER ?= logs
 ARGS ?=
 
-.PHONY: help venv test test-all lint format train enjoy reproduce-table gifs bench tune clean
+.PHONY: help venv test test-all lint format train train-table enjoy reproduce-table gifs bench tune clean
 
 help:
 	@echo "make test              run the test suite (fast; slow training checks: make test-all)"
 	@echo "make reproduce-table   evaluate the shipped agents, write results/tables and figures"
 	@echo "make train EXP=...     train one experiment of zoo_configs/$(ALGO).yml into $(FOLDER)/"
+	@echo "make train-table TABLE=...   train every row of experiments/tables/<TABLE>.yaml"
 	@echo "make enjoy EXP=...     run a shipped agent and write a GIF to results/figures/"
 	@echo "make gifs              a GIF of every shipped agent (results/figures/<exp>.gif)"
 	@echo "make bench             env and training speed, written to results/bench.json"
@@ -45,18 +47,22 @@ format: $(STAMP)
 train: $(STAMP)
 	$(PY) -m experiments.train --algo $(ALGO) --env $(EXP) -f $(FOLDER) $(ARGS)
 
+train-table: $(STAMP)
+	$(PY) -m experiments.train_table --table $(TABLE) -f $(FOLDER) $(ARGS)
+
 enjoy: $(STAMP)
 	$(PY) -m experiments.enjoy --algo $(ALGO) --env $(EXP) $(ARGS)
 
 reproduce-table: $(STAMP)
-	$(PY) -m experiments.reproduce -n $(EPISODES) $(ARGS)
+	$(PY) -m experiments.reproduce --n-episodes $(EPISODES) $(ARGS)
 
 tune: $(STAMP)
 	$(PY) -m experiments.tune --exp $(EXP) --n-trials $(TRIALS) $(ARGS)
 
-SHIPPED := nav_circle3_fig6_1 nav_circle1_empty nav_car1_corridor nav_car2_random
+SHIPPED := ppo:nav_circle3_fig6_1 ppo:nav_circle1_empty ppo:nav_car1_corridor ppo:nav_car2_random \
+	td3:oa_td3_random
 gifs: $(STAMP)
-	for e in $(SHIPPED); do $(PY) -m experiments.enjoy --env $$e || exit 1; done
+	for e in $(SHIPPED); do $(PY) -m experiments.enjoy --algo $${e%%:*} --env $${e#*:} || exit 1; done
 
 bench: $(STAMP)
 	$(PY) -m experiments.bench $(ARGS)

@@ -27,7 +27,8 @@ from numba import njit
 from pettingzoo import ParallelEnv
 
 from envs.core.maps import available_maps, draw_layout, load_map
-from envs.core.render import draw_frame
+from envs.core.metrics import Metric, outcome_rates
+from envs.core.render import draw_scene
 from envs.core.robots import ROBOT_KINDS
 from envs.core.sensors import LaserScanner
 from envs.core.units import DT, px
@@ -52,7 +53,21 @@ ACTIONS = np.array(
 OUTCOMES = ("success", "collision_world", "collision_agent", "timeout")
 RUNNING, SUCCESS, COLLISION_WORLD, COLLISION_AGENT, TIMEOUT = range(5)
 """Outcome codes: 0 while a robot runs, else 1 + its index in OUTCOMES."""
+METRICS = (
+    *outcome_rates(OUTCOMES, higher=("success",)),
+    Metric(
+        "collision", "rate", False, "share of robots ending in any collision",
+        outcomes=("collision_world", "collision_agent"),
+    ),
+    Metric(
+        "navigation_time", "time", False, "time to the goal of the robots that arrive",
+        outcomes=("success",), key="navigation_time",
+    ),
+)  # fmt: skip
+"""Tables 6.2-6.4 count each robot's outcome; the thesis reports no times."""
 DISTANCE_REWARDS = ("per_step", "progress")
+ROBOTS = ("circle", "car")
+"""The robot kinds of seed 001; maps of other robots belong to other envs."""
 HEADING_RANGES = ("0_2pi", "pm_pi")
 
 
@@ -105,8 +120,10 @@ class NavigationParams:
             raise ValueError(
                 f"distance_reward={self.distance_reward!r} must be one of {DISTANCE_REWARDS}"
             )
-        if self.map_name not in available_maps():
-            raise ValueError(f"map_name={self.map_name!r} is unknown; known: {available_maps()}")
+        if self.map_name not in available_maps(ROBOTS):
+            raise ValueError(
+                f"map_name={self.map_name!r} is unknown; known: {available_maps(ROBOTS)}"
+            )
         ranges = {
             "max_steps": (1, 10_000),
             "n_beams": (1, 1024),
@@ -141,7 +158,9 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
     ``outcome`` (one of :data:`OUTCOMES`), ``steps`` and ``navigation_time`` [s].
 
     :param render_mode: None or ``"rgb_array"``.
-    :param record_trajectories: put each robot's path (k, 2) [m] in its last ``info``.
+    :param record_trajectories: put each robot's path (k, 2) [m], its goal and the
+        episode's obstacles (``scene``) in its last ``info``.
+    :param max_cycles: PettingZoo's name for ``max_steps``.
     :param kwargs: the fields of :class:`NavigationParams`.
     """
 
@@ -151,13 +170,33 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
         "is_parallelizable": True,
         "render_fps": int(1 / DT),
     }
+    params_class = NavigationParams
+    outcomes = OUTCOMES
+    metrics = METRICS
+
+    @classmethod
+    def variants(cls) -> list[dict]:
+        """One constructor argument set per distinct setting (map), for conformance tests."""
+        return [{"map_name": m} for m in available_maps(ROBOTS)]
 
     def __init__(
-        self, render_mode: str | None = None, record_trajectories: bool = False, **kwargs
+        self,
+        render_mode: str | None = None,
+        record_trajectories: bool = False,
+        max_cycles: int | None = None,
+        **kwargs,
     ) -> None:
         EzPickle.__init__(
-            self, render_mode=render_mode, record_trajectories=record_trajectories, **kwargs
+            self,
+            render_mode=render_mode,
+            record_trajectories=record_trajectories,
+            max_cycles=max_cycles,
+            **kwargs,
         )
+        if max_cycles is not None:
+            if kwargs.get("max_steps", max_cycles) != max_cycles:
+                raise ValueError(f"max_cycles={max_cycles} and max_steps disagree; give one")
+            kwargs["max_steps"] = max_cycles
         unknown = set(kwargs) - set(NavigationParams.__dataclass_fields__)
         if unknown:
             raise ValueError(
@@ -176,12 +215,13 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
         n = self.map.n_robots
         self.possible_agents = [f"{self.robot.kind}_{i}" for i in range(n)]
         self.agents: list[str] = []
-        self.scanner = LaserScanner(self.params.n_beams, px(self.params.laser_range_px))
+        self.scanner = LaserScanner(
+            self.params.n_beams, px(self.params.laser_range_px), self.robot.laser_offset
+        )
         self.beam_extent = self.robot.beam_extent(self.scanner.beam_angles)
         self.l_laser = px(self.params.l_laser_px)
-        self.world = World(self.robot, n)
-        obs_dim = self.params.n_frames * self.params.n_beams + 3
-        self._observation_space = gymnasium.spaces.Box(-1.0, 1.0, (obs_dim,), np.float32)
+        self.world = World(self.robot, n, DT)
+        self._observation_space = self._make_observation_space()
         self._action_space = gymnasium.spaces.Discrete(len(ACTIONS))
         self.np_random, _ = seeding.np_random(None)
 
@@ -195,18 +235,17 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
         self._live: list[int] = []
         self._live_array = np.zeros(0, dtype=np.int64)
         self.paths: list[list[np.ndarray]] = [[] for _ in range(n)]
-        self._robot_owner = np.arange(n)
-        self._circles = np.column_stack(
-            [np.zeros((n, 2)), np.full(n, getattr(self.robot, "radius", 0.0))]
-        )
-        self._set_obstacles(self.map.obstacles)
+        self._was_reset = False
+        self.world.set_obstacles(self.map.obstacles, self.map.circles)
 
-    def _set_obstacles(self, polygons: list[np.ndarray]) -> None:
-        """Put the obstacles in the world; lasers see their edges (owner -1), then the cars'."""
-        self.world.set_obstacles(polygons)
-        self._segment_owner = np.concatenate(
-            [np.full(len(self.world.obstacle_segments), -1), np.repeat(self._robot_owner, 4)]
-        )
+    def _make_observation_space(self) -> gymnasium.spaces.Box:
+        """Eq. 3.4's true bounds: lasers / l_max in [0, 1], the goal's unit vector in
+        [-1, 1], heading / 2 pi in [0, 1) (or [-0.5, 0.5) for ``heading_range="pm_pi"``)."""
+        n_laser = self.params.n_frames * self.params.n_beams
+        heading = (-0.5, 0.5) if self.params.heading_range == "pm_pi" else (0.0, 1.0)
+        low = np.concatenate([np.zeros(n_laser), [-1.0, -1.0, heading[0]]])
+        high = np.concatenate([np.ones(n_laser), [1.0, 1.0, heading[1]]])
+        return gymnasium.spaces.Box(low.astype(np.float32), high.astype(np.float32))
 
     def observation_space(self, agent: str) -> gymnasium.spaces.Box:
         return self._observation_space
@@ -216,22 +255,30 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
 
     # --- reset -------------------------------------------------------------------------------
     def reset(self, seed: int | None = None, options: dict | None = None):
+        """Start an episode. ``options={"poses": (n, 3), "goals": (n, 2)}`` puts the robots
+        at exactly these poses [m, rad] with these goals [m] (hand-made situations)."""
         if seed is not None:
             self.np_random, _ = seeding.np_random(seed)
         layout = draw_layout(self.map, self.np_random)
         if self.map.random_obstacles is not None:
-            self._set_obstacles(layout.obstacles)
+            self.world.set_obstacles(layout.obstacles, layout.circles)
         n = self.map.n_robots
+        poses, goals = self._options(options, layout.goals)
         for i in range(n):
             self.world.park(i)
         for i in range(n):
-            self.pose[i] = self._place_jittered(i, layout.starts[i])
-        self.goals[:] = layout.goals
+            if poses is None:
+                self.pose[i] = self._place_jittered(i, layout.starts[i])
+            else:
+                self.pose[i] = poses[i]
+                self.world.place(i, *poses[i])
+        self.goals[:] = goals
         self.d0 = np.linalg.norm(self.goals - self.pose[:, :2], axis=1)
         self.d_prev = self.d0.copy()
         self.active[:] = True
         self.steps = 0
         self.agents = self.possible_agents[:]
+        self._was_reset = True
         self._live_array = np.arange(n)
         self._live = self._live_array.tolist()
         self.frames[:] = self._scan(slice(None), self._live)[:, None, :]
@@ -239,6 +286,22 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
             self.paths = [[self.pose[i, :2].copy()] for i in range(n)]
         obs = self._observe(slice(None))
         return dict(zip(self.agents, obs, strict=True)), {a: {} for a in self.agents}
+
+    def _options(self, options: dict | None, goals: np.ndarray) -> tuple:
+        """The ``poses`` and ``goals`` of ``reset(options=...)``, checked; None where not given.
+        Other keys are ignored, as PettingZoo's API test expects."""
+        options = options or {}
+        n = self.map.n_robots
+        poses = options.get("poses")
+        if poses is not None:
+            poses = np.asarray(poses, dtype=float)
+            if poses.shape != (n, 3):
+                raise ValueError(f"options['poses'] must have shape ({n}, 3), not {poses.shape}")
+        if "goals" in options:
+            goals = np.asarray(options["goals"], dtype=float)
+            if goals.shape != (n, 2):
+                raise ValueError(f"options['goals'] must have shape ({n}, 2), not {goals.shape}")
+        return poses, goals
 
     def _place_jittered(self, i: int, start: np.ndarray, tries: int = 100) -> np.ndarray:
         """A start pose jittered within the map's radius and heading range, free of overlaps."""
@@ -256,6 +319,10 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
 
     # --- step --------------------------------------------------------------------------------
     def step(self, actions: dict):
+        if not self._was_reset:
+            raise RuntimeError("multi_robot_navigation_v0: call reset() before step()")
+        if not self.agents:  # the episode is over: PettingZoo's empty step
+            return {}, {}, {}, {}, {}
         live = self._live
         names = self.agents
         idx = slice(None) if len(live) == len(self.possible_agents) else np.array(live)
@@ -301,11 +368,25 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
         )
 
     def _final_info(self, i: int, outcome: str) -> dict:
-        info = {"outcome": outcome, "steps": self.steps, "navigation_time": self.steps * DT}
+        info = {
+            "outcome": outcome,
+            "is_success": outcome == "success",
+            "steps": self.steps,
+            "navigation_time": self.steps * DT,
+        }
         if self.record_trajectories:
             info["trajectory"] = np.array(self.paths[i])
             info["goal"] = self.goals[i].copy()
+            info["scene"] = self.scene()
         return info
+
+    def scene(self) -> dict:
+        """This episode's arena for figures: ``size`` [m], ``polygons`` and ``circles`` (c, 3)."""
+        return {
+            "size": self.map.size,
+            "polygons": [p.copy() for p in self.world.obstacles],
+            "circles": self.world.obstacle_circles.copy(),
+        }
 
     # --- reward: eqs. 4.2-4.6 ----------------------------------------------------------------
     def _reward(self, idx, lasers, hit_world, hit_agent) -> tuple[np.ndarray, ...]:
@@ -320,25 +401,8 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
     # --- observation: eqs. 3.4-3.7 -----------------------------------------------------------
     def _scan(self, idx, live: list[int]) -> np.ndarray:
         """Laser distances [m] of robots ``live`` (indexed by ``idx``), seeing everything."""
-        pose = self.pose
-        phi = pose[idx, 2]
-        origins = pose[idx, :2]
-        if self.robot.laser_offset:
-            origins = origins + self.robot.laser_offset * np.column_stack(
-                (np.cos(phi), np.sin(phi))
-            )
-        if self.robot.kind == "circle":
-            self._circles[:, :2] = pose[:, :2]
-            segments, circles = self.world.obstacle_segments, self._circles
-            segment_owner = self._segment_owner[: len(segments)]
-        else:
-            corners = self.robot.corners(pose[:, 0], pose[:, 1], pose[:, 2])
-            edges = np.stack([corners, np.roll(corners, -1, axis=1)], axis=2).reshape(-1, 2, 2)
-            segments = np.concatenate([self.world.obstacle_segments, edges])
-            circles, segment_owner = self._circles[:0], self._segment_owner
-        return self.scanner.scan(
-            origins, phi, segments, segment_owner, circles, self._robot_owner, self._live_array
-        )
+        scene = self.world.sensing_scene(self.pose)
+        return self.scanner.scan(self.pose[idx], *scene, self._live_array)
 
     def _observe(self, idx, lasers: np.ndarray | None = None) -> np.ndarray:
         """Push ``lasers`` as the newest frame (none at reset), then eq. 3.4."""
@@ -356,17 +420,21 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
     def render(self) -> np.ndarray | None:
         if self.render_mode != "rgb_array":
             return None
-        lasers = self.frames[:, 0]
-        return draw_frame(
-            self.map,
-            self.world,
-            self.robot,
-            self.pose,
-            self.goals,
-            self.active,
-            lasers,
-            self.scanner,
-        )
+        return draw_scene(
+            self.map.size, self.world, self.pose, self.goals, self.robot.goal_tolerance,
+            self.active, self.scanner, self.frames[:, 0],
+        )  # fmt: skip
+
+    def raw_step(self) -> None:
+        """The scene's cost alone: every robot moved a little, one pymunk step, every laser cast.
+
+        ``make bench`` times this beside :meth:`step` to show what the env adds to physics
+        and sensing. Call it on a reset env; it leaves the episode's state unusable.
+        """
+        self.pose[:, 0] += 1e-3 if self.steps % 2 else -1e-3
+        self.steps += 1
+        self.world.move(self._live, self.pose[self._live_array].tolist())
+        self._scan(slice(None), self._live)
 
     def close(self) -> None:
         pass
@@ -446,6 +514,16 @@ def observation_eq_3_4(frames, lasers, push, goals, pose, l_max, centred):
     return obs
 
 
+raw_env = MultiRobotNavigationEnv
+
+
 def parallel_env(**kwargs) -> MultiRobotNavigationEnv:
     """PettingZoo-style constructor: ``multi_robot_navigation_v0.parallel_env(...)``."""
     return MultiRobotNavigationEnv(**kwargs)
+
+
+def env(**kwargs):
+    """The AEC version (PettingZoo's ``env()``), through ``parallel_to_aec``."""
+    from pettingzoo.utils.conversions import parallel_to_aec
+
+    return parallel_to_aec(parallel_env(**kwargs))

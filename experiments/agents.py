@@ -1,15 +1,18 @@
 """Trained agents in the RL Zoo layout: ``<folder>/<algo>/<exp>_<N>/<exp>.zip`` and friends."""
 
 import os
+import pickle
 import re
 import tempfile
 import zipfile
 from pathlib import Path
 
 import yaml
-from stable_baselines3.common.base_class import BaseAlgorithm
+from stable_baselines3.common.vec_env import VecNormalize
 
 from experiments.registry import get_algo
+
+CHECKPOINT = re.compile(r"^rl_model_(\d+)_steps$")
 
 
 def next_run_dir(folder: Path, algo: str, exp: str) -> Path:
@@ -29,7 +32,16 @@ def write_yaml_atomic(path: Path, data) -> None:
     os.replace(f.name, path)
 
 
-def save_model_atomic(model: BaseAlgorithm, path: Path) -> None:
+def find_agent(folder: Path, algo: str, exp: str, exp_id: int = 0) -> Path:
+    """``<folder>/<algo>/<exp>_<exp_id>/<exp>.zip``; ``exp_id`` 0 is the latest run."""
+    if exp_id == 0:
+        exp_id = int(next_run_dir(folder, algo, exp).name.rsplit("_", 1)[1]) - 1
+        if exp_id == 0:
+            raise FileNotFoundError(f"no run of {exp!r} under {Path(folder) / algo}")
+    return Path(folder) / algo / f"{exp}_{exp_id}" / f"{exp}.zip"
+
+
+def save_model_atomic(model, path: Path) -> None:
     """``model.save`` to a temporary zip beside ``path``, then rename it over ``path``."""
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(f".{path.stem}.tmp.zip")
@@ -37,7 +49,15 @@ def save_model_atomic(model: BaseAlgorithm, path: Path) -> None:
     os.replace(tmp, path)
 
 
-def load_model(algo: str, path: Path, **kwargs) -> BaseAlgorithm:
+def save_normalizer_atomic(venv: VecNormalize, path: Path) -> None:
+    """``VecNormalize.save`` to a temporary file beside ``path``, then rename it over ``path``."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.tmp")
+    venv.save(str(tmp))
+    os.replace(tmp, path)
+
+
+def load_model(algo: str, path: Path, **kwargs):
     """``<Algo>.load(path)`` with a clear error for a missing or corrupt file.
 
     :param algo: registry name of the algorithm that saved the model.
@@ -54,3 +74,54 @@ def load_model(algo: str, path: Path, **kwargs) -> BaseAlgorithm:
         raise ValueError(
             f"{path} is not a loadable {algo} model ({type(exc).__name__}: {exc})"
         ) from None
+
+
+def normalizer_path(model_path: Path) -> Path:
+    """Where train saved the VecNormalize statistics of the model at ``model_path``.
+
+    A checkpoint ``rl_model_<k>_steps.zip`` has ``rl_model_vecnormalize_<k>_steps.pkl``
+    beside it; the final model and ``best_model.zip`` use the run's final statistics,
+    ``<run>/<exp>/vecnormalize.pkl`` (the RL Zoo's place).
+    """
+    model_path = Path(model_path)
+    match = CHECKPOINT.match(model_path.stem)
+    if match:
+        return model_path.with_name(f"rl_model_vecnormalize_{match.group(1)}_steps.pkl")
+    run = model_path.parent
+    info = run / "train_info.yml"
+    exp = yaml.safe_load(info.read_text()).get("experiment") if info.is_file() else model_path.stem
+    return run / str(exp) / "vecnormalize.pkl"
+
+
+def load_normalizer(model_path: Path) -> VecNormalize | None:
+    """The model's VecNormalize statistics for evaluation (frozen, rewards raw), if it has any."""
+    path = normalizer_path(model_path)
+    if not path.is_file():
+        return None
+    # VecNormalize.load needs a VecEnv to attach to; evaluation has none, and the
+    # statistics are all it needs, so the pickle is read as VecNormalize.load reads it.
+    try:
+        with path.open("rb") as f:
+            normalizer = pickle.load(f)
+    except (pickle.UnpicklingError, EOFError, AttributeError, ImportError) as exc:
+        raise ValueError(f"{path} is not a loadable VecNormalize ({exc})") from None
+    normalizer.training, normalizer.norm_reward = False, False
+    return normalizer
+
+
+def load_agent(algo: str, path: Path, normalized: bool):
+    """A trained agent and its VecNormalize statistics, refusing a half-shipped one.
+
+    :param algo: registry name of the algorithm that saved it.
+    :param path: the model's ``.zip``.
+    :param normalized: whether its config trains with ``normalize``; then the statistics
+        must be found, or the agent would be evaluated on raw observations without error.
+    :return: ``(model, normalizer or None)``.
+    """
+    model = load_model(algo, path)
+    normalizer = load_normalizer(path)
+    if normalized and normalizer is None:
+        raise FileNotFoundError(
+            f"{path} was trained with VecNormalize but {normalizer_path(path)} is missing"
+        )
+    return model, normalizer

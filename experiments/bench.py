@@ -2,126 +2,188 @@
 
     python -m experiments.bench            # writes results/bench.json
 
-Per env: agent-steps/s on one core with random actions; the same scene's
-raw cost (pymunk step plus every robot's laser scan, no env logic); the
-peer PettingZoo MPE simple_spread (mpe2, 3 agents); and SB3 PPO training
-throughput (agent-steps/s including updates) for the env's config.
+What is measured is data (``experiments/benches.yaml``): per env, agent-steps/s on
+one core with random actions; the same scene's raw cost (the env's ``raw_step``:
+physics plus every sensor ray, no env logic); a peer env measured in the same run;
+and the training throughput (agent-steps/s including updates) of the listed
+configs, with PPO's ceiling: the same config on a zero-cost env with the same
+spaces. Every figure is the median of ``--rounds`` short runs, ours and the
+peer's interleaved, so that load on a shared machine hits both alike.
 """
 
 import argparse
 import json
 import os
+import statistics
 import tempfile
 import time
 from pathlib import Path
 
-import numpy as np
+import gymnasium
 import torch
+import yaml
 
 import envs
-from envs.core.sensors import LaserScanner
-from envs.core.units import DT
-from envs.core.world import World
 from experiments.config import get_experiment
+from experiments.paths import ROOT
+from experiments.registry import get_algo
 from experiments.vectorize import make_vec_env
 
-ROOT = Path(__file__).resolve().parent.parent
-BENCHES = [("multi_robot_navigation_v0", {"map_name": "fig6_1"}, "nav_circle3_fig6_1")]
+BENCH_FILE = Path(__file__).resolve().parent / "benches.yaml"
 
 
-def env_agent_steps_per_s(env, seconds: float) -> float:
-    """Random-action agent-steps per second of a PettingZoo ParallelEnv."""
-    rng = np.random.default_rng(0)
-    env.reset(seed=0)
-    steps, episode, start = 0, 0, time.perf_counter()
+def _peer(name: str):
+    """The peers we compare with: MPE simple_spread (mpe2) and Gymnasium's LunarLander."""
+    if name == "mpe2 simple_spread_v3 (N=3)":
+        from mpe2 import simple_spread_v3
+
+        return simple_spread_v3.parallel_env(N=3), True
+    if name == "gymnasium LunarLanderContinuous-v3":
+        return gymnasium.make("LunarLanderContinuous-v3"), False
+    raise ValueError(f"unknown peer {name!r}")
+
+
+def _random_actions(space: gymnasium.Space, seed: int, k: int = 997) -> list:
+    space.seed(seed)
+    return [space.sample() for _ in range(k)]
+
+
+def agent_steps_per_s(env, multi_agent: bool, seconds: float) -> float:
+    """Random-action agent-steps per second (actions drawn beforehand, so both sides pay alike)."""
+    if multi_agent:
+        env.reset(seed=0)
+        pools = {a: _random_actions(env.action_space(a), 0) for a in env.possible_agents}
+    else:
+        pools = {"robot": _random_actions(env.action_space, 0)}
+    steps, episode, k, start = 0, 0, 0, time.perf_counter()
     while time.perf_counter() - start < seconds:
-        env.reset(seed=episode)
+        if multi_agent:
+            env.reset(seed=episode)
+            while env.agents:
+                steps += len(env.step({a: pools[a][k % 997] for a in env.agents})[0])
+                k += 1
+        else:
+            env.reset(seed=episode)
+            done = False
+            while not done:
+                _, _, term, trunc, _ = env.step(pools["robot"][k % 997])
+                steps, k, done = steps + 1, k + 1, term or trunc
         episode += 1
-        while env.agents:
-            acts = {a: int(rng.integers(env.action_space(a).n)) for a in env.agents}
-            steps += len(env.step(acts)[0])
     return steps / (time.perf_counter() - start)
 
 
-def raw_agent_steps_per_s(env_kwargs: dict, seconds: float) -> float:
-    """The scene alone: a pymunk step with every robot moving and one scan of all robots."""
-    env = envs.make("multi_robot_navigation_v0", **env_kwargs)
+def raw_agent_steps_per_s(env, n_agents: int, seconds: float) -> float:
+    """The scene alone: the env's ``raw_step`` (physics plus every sensor ray)."""
     env.reset(seed=0)
-    world, n = World(env.robot, len(env.possible_agents)), len(env.possible_agents)
-    world.set_obstacles(env.world.obstacles)
-    pose = env.pose.copy()
-    for i in range(n):
-        world.place(i, *pose[i])
-    scanner = LaserScanner(env.params.n_beams, env.scanner.max_range)
-    circles = np.column_stack([pose[:, :2], np.full(n, env.robot.radius)])
-    owner, seg_owner = np.arange(n), np.full(len(world.obstacle_segments), -1)
-    moving = list(range(n))
+    raw = env.unwrapped.raw_step if hasattr(env, "unwrapped") else env.raw_step
     iterations, start = 0, time.perf_counter()
     while time.perf_counter() - start < seconds:
-        for k in range(100):
-            sign = 1.0 if (iterations + k) % 2 else -1.0  # shuttle back and forth
-            pose[:, 0] += sign * 0.01
-            world.move(moving, pose.tolist())
-            circles[:, :2] = pose[:, :2]
-            scanner.scan(
-                pose[:, :2], pose[:, 2], world.obstacle_segments, seg_owner, circles, owner, owner
-            )
+        for _ in range(100):
+            raw()
         iterations += 100
-    return iterations * n / (time.perf_counter() - start)
+    return iterations * n_agents / (time.perf_counter() - start)
 
 
-def peer_agent_steps_per_s(seconds: float) -> float:
-    """MPE simple_spread (mpe2), 3 agents, random actions."""
-    from mpe2 import simple_spread_v3
+class ZeroCostEnv(gymnasium.Env):
+    """An env with given spaces that costs nothing: one observation, episodes of fixed length."""
 
-    return env_agent_steps_per_s(simple_spread_v3.parallel_env(N=3), seconds)
+    def __init__(self, observation_space, action_space, episode_length: int) -> None:
+        self.observation_space, self.action_space = observation_space, action_space
+        self.episode_length, self.t = episode_length, 0
+        self._obs = observation_space.sample()
+
+    def reset(self, seed=None, options=None):
+        super().reset(seed=seed)
+        self.t = 0
+        return self._obs, {}
+
+    def step(self, action):
+        self.t += 1
+        return self._obs, 0.0, False, self.t >= self.episode_length, {}
 
 
-def train_agent_steps_per_s(exp_name: str, iterations: int = 2) -> float:
-    """SB3 PPO learning with the experiment's config: agent-steps/s including updates."""
-    from stable_baselines3 import PPO
-
-    exp = get_experiment("ppo", exp_name)
-    venv = make_vec_env(exp.env_id, exp.env_kwargs, exp.n_envs, seed=0)
-    model = PPO(exp.policy, venv, seed=0, device="cpu", verbose=0, **exp.algo_kwargs)
-    steps = iterations * model.n_steps * venv.num_envs
+def train_agent_steps_per_s(exp, venv, rollouts: int = 2) -> float:
+    """The algorithm learning on ``venv`` with the experiment's config, after a warm-up."""
+    model = get_algo(exp.algo)(exp.policy, venv, seed=0, device="cpu", verbose=0, **exp.algo_kwargs)
+    per_rollout = getattr(model, "n_steps", 1000) * venv.num_envs
+    warmup = max(per_rollout, int(getattr(model, "learning_starts", 0)) + venv.num_envs)
+    model.learn(warmup)
     start = time.perf_counter()
-    model.learn(steps)
-    elapsed = time.perf_counter() - start
-    venv.close()
-    return steps / elapsed
+    model.learn(rollouts * per_rollout, reset_num_timesteps=False)
+    return rollouts * per_rollout / (time.perf_counter() - start)
+
+
+def ceiling_venv(exp):
+    """A VecEnv of zero-cost envs with the experiment's spaces and as many slots."""
+    from stable_baselines3.common.vec_env import DummyVecEnv
+
+    real = make_vec_env(exp.env_id, exp.env_kwargs, exp.n_envs, seed=0)
+    obs_space, act_space, slots = real.observation_space, real.action_space, real.num_envs
+    real.close()
+    length = envs.make(exp.env_id, **exp.env_kwargs)
+    steps = getattr(length, "max_steps", None) or getattr(length.unwrapped, "max_steps", 100)
+    return DummyVecEnv([lambda: ZeroCostEnv(obs_space, act_space, steps)] * slots)
+
+
+def bench_env(entry: dict, seconds: float, rounds: int, rollouts: int) -> dict:
+    env_id, kwargs = entry["env"], entry.get("env_kwargs", {})
+    multi = envs.is_multi_agent(env_id)
+    env = envs.make(env_id, **kwargs)
+    n_agents = len(env.possible_agents) if multi else 1
+    peer, peer_multi = _peer(entry["peer"])
+    ours, theirs, raw = [], [], []
+    for _ in range(rounds):  # interleaved: load on the machine hits both alike
+        ours.append(agent_steps_per_s(env, multi, seconds))
+        theirs.append(agent_steps_per_s(peer, peer_multi, seconds))
+        raw.append(raw_agent_steps_per_s(env, n_agents, seconds))
+    ratios = [a / b for a, b in zip(ours, theirs, strict=True)]
+    row = {
+        "env": f"{env_id}({', '.join(f'{k}={v}' for k, v in kwargs.items())})",
+        "agents": n_agents,
+        "agent_steps_per_s": round(statistics.median(ours)),
+        "raw_agent_steps_per_s": round(statistics.median(raw)),
+        "peer": entry["peer"],
+        "peer_agent_steps_per_s": round(statistics.median(theirs)),
+        "ratio_to_peer": round(statistics.median(ratios), 2),
+        "ratio_to_peer_range": [round(min(ratios), 2), round(max(ratios), 2)],
+        "rounds": rounds,
+        "train": {},
+    }
+    for job in entry.get("train", []):
+        exp = get_experiment(job["algo"], job["exp"])
+        venv = make_vec_env(exp.env_id, exp.env_kwargs, exp.n_envs, seed=0)
+        row["train"][job["algo"]] = round(train_agent_steps_per_s(exp, venv, rollouts))
+        venv.close()
+        if job.get("ceiling"):
+            row["train"][f"{job['algo']}_zero_cost_env"] = round(
+                train_agent_steps_per_s(exp, ceiling_venv(exp), rollouts)
+            )
+    if row["train"]:
+        row["train_agent_steps_per_s"] = next(iter(row["train"].values()))
+    return row
 
 
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
-    p.add_argument("--seconds", type=float, default=5.0, help="time per measurement")
-    p.add_argument("--train-iterations", type=int, default=2, help="PPO rollouts+updates timed")
+    p.add_argument("--seconds", type=float, default=1.0, help="time per measurement")
+    p.add_argument("--rounds", type=int, default=5, help="interleaved measurements per figure")
+    p.add_argument("--train-rollouts", type=int, default=2, help="rollouts (or 1000 steps) timed")
+    p.add_argument("--envs", nargs="*", default=None, help="only these env ids")
     p.add_argument("--out", default=str(ROOT / "results" / "bench.json"))
     args = p.parse_args(argv)
     torch.set_num_threads(1)
+    entries = yaml.safe_load(BENCH_FILE.read_text())
     rows = []
-    peer = peer_agent_steps_per_s(args.seconds)
-    for env_id, kwargs, exp_name in BENCHES:
-        env = envs.make(env_id, **kwargs)
-        ours = env_agent_steps_per_s(env, args.seconds)
-        raw = raw_agent_steps_per_s(kwargs, args.seconds)
-        train = train_agent_steps_per_s(exp_name, args.train_iterations)
-        rows.append(
-            {
-                "env": f"{env_id}({', '.join(f'{k}={v}' for k, v in kwargs.items())})",
-                "agents": len(env.possible_agents),
-                "agent_steps_per_s": round(ours),
-                "raw_agent_steps_per_s": round(raw),
-                "peer": "mpe2 simple_spread_v3 (N=3)",
-                "peer_agent_steps_per_s": round(peer),
-                "train_agent_steps_per_s": round(train),
-            }
-        )
+    for entry in entries:
+        if args.envs and entry["env"] not in args.envs:
+            continue
+        row = bench_env(entry, args.seconds, args.rounds, args.train_rollouts)
+        rows.append(row)
         print(
-            f"{rows[-1]['env']}: {ours:,.0f} agent-steps/s = {ours / peer:.2f} x simple_spread "
-            f"({peer:,.0f}), {ours / raw:.2f} x the raw scene ({raw:,.0f}: pymunk step + "
-            f"{len(env.possible_agents) * env.params.n_beams} rays); PPO training "
-            f"{train:,.0f} agent-steps/s; dt = {DT} s"
+            f"{row['env']}: {row['agent_steps_per_s']:,} agent-steps/s = {row['ratio_to_peer']} x "
+            f"{row['peer']} ({row['peer_agent_steps_per_s']:,}; rounds "
+            f"{row['ratio_to_peer_range'][0]}-{row['ratio_to_peer_range'][1]} x), raw scene "
+            f"{row['raw_agent_steps_per_s']:,}; training {row['train']}"
         )
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)

@@ -1,7 +1,9 @@
 """Run a trained agent for one seeded episode and write a GIF of it.
 
-python -m experiments.enjoy --env nav_circle3_fig6_1        # the shipped agent
-python -m experiments.enjoy --env nav_car1_corridor -f logs --exp-id 2
+python -m experiments.enjoy --env nav_circle3_fig6_1            # the shipped agent
+python -m experiments.enjoy --algo ddpg --env oa_ddpg_fixed -f logs --exp-id 2
+python -m experiments.enjoy --env nav_circle3_fig6_1_tuned \
+    -conf results/optuna/nav_circle3_fig6_1_rewards_best.yml
 """
 
 import argparse
@@ -11,59 +13,59 @@ import tempfile
 from pathlib import Path
 
 import imageio.v2 as imageio
-import numpy as np
-import torch
+from gymnasium import spaces
 
-from experiments.agents import load_model, next_run_dir
-from experiments.config import get_experiment
-from experiments.evaluate import TEST_SEED
-from experiments.vectorize import make_parallel_env
-
-ROOT = Path(__file__).resolve().parent.parent
+from experiments import cli
+from experiments.agents import load_agent
+from experiments.config import ConfigError, get_experiment, with_overrides
+from experiments.evaluate import make_episode_env, stack, torch_threads
+from experiments.paths import ROOT
 
 
-def record_episode(model, env_id: str, env_kwargs: dict, seed: int) -> tuple[list, dict]:
-    """Frames of one deterministic episode and each robot's final info."""
-    env = make_parallel_env(env_id, {**env_kwargs, "render_mode": "rgb_array"})
+def record_episode(model, env_id: str, env_kwargs: dict, seed: int, normalizer=None):
+    """Frames of one deterministic episode, each robot's final info and the frame rate."""
+    env = make_episode_env(env_id, {**env_kwargs, "render_mode": "rgb_array"})
     obs, _ = env.reset(seed=seed)
     frames, finals = [env.render()], {}
-    while env.agents:
-        agents = list(obs)
-        actions, _ = model.predict(np.stack([obs[a] for a in agents]), deterministic=True)
-        obs, _, terms, truncs, infos = env.step(dict(zip(agents, actions.tolist(), strict=True)))
-        finals.update({a: infos[a] for a in agents if terms[a] or truncs[a]})
-        obs = {a: o for a, o in obs.items() if a in env.agents}
-        frames.append(env.render())
+    with torch_threads(1):
+        while env.agents:
+            agents = list(obs)
+            batch = stack([obs[a] for a in agents])
+            if normalizer is not None:
+                batch = normalizer.normalize_obs(batch)
+            actions, _ = model.predict(batch, deterministic=True)
+            discrete = isinstance(env.action_space(agents[0]), spaces.Discrete)
+            acts = {a: (int(x) if discrete else x) for a, x in zip(agents, actions, strict=True)}
+            obs, _, terms, truncs, infos = env.step(acts)
+            finals.update({a: infos[a] for a in agents if terms[a] or truncs[a]})
+            obs = {a: o for a, o in obs.items() if a in env.agents}
+            frames.append(env.render())
+    fps = env.metadata.get("render_fps", 10)
     env.close()
-    return frames, finals
+    return frames, finals, fps
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
-    p.add_argument("--algo", default="ppo")
-    p.add_argument("--env", "--exp", dest="exp", required=True, help="experiment in the config")
-    p.add_argument("-f", "--folder", default=str(ROOT / "results" / "trained_agents"))
-    p.add_argument("--exp-id", type=int, default=0, help="run N of <exp>_<N>; 0: the latest")
-    p.add_argument("--seed", type=int, default=TEST_SEED, help="episode seed")
+    p = argparse.ArgumentParser(
+        description=__doc__,
+        formatter_class=argparse.RawTextHelpFormatter,
+        parents=[cli.experiment_parent(), cli.agent_parent()],
+    )
+    p.add_argument("--seed", type=int, default=cli.TEST_SEED, help="the episode's seed")
     p.add_argument("-o", "--output", default=None, help="GIF path (default results/figures/)")
     args = p.parse_args(argv)
-    torch.set_num_threads(1)  # batches are small: threads only contend
-    exp_id = (
-        args.exp_id
-        or int(next_run_dir(Path(args.folder), args.algo, args.exp).name.rsplit("_", 1)[1]) - 1
-    )
-    model_path = Path(args.folder) / args.algo / f"{args.exp}_{exp_id}" / f"{args.exp}.zip"
     try:
-        exp = get_experiment(args.algo, args.exp)
-        model = load_model(args.algo, model_path)
-    except (ValueError, FileNotFoundError) as exc:
+        exp = get_experiment(args.algo, args.exp, args.conf_file)
+        exp = with_overrides(exp, None, args.env_kwargs)
+        model, normalizer = load_agent(args.algo, cli.agent_path(args), exp.normalize is not None)
+    except (ConfigError, ValueError, FileNotFoundError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
-    frames, finals = record_episode(model, exp.env_id, exp.env_kwargs, args.seed)
+    frames, finals, fps = record_episode(model, exp.env_id, exp.env_kwargs, args.seed, normalizer)
     out = Path(args.output or ROOT / "results" / "figures" / f"{args.exp}.gif")
     out.parent.mkdir(parents=True, exist_ok=True)
     with tempfile.NamedTemporaryFile(dir=out.parent, suffix=".gif", delete=False) as f:
-        imageio.mimsave(f.name, frames, format="GIF", duration=100, loop=0)
+        imageio.mimsave(f.name, frames, format="GIF", duration=1000 / fps, loop=0)
     os.chmod(f.name, 0o644)
     os.replace(f.name, out)
     print(

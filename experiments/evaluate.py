@@ -1,31 +1,94 @@
-"""Seeded evaluation of a trained agent on the raw PettingZoo env.
+"""Seeded evaluation of a trained agent on the raw env, multi-robot or single-robot.
+
+    python -m experiments.evaluate --algo ddpg --env oa_ddpg_fixed --n-episodes 100
+    python -m experiments.evaluate --env nav_car1_corridor \
+        --model logs/ppo/nav_car1_corridor_1/nav_car1_corridor.zip
 
 Episode k is reset with ``seed + k``, whatever the batching, and actions
 are the policy's deterministic ones, so an evaluation is a pure function of
 (model, env arguments, seed, episodes). Many env copies step in lockstep
-and all their live robots go through the policy in one batch.
+and all their live robots go through the policy in one batch, on one torch
+thread (small batches only contend for more).
 """
 
 import argparse
+import contextlib
 import sys
-from collections import Counter
-from pathlib import Path
+from collections.abc import Iterator
 
 import numpy as np
 import torch
-from stable_baselines3.common.base_class import BaseAlgorithm
+from gymnasium import spaces
 from stable_baselines3.common.vec_env import VecNormalize
 
-from experiments.agents import load_model
-from experiments.config import get_experiment
-from experiments.vectorize import make_parallel_env
+import envs
+from experiments import cli
+from experiments.agents import load_agent
+from experiments.config import ConfigError, get_experiment, with_overrides
+from experiments.metrics import outcome_shares, summarize
 
-TEST_SEED = 1_000_000
-"""First seed of the table's test episodes: far from training (0...) and tuning seeds."""
+TEST_SEED = cli.TEST_SEED
+SINGLE_AGENT = "robot_0"
+"""The agent name a single-robot env's episodes use."""
+
+
+@contextlib.contextmanager
+def torch_threads(n: int) -> Iterator[None]:
+    """Run the block with ``n`` torch threads, then restore the caller's setting."""
+    before = torch.get_num_threads()
+    torch.set_num_threads(n)
+    try:
+        yield
+    finally:
+        torch.set_num_threads(before)
+
+
+class SingleAgentEpisodes:
+    """A Gymnasium env seen as a one-robot ParallelEnv, so one evaluator serves both kinds."""
+
+    def __init__(self, env) -> None:
+        self.env = env
+        self.agents: list[str] = []
+        self.action_space = lambda agent: env.action_space
+
+    def reset(self, seed: int | None = None):
+        obs, info = self.env.reset(seed=seed)
+        self.agents = [SINGLE_AGENT]
+        return {SINGLE_AGENT: obs}, {SINGLE_AGENT: info}
+
+    def step(self, actions: dict):
+        obs, reward, term, trunc, info = self.env.step(actions[SINGLE_AGENT])
+        if term or trunc:
+            self.agents = []
+        wrap = lambda x: {SINGLE_AGENT: x}  # noqa: E731
+        return wrap(obs), wrap(reward), wrap(term), wrap(trunc), wrap(info)
+
+    def render(self):
+        return self.env.render()
+
+    @property
+    def metadata(self) -> dict:
+        return self.env.unwrapped.metadata
+
+    def close(self) -> None:
+        self.env.close()
+
+
+def make_episode_env(env_id: str, env_kwargs: dict):
+    """The env as a ParallelEnv (a single-robot env wrapped in :class:`SingleAgentEpisodes`)."""
+    env = envs.make(env_id, **env_kwargs)
+    return env if envs.is_multi_agent(env_id) else SingleAgentEpisodes(env)
+
+
+def stack(observations: list):
+    """Observations (arrays, or dicts of arrays) stacked into one batch."""
+    if isinstance(observations[0], dict):
+        return {k: np.stack([o[k] for o in observations]) for k in observations[0]}
+    return np.stack(observations)
 
 
 def run_episodes(
-    model: BaseAlgorithm,
+    model,
     env_id: str,
     env_kwargs: dict,
     n_episodes: int,
@@ -36,18 +99,18 @@ def run_episodes(
 ) -> list[dict]:
     """Play ``n_episodes`` seeded episodes; one entry per episode with each robot's final info.
 
-    :param model: the trained agent (any SB3 algorithm with ``predict``).
+    :param model: the trained agent (anything with SB3's ``predict``).
     :param env_id: registered env name.
     :param env_kwargs: the env's constructor arguments.
     :param n_episodes: episodes to play.
     :param seed: episode k is reset with ``seed + k``.
     :param n_parallel: env copies stepped together (changes speed, not results).
     :param normalizer: the run's VecNormalize statistics when it trained with them.
-    :param record_trajectories: keep every robot's path in its info.
+    :param record_trajectories: keep every robot's path and the arena in its info.
     :return: ``[{"seed": s, "robots": {agent: final info}}, ...]`` in episode order.
     """
     kwargs = {**env_kwargs, "record_trajectories": record_trajectories}
-    pool = [make_parallel_env(env_id, kwargs) for _ in range(min(n_parallel, n_episodes))]
+    pool = [make_episode_env(env_id, kwargs) for _ in range(min(n_parallel, n_episodes))]
     results: list[dict | None] = [None] * n_episodes
     slots: list[tuple[int, dict, dict] | None] = [None] * len(pool)  # (episode, obs, finals)
     next_episode = 0
@@ -61,60 +124,63 @@ def run_episodes(
         else:
             slots[j] = None
 
-    for j in range(len(pool)):
-        start(j)
-    while any(s is not None for s in slots):
-        keys = [(j, agent) for j, s in enumerate(slots) if s is not None for agent in s[1]]
-        batch = np.stack([slots[j][1][agent] for j, agent in keys])
-        if normalizer is not None:
-            batch = normalizer.normalize_obs(batch)
-        actions, _ = model.predict(batch, deterministic=True)
-        per_env: dict[int, dict] = {}
-        for (j, agent), action in zip(keys, actions, strict=True):
-            per_env.setdefault(j, {})[agent] = int(action)
-        for j, acts in per_env.items():
-            episode, _, finals = slots[j]
-            obs, _, terms, truncs, infos = pool[j].step(acts)
-            for agent in acts:
-                if terms[agent] or truncs[agent]:
-                    finals[agent] = infos[agent]
-            live = {a: o for a, o in obs.items() if not (terms[a] or truncs[a])}
-            if live:
-                slots[j] = (episode, live, finals)
-            else:
-                results[episode] = {"seed": seed + episode, "robots": finals}
-                start(j)
+    with torch_threads(1):
+        for j in range(len(pool)):
+            start(j)
+        while any(s is not None for s in slots):
+            keys = [(j, agent) for j, s in enumerate(slots) if s is not None for agent in s[1]]
+            batch = stack([slots[j][1][agent] for j, agent in keys])
+            if normalizer is not None:
+                batch = normalizer.normalize_obs(batch)
+            actions, _ = model.predict(batch, deterministic=True)
+            discrete = isinstance(pool[0].action_space(keys[0][1]), spaces.Discrete)
+            per_env: dict[int, dict] = {}
+            for (j, agent), action in zip(keys, actions, strict=True):
+                per_env.setdefault(j, {})[agent] = int(action) if discrete else action
+            for j, acts in per_env.items():
+                episode, _, finals = slots[j]
+                obs, _, terms, truncs, infos = pool[j].step(acts)
+                for agent in acts:
+                    if terms[agent] or truncs[agent]:
+                        finals[agent] = infos[agent]
+                live = {a: o for a, o in obs.items() if not (terms[a] or truncs[a])}
+                if live:
+                    slots[j] = (episode, live, finals)
+                else:
+                    results[episode] = {"seed": seed + episode, "robots": finals}
+                    start(j)
     for env in pool:
         env.close()
     return results
 
 
-def outcome_counts(episodes: list[dict]) -> Counter:
-    """How many robots ended with each outcome."""
-    return Counter(info["outcome"] for ep in episodes for info in ep["robots"].values())
-
-
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(description="Evaluate a trained agent on seeded episodes.")
-    p.add_argument("--algo", default="ppo")
-    p.add_argument("--env", "--exp", dest="exp", required=True, help="experiment in the config")
-    p.add_argument("--model", required=True, help="the agent's .zip")
-    p.add_argument("-n", "--n-episodes", type=int, default=100)
-    p.add_argument("--seed", type=int, default=TEST_SEED)
-    p.add_argument("-conf", "--conf-file", default=None, help="config file instead of zoo_configs/")
+    p = argparse.ArgumentParser(
+        description=__doc__,
+        formatter_class=argparse.RawTextHelpFormatter,
+        parents=[cli.experiment_parent(), cli.agent_parent(), cli.episodes_parent(100)],
+    )
     args = p.parse_args(argv)
-    torch.set_num_threads(1)  # batches are small: threads only contend
+    cli.check_positive(p, args, "n_episodes")
     try:
         exp = get_experiment(args.algo, args.exp, args.conf_file)
-        model = load_model(args.algo, Path(args.model))
-    except (ValueError, FileNotFoundError) as exc:
+        exp = with_overrides(exp, None, args.env_kwargs)
+        model, normalizer = load_agent(args.algo, cli.agent_path(args), exp.normalize is not None)
+    except (ConfigError, ValueError, FileNotFoundError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
-    episodes = run_episodes(model, exp.env_id, exp.env_kwargs, args.n_episodes, args.seed)
-    counts = outcome_counts(episodes)
-    total = sum(counts.values())
-    for outcome, n in sorted(counts.items()):
-        print(f"{outcome:16s} {n / total:7.2%}  ({n}/{total})")
+    episodes = run_episodes(
+        model, exp.env_id, exp.env_kwargs, args.n_episodes, args.seed, normalizer=normalizer
+    )
+    for outcome, share in outcome_shares(episodes).items():
+        print(f"{outcome:16s} {share:7.2%}")
+    for metric in envs.env_class(exp.env_id).metrics:
+        s = summarize(exp.env_id, metric.name, episodes)
+        scale, unit = (100, " %") if metric.shown_as_percent else (1, f" {metric.unit}")
+        print(
+            f"{metric.name:16s} {scale * s['value']:8.3f}{unit}  95% "
+            f"[{scale * s['ci_low']:.3f}, {scale * s['ci_high']:.3f}]  (n={s['n']})"
+        )
     return 0
 
 

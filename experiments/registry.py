@@ -1,17 +1,79 @@
-"""Algorithms by name: SB3's own, and ours once written (a hierarchical IDRL, MADDPG, ...).
+"""Algorithms by name: SB3's own, ours (scripted baselines, IDRL, MADDPG, Double DQN), any more.
 
-Adding an algorithm is one line here; the CLI, configs and tables take it from this dict.
+Any class with SB3's ``learn`` / ``predict`` / ``save`` / ``load`` can be
+registered with :func:`register_algo`; the CLI, configs and tables take it
+from here. Each entry also says which action spaces it can act in, so that
+DDPG on a ``Discrete`` env is refused by name before anything is built
+(SB3 itself would stop with an ``AssertionError`` deep in its constructor).
 """
 
-from stable_baselines3 import DDPG, DQN, PPO, TD3
-from stable_baselines3.common.base_class import BaseAlgorithm
+from dataclasses import dataclass
 
-ALGOS: dict[str, type[BaseAlgorithm]] = {"ppo": PPO, "dqn": DQN, "ddpg": DDPG, "td3": TD3}
+from gymnasium import spaces
+from stable_baselines3 import A2C, DDPG, DQN, PPO, SAC, TD3
+
+from experiments.algos import ALGO_CLASSES
+
+ANY_SPACE = (spaces.Space,)
+SB3_METHODS = ("learn", "predict", "save", "load")
 
 
-def get_algo(name: str) -> type[BaseAlgorithm]:
+@dataclass(frozen=True)
+class AlgoEntry:
+    """One registered algorithm.
+
+    :param cls: the class; ``cls(policy, env, **kwargs)`` builds it, ``cls.load(path)`` loads it.
+    :param action_spaces: the action space types it can act in.
+    """
+
+    cls: type
+    action_spaces: tuple[type[spaces.Space], ...] = ANY_SPACE
+
+
+ALGOS: dict[str, AlgoEntry] = {
+    "a2c": AlgoEntry(A2C, (spaces.Box, spaces.Discrete, spaces.MultiDiscrete, spaces.MultiBinary)),
+    "ppo": AlgoEntry(PPO, (spaces.Box, spaces.Discrete, spaces.MultiDiscrete, spaces.MultiBinary)),
+    "dqn": AlgoEntry(DQN, (spaces.Discrete,)),
+    "ddpg": AlgoEntry(DDPG, (spaces.Box,)),
+    "td3": AlgoEntry(TD3, (spaces.Box,)),
+    "sac": AlgoEntry(SAC, (spaces.Box,)),
+}
+
+
+def register_algo(name: str, cls: type, action_spaces: tuple | None = None) -> None:
+    """Make ``cls`` available as ``--algo name`` and in configs and table specs.
+
+    :param name: the registry name (lower case, as in ``zoo_configs/<name>.yml``).
+    :param cls: a class with SB3's ``learn``, ``predict``, ``save`` and ``load``.
+    :param action_spaces: the action space types it supports; default: the class's
+        ``supported_action_spaces`` attribute, else any.
+    """
+    missing = [m for m in SB3_METHODS if not callable(getattr(cls, m, None))]
+    if missing:
+        raise TypeError(f"{cls.__name__} cannot be registered as {name!r}: it lacks {missing}")
+    spaces_ = action_spaces or getattr(cls, "supported_action_spaces", None) or ANY_SPACE
+    ALGOS[name] = AlgoEntry(cls, tuple(spaces_))
+
+
+def get_algo(name: str) -> type:
     """The algorithm class registered as ``name``; a ``ValueError`` lists the known ones."""
     try:
-        return ALGOS[name]
+        return ALGOS[name].cls
     except KeyError:
         raise ValueError(f"unknown algorithm {name!r}; known: {sorted(ALGOS)}") from None
+
+
+def check_action_space(name: str, action_space: spaces.Space, env_id: str) -> None:
+    """Refuse, by name, an algorithm that cannot act in ``action_space``."""
+    get_algo(name)
+    allowed = ALGOS[name].action_spaces
+    if not isinstance(action_space, allowed):
+        kinds = ", ".join(s.__name__ for s in allowed)
+        raise ValueError(
+            f"algorithm {name!r} acts only in {kinds} action spaces, but {env_id} has "
+            f"{action_space}"
+        )
+
+
+for _name, _cls in ALGO_CLASSES.items():
+    register_algo(_name, _cls)

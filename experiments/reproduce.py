@@ -1,48 +1,55 @@
 """Evaluate the shipped agents and print the published tables with our numbers beside them.
 
-    python -m experiments.reproduce                 # every table, 1000 episodes a row
-    python -m experiments.reproduce -n 20 --out /tmp/t --tables table_6_2
+    python -m experiments.reproduce                          # every table, 1000 episodes a row
+    python -m experiments.reproduce --n-episodes 20 --out /tmp/t --tables table_6_2
 
-For each spec in ``experiments/tables/*.yaml`` it writes
-``<out>/tables/<table>.md`` and ``<out>/tables/<table>.csv`` (columns
-``table,row,metric,paper,ours,ci_low,ci_high,n_episodes``) and a trajectory
-figure ``<out>/figures/<table>_trajectories.png``. Everything is seeded:
-two runs write identical files.
+For each spec in ``experiments/tables/*.yaml`` it writes ``<out>/<folder>/<table>.md``
+and ``.csv`` (columns :data:`CSV_COLUMNS`), a trajectory figure per row
+``<out>/figures/<table>_<experiment>_trajectories.png`` and the spec's training
+curves. A spec lists any metrics its envs declare (``name`` or ``name@N``, the
+first N episodes); a row names its experiment, algorithm, shipped agent and the
+paper's values (a number, or a bound such as ``"> 0.5"``). A row may set its own
+``n_episodes`` (then the table says so). Everything is seeded: two runs write
+identical files.
 """
 
 import argparse
 import csv
 import io
+import math
 import os
+import re
 import sys
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
-import numpy as np
-import torch
 import yaml
-from stable_baselines3.common.base_class import BaseAlgorithm
 
-from experiments.agents import load_model
-from experiments.config import Experiment, get_experiment
+import envs
+from experiments import cli
+from experiments.agents import load_agent
+from experiments.config import ConfigError, Experiment, get_experiment
 from experiments.evaluate import TEST_SEED, run_episodes
-from experiments.figures import plot_trajectories
-from experiments.stats import clustered_rate
+from experiments.figures import plot_training_curves, plot_trajectories
+from experiments.metrics import lookup, summarize
+from experiments.paths import ROOT, TABLE_DIR
 
-ROOT = Path(__file__).resolve().parent.parent
-TABLE_DIR = Path(__file__).resolve().parent / "tables"
-CSV_COLUMNS = ["table", "row", "metric", "paper", "ours", "ci_low", "ci_high", "n_episodes"]
+CSV_COLUMNS = [
+    "table", "row", "metric", "paper", "ours", "ci_low", "ci_high", "std", "n", "n_episodes",
+]  # fmt: skip
 COMMAND = "make reproduce-table"
 FIGURE_EPISODES = 6
+BOUND = re.compile(r"^\s*(>=|<=|>|<)\s*([-+0-9.eE]+)\s*$")
 
 
 @dataclass
 class RowResult:
-    """One evaluated row: its spec and, per metric, the rate with its interval."""
+    """One evaluated row: its spec, experiment and, per metric, the summary."""
 
     spec: dict
-    rates: dict[str, dict]
+    exp: Experiment
+    summaries: dict[str, dict]
     n_episodes: int
     train_info: dict
 
@@ -59,29 +66,55 @@ def load_specs(names: list[str] | None = None) -> list[dict]:
     return [yaml.safe_load(p.read_text()) for p in paths]
 
 
-def evaluate_row(
-    row: dict, metrics: list[str], n_episodes: int
-) -> tuple[RowResult, Experiment, BaseAlgorithm]:
-    """Evaluate one row's shipped agent on ``n_episodes`` test episodes."""
-    exp = get_experiment(row["algo"], row["experiment"], _config_file(row))
-    agent = ROOT / row["agent"]
-    model = load_model(row["algo"], agent)
-    episodes = run_episodes(model, exp.env_id, exp.env_kwargs, n_episodes, TEST_SEED)
-    robots = np.array([len(ep["robots"]) for ep in episodes])
-    rates = {}
-    for metric in metrics:
-        hits = np.array(
-            [sum(i["outcome"] == metric for i in ep["robots"].values()) for ep in episodes]
-        )
-        rates[metric] = clustered_rate(hits, robots)
-    info_path = agent.parent / "train_info.yml"
-    train_info = yaml.safe_load(info_path.read_text()) if info_path.is_file() else {}
-    return RowResult(row, rates, n_episodes, train_info), exp, model
-
-
-def _config_file(row: dict) -> Path | None:
+def config_file(row: dict) -> Path | None:
     """A row may name its own config file (e.g. a tuned config in results/optuna/)."""
     return ROOT / row["config"] if "config" in row else None
+
+
+def row_experiment(row: dict) -> Experiment:
+    return get_experiment(row["algo"], row["experiment"], config_file(row))
+
+
+def check_spec(spec: dict) -> None:
+    """Every row's experiment parses and every metric is declared by its env."""
+    for row in spec["rows"]:
+        exp = row_experiment(row)
+        for name in spec["metrics"]:
+            lookup(exp.env_id, name)
+        unknown = set(row.get("paper", {})) - set(spec["metrics"])
+        if unknown:
+            raise ValueError(f"{spec['table']}: row {row['row']!r} has paper values for {unknown}")
+
+
+def train_chain(agent: Path) -> dict:
+    """The agent's ``train_info.yml``, its wall time summed over every run it resumed from."""
+    info_path = agent.parent / "train_info.yml"
+    if not info_path.is_file():
+        return {}
+    info = yaml.safe_load(info_path.read_text())
+    total, seen, parent = info.get("wall_time_s", 0.0), {info_path}, info.get("resumed_from")
+    while parent:
+        earlier = (ROOT / parent).parent / "train_info.yml"
+        if not earlier.is_file() or earlier in seen:
+            break
+        seen.add(earlier)
+        step = yaml.safe_load(earlier.read_text())
+        total += step.get("wall_time_s", 0.0)
+        parent = step.get("resumed_from")
+    return {**info, "total_wall_time_s": total}
+
+
+def evaluate_row(
+    row: dict, metrics: list[str], n_episodes: int
+) -> tuple[RowResult, object, object]:
+    """Evaluate one row's shipped agent on its test episodes."""
+    exp = row_experiment(row)
+    agent = ROOT / row["agent"]
+    model, normalizer = load_agent(row["algo"], agent, exp.normalize is not None)
+    n = int(row.get("n_episodes", n_episodes))
+    episodes = run_episodes(model, exp.env_id, exp.env_kwargs, n, TEST_SEED, normalizer=normalizer)
+    summaries = {name: summarize(exp.env_id, name, episodes) for name in metrics}
+    return RowResult(row, exp, summaries, n, train_chain(agent)), model, normalizer
 
 
 def write_atomic(path: Path, text: str) -> None:
@@ -93,8 +126,17 @@ def write_atomic(path: Path, text: str) -> None:
     os.replace(f.name, path)
 
 
-def _fmt(value: float | None) -> str:
-    return "" if value is None else f"{value:.4f}"
+def _number(value: float | None) -> str:
+    return (
+        "" if value is None or (isinstance(value, float) and math.isnan(value)) else f"{value:.4f}"
+    )
+
+
+def _paper_value(paper) -> float | None:
+    if paper is None:
+        return None
+    match = BOUND.match(str(paper))
+    return float(match.group(2)) if match else float(paper)
 
 
 def table_csv(spec: dict, results: list[RowResult]) -> str:
@@ -102,95 +144,156 @@ def table_csv(spec: dict, results: list[RowResult]) -> str:
     writer = csv.writer(buf, lineterminator="\n")
     writer.writerow(CSV_COLUMNS)
     for res in results:
-        for metric in spec["metrics"]:
-            r = res.rates[metric]
-            paper = res.spec.get("paper", {}).get(metric)
+        for name in spec["metrics"]:
+            s = res.summaries[name]
+            paper = res.spec.get("paper", {}).get(name)
             writer.writerow(
                 [
-                    spec["table"],
-                    res.spec["row"],
-                    metric,
-                    _fmt(paper),
-                    _fmt(r["rate"]),
-                    _fmt(r["ci_low"]),
-                    _fmt(r["ci_high"]),
-                    res.n_episodes,
+                    spec["table"], res.spec["row"], name,
+                    paper if isinstance(paper, str) else _number(paper),
+                    _number(s["value"]), _number(s["ci_low"]), _number(s["ci_high"]),
+                    _number(s["std"]), s["n"], s["episodes"],
                 ]
-            )
+            )  # fmt: skip
     return buf.getvalue()
+
+
+def _show(value: float, percent: bool, unit: str) -> str:
+    if value is None or math.isnan(value):
+        return "n/a"
+    return f"{value:.2%}" if percent else f"{value:.3f}{' ' + unit if unit else ''}"
+
+
+def verdict(paper, summary: dict, higher_is_better: bool) -> str:
+    """How our value stands to the paper's: a bound met or missed, or better / worse / within."""
+    if paper is None or math.isnan(summary["value"]):
+        return ""
+    match = BOUND.match(str(paper))
+    if match:
+        op, bound = match.group(1), float(match.group(2))
+        v = summary["value"]
+        met = {">": v > bound, ">=": v >= bound, "<": v < bound, "<=": v <= bound}[op]
+        return "meets the paper's bound" if met else "misses the paper's bound"
+    paper = float(paper)
+    if summary["ci_low"] <= paper <= summary["ci_high"]:
+        return "within interval"
+    better = summary["value"] > paper if higher_is_better else summary["value"] < paper
+    return "better" if better else "worse"
+
+
+def _training_line(res: RowResult) -> str:
+    ti = res.train_info
+    if not ti:
+        return ""
+    minutes = ti.get("total_wall_time_s", ti.get("wall_time_s", 0.0)) / 60
+    resumed = f", resumed from `{ti['resumed_from']}`" if ti.get("resumed_from") else ""
+    return (
+        f"Trained {ti.get('n_timesteps')} agent-steps in {minutes:.1f} min in all on this "
+        f"2-core machine ({ti.get('torch_threads')} torch thread), seed {ti.get('seed')}{resumed}."
+    )
+
+
+def _parameters(results: list[RowResult]) -> list[str]:
+    """Each env's parameters in force: its defaults, then each row's own arguments."""
+    lines, shown = ["", "## Environment parameters", ""], set()
+    for res in results:
+        env_id = res.exp.env_id
+        if env_id not in shown:
+            shown.add(env_id)
+            defaults = ", ".join(f"{k}={v!r}" for k, v in envs.default_arguments(env_id).items())
+            lines.append(f"- `{env_id}` defaults: {defaults}.")
+    for res in results:
+        own = ", ".join(f"{k}={v!r}" for k, v in res.exp.env_kwargs.items()) or "the defaults"
+        lines.append(f"- {res.spec['row']}: {own}.")
+    return lines
 
 
 def table_markdown(spec: dict, results: list[RowResult]) -> str:
     lines = [f"# {spec['title']}", "", f"Paper: {spec['source']}.", ""]
     lines.append(
-        f"Ours: written by `{COMMAND}` (`python -m experiments.reproduce`); rates per robot, "
-        "95% Wilson intervals on the episode-clustered effective sample size."
+        f"Ours: written by `{COMMAND}` (`python -m experiments.reproduce`). Rates are per "
+        "robot with 95% Wilson intervals on the episode-clustered effective sample size; "
+        "means and times have 95% t intervals on episode-clustered variances. "
+        "`metric@N` is the metric over the first N test episodes."
     )
     for res in results:
-        ti = res.train_info
         lines += [
             "",
             f"## {res.spec['row']}",
             "",
             f"Agent `{res.spec['agent']}` ({res.spec['algo']}, experiment "
-            f"`{res.spec['experiment']}`), {res.n_episodes} test episodes "
-            f"(seeds {TEST_SEED}...{TEST_SEED + res.n_episodes - 1}), "
-            f"{next(iter(res.rates.values()))['n_robots']} robot-episodes.",
+            f"`{res.spec['experiment']}` on `{res.exp.env_id}`), {res.n_episodes} test episodes "
+            f"(seeds {TEST_SEED}...{TEST_SEED + res.n_episodes - 1}).",
         ]
-        if ti:
-            minutes, parent = ti.get("wall_time_s", 0) / 60, ti.get("resumed_from")
-            earlier = (ROOT / parent).parent / "train_info.yml" if parent else None
-            if earlier is not None and earlier.is_file():
-                minutes += yaml.safe_load(earlier.read_text()).get("wall_time_s", 0) / 60
-            resumed = f", resumed from `{parent}`" if parent else ""
-            lines.append(
-                f"Trained {ti.get('n_timesteps')} agent-steps in {minutes:.1f} min in all "
-                f"on this 2-core machine ({ti.get('torch_threads')} torch thread), "
-                f"seed {ti.get('seed')}{resumed}."
-            )
+        if line := _training_line(res):
+            lines.append(line)
         lines += [
             "",
-            "| metric | paper | ours | 95% interval | ours vs paper |",
-            "|---|---|---|---|---|",
+            "| metric | paper | ours | 95% interval | std | n | ours vs paper |",
+            "|---|---|---|---|---|---|---|",
         ]
-        for metric in spec["metrics"]:
-            r = res.rates[metric]
-            paper = res.spec.get("paper", {}).get(metric)
-            verdict = ""
-            if paper is not None:
-                better = r["rate"] > paper if metric == "success" else r["rate"] < paper
-                inside = r["ci_low"] <= paper <= r["ci_high"]
-                verdict = "within interval" if inside else ("better" if better else "worse")
+        for name in spec["metrics"]:
+            m, s = lookup(res.exp.env_id, name), res.summaries[name]
+            pct = m.shown_as_percent
+            paper = res.spec.get("paper", {}).get(name)
+            if paper is None:
+                paper_text = ""
+            elif BOUND.match(str(paper)):
+                op, value = BOUND.match(str(paper)).groups()
+                paper_text = f"{op} {_show(float(value), pct, m.unit)}"
+            else:
+                paper_text = _show(float(paper), pct, m.unit)
+            interval = f"[{_show(s['ci_low'], pct, m.unit)}, {_show(s['ci_high'], pct, m.unit)}]"
             lines.append(
-                f"| {metric} | {'' if paper is None else f'{paper:.2%}'} | "
-                f"{r['rate']:.2%} | [{r['ci_low']:.2%}, {r['ci_high']:.2%}] | {verdict} |"
+                f"| {name} | {paper_text} | {_show(s['value'], pct, m.unit)} | {interval} | "
+                f"{_show(s['std'], pct, m.unit)} | {s['n']} | "
+                f"{verdict(paper, s, m.higher_is_better)} |"
             )
+    lines += _parameters(results)
     if spec.get("notes"):
         lines += ["", "## Notes", "", spec["notes"].strip()]
     return "\n".join(lines) + "\n"
 
 
+def _figures(spec: dict, results: list[RowResult], models: list, out: Path) -> list[Path]:
+    written = []
+    for res, (model, normalizer) in zip(results, models, strict=True):
+        count = int(spec.get("trajectories", FIGURE_EPISODES))
+        if count < 1:
+            continue
+        shown = run_episodes(
+            model, res.exp.env_id, res.exp.env_kwargs, count, TEST_SEED,
+            normalizer=normalizer, record_trajectories=True,
+        )  # fmt: skip
+        figure = out / "figures" / f"{spec['table']}_{res.spec['experiment']}_trajectories.png"
+        outcomes = envs.env_class(res.exp.env_id).outcomes
+        plot_trajectories(shown, outcomes, f"{res.spec['row']} (first test seeds)", figure)
+        written.append(figure)
+    for curve in spec.get("curves", []):
+        y = curve["y"]
+        runs = [(r.spec["row"], (ROOT / r.spec["agent"]).parent) for r in results]
+        outcomes = () if y == "reward" else lookup(results[0].exp.env_id, y).outcomes
+        figure = out / "figures" / f"{spec['table']}_training_{y}.png"
+        plot_training_curves(
+            runs, y, curve.get("title", spec["title"]), figure, outcomes, curve.get("window", 100)
+        )
+        written.append(figure)
+    return written
+
+
 def reproduce(names: list[str] | None, n_episodes: int, out: Path) -> list[Path]:
     """Evaluate every row of the chosen tables; write Markdown, CSV and figures under ``out``."""
+    specs = load_specs(names)
+    for spec in specs:  # every spec is checked before anything is evaluated or written
+        check_spec(spec)
     written = []
-    for spec in load_specs(names):
-        results = []
+    for spec in specs:
+        results, models = [], []
         for row in spec["rows"]:
-            res, exp, model = evaluate_row(row, spec["metrics"], n_episodes)
+            res, model, normalizer = evaluate_row(row, spec["metrics"], n_episodes)
             results.append(res)
-            shown = run_episodes(
-                model,
-                exp.env_id,
-                exp.env_kwargs,
-                FIGURE_EPISODES,
-                TEST_SEED,
-                record_trajectories=True,
-            )
-            figure = out / "figures" / f"{spec['table']}_{row['experiment']}_trajectories.png"
-            plot_trajectories(
-                exp.env_kwargs["map_name"], shown, f"{row['row']} (first test seeds)", figure
-            )
-            written.append(figure)
+            models.append((model, normalizer))
+        written += _figures(spec, results, models, out)
         folder = out / spec.get("folder", "tables")
         for path, text in (
             (folder / f"{spec['table']}.md", table_markdown(spec, results)),
@@ -204,16 +307,14 @@ def reproduce(names: list[str] | None, n_episodes: int, out: Path) -> list[Path]
 
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
-    p.add_argument("-n", "--n-episodes", type=int, default=1000, help="test episodes per row")
+    p.add_argument("--n-episodes", type=int, default=1000, help="test episodes per row")
     p.add_argument("--tables", nargs="*", default=None, help="table names (default: all)")
     p.add_argument("--out", default=str(ROOT / "results"), help="results folder")
     args = p.parse_args(argv)
-    torch.set_num_threads(1)  # batches are small: threads only contend
-    if args.n_episodes < 1:
-        p.error("--n-episodes must be at least 1")
+    cli.check_positive(p, args, "n_episodes")
     try:
         reproduce(args.tables, args.n_episodes, Path(args.out))
-    except (ValueError, FileNotFoundError) as exc:
+    except (ConfigError, ValueError, FileNotFoundError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     return 0

@@ -5,6 +5,7 @@ from pathlib import Path
 import optuna
 import yaml
 
+import envs
 from experiments.config import CONFIG_DIR, ConfigError, Experiment
 
 SEARCH_SPACE_FILE = CONFIG_DIR / "search_spaces.yml"
@@ -50,9 +51,7 @@ def load_search_space(exp: Experiment, mode: str, path: Path | None = None) -> d
         rewards = (data.get("rewards") or {}).get(exp.env_id)
         if not rewards:
             raise ConfigError(f"{path}: no reward weights for env {exp.env_id!r} under 'rewards'")
-        from envs.multi_robot_navigation import NavigationParams
-
-        known = set(NavigationParams.__dataclass_fields__)
+        known = set(envs.default_arguments(exp.env_id))
         for name, spec in rewards.items():
             _check_entry(name, spec, f"{path}:rewards:{exp.env_id}")
             if name not in known:

@@ -39,3 +39,38 @@ def clustered_rate(hits_per_episode: np.ndarray, robots_per_episode: np.ndarray)
         deff = max(1.0, v_cluster / (p * (1 - p) / total))
     low, high = wilson_interval(p, total / deff)
     return {"rate": float(p), "ci_low": low, "ci_high": high, "n_robots": int(total)}
+
+
+def t_quantile_975(df: int) -> float:
+    """The 97.5 % quantile of Student's t with ``df`` degrees of freedom."""
+    from scipy.stats import t
+
+    return float(t.ppf(0.975, df))
+
+
+def clustered_mean(sums_per_episode: np.ndarray, counts_per_episode: np.ndarray) -> dict:
+    """A mean over units (robots or episodes) grouped in episodes, with a t 95% interval.
+
+    The mean is sum(values) / count(values), a ratio estimator over episodes; its
+    variance is the episode-clustered (sandwich) one, so robots of one episode that
+    agree do not narrow the interval, and the interval is Student's t with
+    (episodes with a value - 1) degrees of freedom. Episodes without a value
+    (count 0) do not count.
+
+    :param sums_per_episode: the sum of the values in each episode.
+    :param counts_per_episode: how many values each episode has.
+    :return: ``mean``, ``ci_low``, ``ci_high``, ``n`` (values); NaN where undefined.
+    """
+    y = np.asarray(sums_per_episode, dtype=float)
+    m = np.asarray(counts_per_episode, dtype=float)
+    keep = m > 0
+    y, m = y[keep], m[keep]
+    n_values, n_ep = int(m.sum()), len(m)
+    if n_values == 0:
+        return {"mean": math.nan, "ci_low": math.nan, "ci_high": math.nan, "n": 0}
+    mean = y.sum() / m.sum()
+    if n_ep < 2:
+        return {"mean": float(mean), "ci_low": math.nan, "ci_high": math.nan, "n": n_values}
+    variance = n_ep / (n_ep - 1) * np.sum((y - mean * m) ** 2) / m.sum() ** 2
+    half = t_quantile_975(n_ep - 1) * math.sqrt(variance)
+    return {"mean": float(mean), "ci_low": mean - half, "ci_high": mean + half, "n": n_values}

@@ -1,11 +1,13 @@
 """Train one experiment of ``zoo_configs/<algo>.yml``, RL Zoo style.
 
     python -m experiments.train --algo ppo --env nav_circle3_fig6_1 -f logs --seed 0
+    python -m experiments.train --algo ddpg --env oa_ddpg_fixed -f logs
 
 Writes ``<folder>/<algo>/<exp>_<N>/``: ``<exp>.zip``, ``<exp>/config.yml``,
-``<exp>/args.yml``, ``vecnormalize.pkl`` when normalising, ``evaluations.npz``,
-``monitor.csv``, checkpoints ``rl_model_<steps>_steps.zip``, ``best_model.zip``
-and ``train_info.yml`` (wall time, steps). ``-i`` resumes from a saved model.
+``<exp>/args.yml``, ``<exp>/vecnormalize.pkl`` when normalising, ``evaluations.npz``,
+monitor CSVs, checkpoints ``rl_model_<steps>_steps.zip``, ``best_model.zip``
+and ``train_info.yml`` (wall time, steps). ``-i`` resumes from a saved model
+(and its VecNormalize statistics).
 """
 
 import argparse
@@ -18,9 +20,17 @@ import torch
 from stable_baselines3.common.callbacks import CheckpointCallback, EvalCallback
 from stable_baselines3.common.vec_env import VecNormalize
 
-from experiments.agents import load_model, next_run_dir, save_model_atomic, write_yaml_atomic
+from experiments import cli
+from experiments.agents import (
+    load_model,
+    next_run_dir,
+    normalizer_path,
+    save_model_atomic,
+    save_normalizer_atomic,
+    write_yaml_atomic,
+)
 from experiments.config import ConfigError, get_experiment, with_overrides
-from experiments.registry import ALGOS, get_algo
+from experiments.registry import get_algo
 from experiments.vectorize import make_vec_env
 
 EVAL_SEED_OFFSET = 10_000
@@ -28,12 +38,12 @@ EVAL_SEED_OFFSET = 10_000
 
 
 def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
-    p.add_argument("--algo", default="ppo", choices=sorted(ALGOS), help="algorithm")
-    p.add_argument("--env", "--exp", dest="exp", required=True, help="experiment in the config")
-    p.add_argument("-f", "--log-folder", default="logs", help="where runs are written")
-    p.add_argument("-n", "--n-timesteps", type=int, default=-1, help="override n_timesteps")
-    p.add_argument("--seed", type=int, default=0, help="random seed of the run")
+    p = argparse.ArgumentParser(
+        description=__doc__,
+        formatter_class=argparse.RawTextHelpFormatter,
+        parents=[cli.experiment_parent(), cli.training_parent()],
+    )
+    p.add_argument("-f", "--folder", "--log-folder", default="logs", help="where runs are written")
     p.add_argument("-tb", "--tensorboard-log", default="", help="TensorBoard log dir")
     p.add_argument("-i", "--trained-agent", default="", help="model .zip to continue training")
     p.add_argument("--save-freq", type=int, default=200_000, help="checkpoint every N steps")
@@ -41,50 +51,59 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
         "--eval-freq", type=int, default=100_000, help="evaluate every N steps, -1 never"
     )
     p.add_argument("--eval-episodes", type=int, default=20, help="episodes per evaluation")
-    p.add_argument(
-        "-params",
-        "--hyperparams",
-        nargs="+",
-        default=None,
-        metavar="KEY:VALUE",
-        help="override config entries, e.g. n_envs:4 learning_rate:1e-4",
-    )
-    p.add_argument("-conf", "--conf-file", default=None, help="config file instead of zoo_configs/")
-    p.add_argument("--num-threads", type=int, default=1, help="torch threads")
-    p.add_argument("--vec-env-cpus", type=int, default=0, help="env worker processes")
     p.add_argument("--no-progress", action="store_true", help="hide the progress bar")
     p.add_argument("-v", "--verbose", type=int, default=1, help="SB3 verbosity")
     args = p.parse_args(argv)
-    for name in ("n_timesteps",):
-        if getattr(args, name) == 0 or getattr(args, name) < -1:
-            p.error(f"--{name.replace('_', '-')} must be positive (or -1 for the config's)")
-    if args.eval_episodes < 1:
-        p.error("--eval-episodes must be at least 1")
+    if args.n_timesteps == 0 or args.n_timesteps < -1:
+        p.error("--n-timesteps must be positive (or -1 for the config's)")
+    cli.check_positive(p, args, "eval_episodes", "num_threads")
     return args
+
+
+def _resume(args, venv, tb_log):
+    """The model of ``-i``, on the new VecEnv; spaces that differ only in bounds are accepted
+    (the saved bounds are replaced by the env's, so a model survives a tightened Box)."""
+    saved = load_model(args.algo, Path(args.trained_agent))
+    custom = {}
+    for name in ("observation_space", "action_space"):
+        old, new = getattr(saved, name, None), getattr(venv, name)
+        if getattr(old, "shape", None) == getattr(new, "shape", None) and type(old) is type(new):
+            custom[name] = new
+    return load_model(
+        args.algo,
+        Path(args.trained_agent),
+        env=venv,
+        tensorboard_log=tb_log,
+        verbose=args.verbose,
+        custom_objects=custom,
+    )
 
 
 def train(args: argparse.Namespace) -> Path:
     """Run one training; returns the run folder."""
-    exp = with_overrides(get_experiment(args.algo, args.exp, args.conf_file), args.hyperparams)
+    exp = get_experiment(args.algo, args.exp, args.conf_file)
+    exp = with_overrides(exp, args.hyperparams, args.env_kwargs)
     algo_class = get_algo(args.algo)
     torch.set_num_threads(args.num_threads)
     n_timesteps = exp.n_timesteps if args.n_timesteps < 0 else args.n_timesteps
-    run_dir = next_run_dir(Path(args.log_folder), args.algo, exp.name)
+    if args.trained_agent and not Path(args.trained_agent).is_file():
+        raise FileNotFoundError(f"no trained agent at {args.trained_agent}")
+    run_dir = next_run_dir(Path(args.folder), args.algo, exp.name)
     run_dir.mkdir(parents=True)
-    write_yaml_atomic(run_dir / exp.name / "config.yml", {**exp.raw, "n_timesteps": n_timesteps})
-    write_yaml_atomic(run_dir / exp.name / "args.yml", vars(args))
+    params_dir = run_dir / exp.name
+    write_yaml_atomic(params_dir / "config.yml", {**exp.raw, "n_timesteps": n_timesteps})
+    write_yaml_atomic(params_dir / "args.yml", vars(args))
 
     venv = make_vec_env(
-        exp.env_id,
-        exp.env_kwargs,
-        exp.n_envs,
-        args.seed,
-        args.vec_env_cpus,
-        monitor_file=str(run_dir / "monitor.csv"),
+        exp.env_id, exp.env_kwargs, exp.n_envs, args.seed, args.vec_env_cpus, monitor_dir=run_dir
     )
     eval_env = make_vec_env(exp.env_id, exp.env_kwargs, 1, args.seed + EVAL_SEED_OFFSET)
     if exp.normalize is not None:
-        venv = VecNormalize(venv, **exp.normalize)
+        stats = normalizer_path(Path(args.trained_agent)) if args.trained_agent else None
+        if stats is not None and stats.is_file():
+            venv = VecNormalize.load(str(stats), venv)
+        else:
+            venv = VecNormalize(venv, **exp.normalize)
         eval_env = VecNormalize(eval_env, training=False, norm_reward=False, **exp.normalize)
     n_slots = venv.num_envs
     callbacks = []
@@ -111,13 +130,7 @@ def train(args: argparse.Namespace) -> Path:
         )
     tb_log = args.tensorboard_log or None
     if args.trained_agent:
-        model = load_model(
-            args.algo,
-            Path(args.trained_agent),
-            env=venv,
-            tensorboard_log=tb_log,
-            verbose=args.verbose,
-        )
+        model = _resume(args, venv, tb_log)
         model.set_random_seed(args.seed)
     else:
         model = algo_class(
@@ -141,12 +154,13 @@ def train(args: argparse.Namespace) -> Path:
     finally:
         save_model_atomic(model, run_dir / f"{exp.name}.zip")
         if exp.normalize is not None:
-            venv.save(str(run_dir / "vecnormalize.pkl"))
+            save_normalizer_atomic(venv, params_dir / "vecnormalize.pkl")
         write_yaml_atomic(
             run_dir / "train_info.yml",
             {
                 "experiment": exp.name,
                 "algo": args.algo,
+                "env": exp.env_id,
                 "seed": args.seed,
                 "n_timesteps": int(model.num_timesteps),
                 "wall_time_s": round(time.time() - start, 1),

@@ -3,9 +3,10 @@
     python -m experiments.tune --exp nav_circle3_fig6_1 --n-trials 40 --n-timesteps 200000
     python -m experiments.tune --exp nav_circle3_fig6_1 --report      # best config + figures
 
-The objective is the task's own metric (``--objective success``, optionally a
-second one for a multi-objective study) measured on seeded episodes that are
-neither training nor test seeds, never the return. Several workers (``--n-jobs``
+The objective is one of the metrics the env declares (``--objective success``,
+optionally a second one for a multi-objective study), in the direction the env
+declares, measured on seeded episodes that are neither training nor test seeds,
+never the return. Several workers (``--n-jobs``
 processes here, or commands on other machines) given the same ``--storage``
 and ``--study-name`` share one study; on an RDB storage a worker that dies
 is found by its missing heartbeat and its trial re-queued.
@@ -20,44 +21,41 @@ import sys
 import warnings
 from pathlib import Path
 
-import numpy as np
 import optuna
 import torch
 from optuna.storages import RDBStorage, RetryHeartbeatStaleTrialCallback
 from optuna.storages.journal import JournalFileBackend, JournalStorage
 from optuna.trial import TrialState
 
+import envs
+from experiments import cli
 from experiments.agents import write_yaml_atomic
 from experiments.config import ConfigError, Experiment, get_experiment, with_overrides
-from experiments.evaluate import outcome_counts, run_episodes
+from experiments.evaluate import run_episodes
 from experiments.figures import save_figure_atomic
+from experiments.metrics import lookup
+from experiments.metrics import value as metric_value
+from experiments.paths import ROOT
 from experiments.registry import get_algo
 from experiments.search_space import TUNE_MODES, load_search_space, sample
 from experiments.vectorize import make_vec_env
 
-ROOT = Path(__file__).resolve().parent.parent
 OUT_DIR = ROOT / "results" / "optuna"
 TUNE_SEED = 500_000
 """First seed of the tuning episodes: neither training (0...) nor test (1_000_000...) seeds."""
-METRICS = {
-    "success": "maximize",
-    "collision": "minimize",
-    "collision_world": "minimize",
-    "collision_agent": "minimize",
-    "timeout": "minimize",
-    "navigation_time": "minimize",
-}
 FINISHED = (TrialState.COMPLETE, TrialState.PRUNED)
 warnings.filterwarnings("ignore", category=optuna.exceptions.ExperimentalWarning)
 warnings.filterwarnings("ignore", category=FutureWarning, module="optuna")
 
 
 def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
-    p.add_argument("--algo", default="ppo")
-    p.add_argument("--exp", "--env", dest="exp", required=True, help="experiment in the config")
+    p = argparse.ArgumentParser(
+        description=__doc__,
+        formatter_class=argparse.RawTextHelpFormatter,
+        parents=[cli.experiment_parent(), cli.training_parent()],
+    )
+    p.set_defaults(n_timesteps=200_000)
     p.add_argument("--n-trials", type=int, default=40, help="trials this command runs")
-    p.add_argument("--n-timesteps", type=int, default=200_000, help="training budget per trial")
     p.add_argument(
         "--storage",
         default=None,
@@ -69,16 +67,14 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
     p.add_argument("--n-jobs", type=int, default=1, help="worker processes")
     p.add_argument("--n-evaluations", type=int, default=4, help="evaluations per trial (pruning)")
     p.add_argument("--eval-episodes", type=int, default=50, help="episodes per evaluation")
-    p.add_argument("--seed", type=int, default=0, help="training seed and sampler seed")
     p.add_argument("--tune", default="rewards", choices=TUNE_MODES)
-    p.add_argument("--objective", nargs="+", default=["success"], choices=sorted(METRICS))
+    p.add_argument("--objective", nargs="+", default=["success"], help="metric(s) the env declares")
     p.add_argument(
         "--max-total-trials",
         type=int,
         default=None,
         help="stop once the study holds this many finished trials",
     )
-    p.add_argument("-params", "--hyperparams", nargs="+", default=None, metavar="KEY:VALUE")
     p.add_argument("--search-space", default=None, help="search space YAML")
     p.add_argument("--heartbeat-interval", type=int, default=60, help="seconds (RDB storages)")
     p.add_argument("--grace-period", type=int, default=180, help="seconds before a trial is stale")
@@ -130,24 +126,21 @@ def make_pruner(name: str, n_evaluations: int) -> optuna.pruners.BasePruner:
     return optuna.pruners.NopPruner()
 
 
-def metric_values(episodes: list[dict]) -> dict[str, float]:
-    """Every metric of :data:`METRICS` over the robots of ``episodes``."""
-    counts = outcome_counts(episodes)
-    total = sum(counts.values())
-    times = [
-        i["navigation_time"]
-        for ep in episodes
-        for i in ep["robots"].values()
-        if i["outcome"] == "success"
-    ]
-    return {
-        "success": counts["success"] / total,
-        "collision": (counts["collision_world"] + counts["collision_agent"]) / total,
-        "collision_world": counts["collision_world"] / total,
-        "collision_agent": counts["collision_agent"] / total,
-        "timeout": counts["timeout"] / total,
-        "navigation_time": float(np.mean(times)) if times else math.inf,
-    }
+def direction(env_id: str, name: str) -> str:
+    """``maximize`` or ``minimize``, as the env declares the metric."""
+    return "maximize" if lookup(env_id, name).higher_is_better else "minimize"
+
+
+def metric_values(env_id: str, episodes: list[dict]) -> dict[str, float]:
+    """Every metric the env declares over ``episodes``; undefined ones (a mean time with no
+    arrivals) count as the worst value, so a trial is never lost to a NaN."""
+    out = {}
+    for metric in envs.env_class(env_id).metrics:
+        v = metric_value(env_id, metric.name, episodes)
+        out[metric.name] = (
+            v if not math.isnan(v) else (-math.inf if metric.higher_is_better else math.inf)
+        )
+    return out
 
 
 class Objective:
@@ -161,7 +154,7 @@ class Objective:
         env_over, algo_over = sample(trial, self.space)
         env_kwargs = {**exp.env_kwargs, **env_over}
         trial.set_user_attr("worker", f"{socket.gethostname()}:{os.getpid()}")
-        venv = make_vec_env(exp.env_id, env_kwargs, exp.n_envs, seed=args.seed)
+        venv = make_vec_env(exp.env_id, env_kwargs, exp.n_envs, args.seed, args.vec_env_cpus)
         try:
             model = get_algo(exp.algo)(
                 exp.policy,
@@ -179,7 +172,7 @@ class Objective:
                 episodes = run_episodes(
                     model, exp.env_id, env_kwargs, args.eval_episodes, TUNE_SEED
                 )
-                values = metric_values(episodes)
+                values = metric_values(exp.env_id, episodes)
                 if len(args.objective) == 1:
                     trial.report(values[args.objective[0]], k)
                     if "reference" not in trial.user_attrs and trial.should_prune():
@@ -194,8 +187,8 @@ class Objective:
 
 def run_worker(args: argparse.Namespace, worker: int, n_trials: int) -> None:
     """One worker: load the study and run ``n_trials`` trials (fewer if the cap is reached)."""
-    torch.set_num_threads(1)
-    exp = with_overrides(get_experiment(args.algo, args.exp), args.hyperparams)
+    torch.set_num_threads(args.num_threads)
+    exp = load_experiment(args)
     space = load_search_space(exp, args.tune, args.search_space)
     storage = make_storage(args.storage, args.heartbeat_interval, args.grace_period)
     study = optuna.load_study(
@@ -218,26 +211,33 @@ def run_worker(args: argparse.Namespace, worker: int, n_trials: int) -> None:
     )
 
 
-def enqueue_reference(study: optuna.Study, exp: Experiment, space: dict) -> None:
-    """Queue the experiment's own values (Table 6.1's weights) once, as a reference trial."""
-    from envs.multi_robot_navigation import NavigationParams
+def load_experiment(args: argparse.Namespace) -> Experiment:
+    """The experiment to tune, with the command line's overrides, every objective checked."""
+    exp = get_experiment(args.algo, args.exp, args.conf_file)
+    exp = with_overrides(exp, args.hyperparams, args.env_kwargs)
+    for name in args.objective:
+        lookup(exp.env_id, name)
+    return exp
 
-    fields = NavigationParams.__dataclass_fields__
+
+def enqueue_reference(study: optuna.Study, exp: Experiment, space: dict) -> None:
+    """Queue the experiment's own values (e.g. the paper's weights) once, as a reference trial."""
+    defaults = envs.default_arguments(exp.env_id)
     params = {}
     for key, spec in space.items():
         kind, name = key.split(":", 1)
         if kind == "env":
-            value = exp.env_kwargs.get(name, fields[name].default)
+            current = exp.env_kwargs.get(name, defaults[name])
         else:
-            value = exp.algo_kwargs.get(name)
+            current = exp.algo_kwargs.get(name)
         inside = (
-            value in spec["choices"]
+            current in spec["choices"]
             if "choices" in spec
-            else (isinstance(value, int | float) and spec["low"] <= value <= spec["high"])
+            else (isinstance(current, int | float) and spec["low"] <= current <= spec["high"])
         )
         if not inside:
             return  # the reference lies outside the search space: nothing to queue
-        params[key] = value
+        params[key] = current
     queued = (
         t.system_attrs.get("fixed_params", t.params) for t in study.get_trials(deepcopy=False)
     )
@@ -247,10 +247,10 @@ def enqueue_reference(study: optuna.Study, exp: Experiment, space: dict) -> None
 
 def create_study(args: argparse.Namespace) -> tuple[optuna.Study, Experiment]:
     """Check everything, then create (or load) the study; errors come before any trial."""
-    exp = with_overrides(get_experiment(args.algo, args.exp), args.hyperparams)
+    exp = load_experiment(args)
     space = load_search_space(exp, args.tune, args.search_space)
     storage = make_storage(args.storage, args.heartbeat_interval, args.grace_period)
-    directions = [METRICS[name] for name in args.objective]
+    directions = [direction(exp.env_id, name) for name in args.objective]
     study = optuna.create_study(
         study_name=args.study_name, storage=storage, directions=directions, load_if_exists=True
     )

@@ -1,7 +1,10 @@
-"""The one way from a registered env to an SB3 VecEnv: PettingZoo -> SuperSuit -> SB3.
+"""The one way from a registered env to an SB3 VecEnv.
 
-Parameter sharing: every robot is one slot of the VecEnv and all slots feed
-one policy. SuperSuit 3.11.0 needs five thin fixes, each below where it applies:
+Single-robot Gymnasium envs go through SB3's own ``make_vec_env`` (a
+``Monitor`` per copy, ``<rank>.monitor.csv`` files). Multi-robot PettingZoo
+envs go PettingZoo -> SuperSuit -> SB3 with parameter sharing: every robot
+is one slot of the VecEnv and all slots feed one policy. SuperSuit 3.11.0
+needs five thin fixes, each below where it applies:
 
 - ``black_death_v3`` ends an episode only when every agent is terminated
   *and* truncated (fixed upstream in Farama-Foundation/SuperSuit PR #265,
@@ -24,11 +27,13 @@ env before vectorizing does nothing: pass ``seed`` here. With ``num_cpus``
 """
 
 import time
+from pathlib import Path
 
 import numpy as np
 import supersuit as ss
 from pettingzoo import ParallelEnv
-from stable_baselines3.common.vec_env import VecEnv, VecMonitor
+from stable_baselines3.common.env_util import make_vec_env as sb3_make_vec_env
+from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecEnv, VecMonitor
 from supersuit.multiagent_wrappers.black_death import black_death_par
 from supersuit.vector.sb3_vector_wrapper import SB3VecEnvWrapper
 
@@ -56,8 +61,6 @@ class PerAgentBlackDeath(black_death_par):
             if agent in obss:
                 ended = terms[agent] or truncs[agent]
                 info = infos.get(agent, {})
-                if "outcome" in info:  # read by SB3's EvalCallback into evaluations.npz
-                    info = {**info, "is_success": info["outcome"] == "success"}
                 if ended and not episode_over:
                     info = {**info, "terminal_observation": obss[agent]}
                     obs_out[agent] = np.zeros_like(obss[agent])
@@ -78,6 +81,11 @@ class SeededSB3VecEnv(SB3VecEnvWrapper):
     def __init__(self, venv) -> None:
         super().__init__(venv)
         self._next_seed: int | None = None
+        self._next_options: dict | None = None
+
+    def set_options(self, options: dict | list | None = None) -> None:
+        # SB3's VecEnv API: options for the next reset (SuperSuit's venv has no set_options)
+        self._next_options = options
 
     def seed(self, seed: int | None = None) -> list[int | None]:
         self._next_seed = seed
@@ -86,8 +94,9 @@ class SeededSB3VecEnv(SB3VecEnvWrapper):
     def reset(self, seed: int | None = None, options: dict | None = None) -> np.ndarray:
         if seed is not None:
             self._next_seed = seed
+        options = options if options is not None else self._next_options
         observations, self.reset_infos = self.venv.reset(seed=self._next_seed, options=options)
-        self._next_seed = None
+        self._next_seed, self._next_options = None, None
         return observations
 
     def get_attr(self, attr_name: str, indices=None) -> list:
@@ -135,30 +144,47 @@ def make_parallel_env(env_id: str, env_kwargs: dict | None = None) -> ParallelEn
     return envs.make(env_id, **(env_kwargs or {}))
 
 
+MONITOR_KEYS = ("outcome",)
+"""Final-``info`` keys every monitor file records beside reward and length."""
+
+
 def make_vec_env(
     env_id: str,
     env_kwargs: dict | None = None,
     n_envs: int = 1,
     seed: int | None = None,
     num_cpus: int = 0,
-    monitor_file: str | None = None,
+    monitor_dir: str | Path | None = None,
 ) -> VecEnv:
-    """A parameter-shared SB3 VecEnv with ``n_envs`` copies x robots slots.
+    """An SB3 VecEnv of ``n_envs`` env copies (times the robots of a multi-robot env).
 
     :param env_id: registered env name, e.g. ``multi_robot_navigation_v0``.
     :param env_kwargs: the env's constructor arguments.
     :param n_envs: copies of the env (the thesis trains on 20).
     :param seed: copy k is reset with ``seed + k`` at the first reset; None leaves it random.
     :param num_cpus: worker processes (0 or 1: all copies in this process).
-    :param monitor_file: path of the monitor CSV (one row per robot episode), or None.
+    :param monitor_dir: folder of the monitor CSVs (one row per robot episode), or None.
     """
     if n_envs < 1:
         raise ValueError(f"n_envs={n_envs} must be at least 1")
+    if not envs.is_multi_agent(env_id):
+        env_kwargs = env_kwargs or {}
+        envs.make(env_id, **env_kwargs).close()  # bad arguments fail here, by name
+        return sb3_make_vec_env(
+            env_id,
+            n_envs=n_envs,
+            seed=seed,
+            env_kwargs=env_kwargs,
+            monitor_dir=None if monitor_dir is None else str(monitor_dir),
+            monitor_kwargs={"info_keywords": MONITOR_KEYS},
+            vec_env_cls=SubprocVecEnv if num_cpus > 1 else DummyVecEnv,
+        )
     env = PerAgentBlackDeath(make_parallel_env(env_id, env_kwargs))
     markov = ss.pettingzoo_env_to_vec_env_v1(env)
     concat = ss.concat_vec_envs_v1(markov, n_envs, num_cpus=num_cpus, base_class="gymnasium")
+    monitor_file = None if monitor_dir is None else str(Path(monitor_dir) / "monitor.csv")
     venv = AgentVecMonitor(
-        SeededSB3VecEnv(concat), filename=monitor_file, info_keywords=("outcome",)
+        SeededSB3VecEnv(concat), filename=monitor_file, info_keywords=MONITOR_KEYS
     )
     if seed is not None:
         venv.seed(seed)

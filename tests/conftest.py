@@ -4,6 +4,17 @@ import pytest
 import envs
 
 MAPS = ["fig6_1", "empty", "difficult", "corridor", "car2_random"]
+ENV_VARIANTS = [
+    (env_id, kwargs) for env_id in envs.registered() for kwargs in envs.env_class(env_id).variants()
+]
+"""Every registered env with each of its settings: a new env is tested by being registered."""
+MULTI_AGENT = [(e, k) for e, k in ENV_VARIANTS if envs.is_multi_agent(e)]
+SINGLE_AGENT = [(e, k) for e, k in ENV_VARIANTS if not envs.is_multi_agent(e)]
+
+
+def variant_id(item) -> str:
+    env_id, kwargs = item
+    return env_id + "".join(f"-{v}" for v in kwargs.values())
 
 
 @pytest.fixture
@@ -14,11 +25,6 @@ def make_env():
     return _make
 
 
-def place(env, i: int, x: float, y: float, phi: float, goal: tuple[float, float]) -> None:
-    """Put robot i of a reset env at a pose with a goal, as if the episode had started there."""
-    env.pose[i] = (x, y, phi)
-    env.world.place(i, x, y, phi)
-    env.goals[i] = goal
-    d = float(np.hypot(goal[0] - x, goal[1] - y))
-    env.d0[i] = d
-    env.d_prev[i] = d
+def start_at(env, poses, goals, seed: int = 0):
+    """Reset a navigation env into a hand-made situation: robots at ``poses`` with ``goals``."""
+    return env.reset(seed=seed, options={"poses": np.asarray(poses), "goals": np.asarray(goals)})

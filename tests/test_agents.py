@@ -58,3 +58,62 @@ def test_corrupt_model_gives_a_clear_error(tmp_path):
         load_model("ppo", bad)
     with pytest.raises(FileNotFoundError, match="no trained agent"):
         load_model("ppo", tmp_path / "missing.zip")
+
+
+@pytest.fixture(scope="module")
+def normalized_run(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("norm")
+    args = ["--env", "oa_ppo_fixed", "--no-progress", "-v", "0", "--eval-freq", "-1",
+            "--save-freq", "-1", "-n", "512", "-f", str(folder),
+            "-params", "n_envs:2", "n_steps:128", "batch_size:64", "normalize:true"]  # fmt: skip
+    assert train.main(args) == 0
+    return folder / "ppo" / "oa_ppo_fixed_1"
+
+
+def test_vecnormalize_round_trip(normalized_run, tmp_path):
+    from experiments.agents import load_agent
+    from experiments.evaluate import run_episodes
+
+    stats = normalized_run / "oa_ppo_fixed" / "vecnormalize.pkl"
+    assert stats.is_file()
+    model, normalizer = load_agent("ppo", normalized_run / "oa_ppo_fixed.zip", normalized=True)
+    assert normalizer is not None and not normalizer.training
+    assert normalizer.obs_rms.count > 500  # the statistics of the training run
+    obs = np.ones((1, 20), dtype=np.float32)
+    assert not np.allclose(normalizer.normalize_obs(obs), obs)
+    with_stats = run_episodes(model, "swarmzoo/ObstacleAvoidance-v0", {}, 3, normalizer=normalizer)
+    assert len(with_stats) == 3
+    stats.rename(tmp_path / "elsewhere.pkl")
+    try:
+        with pytest.raises(FileNotFoundError, match="trained with VecNormalize"):
+            load_agent("ppo", normalized_run / "oa_ppo_fixed.zip", normalized=True)
+    finally:
+        (tmp_path / "elsewhere.pkl").rename(stats)
+
+
+def test_evaluate_and_enjoy_read_the_normalizer(normalized_run, tmp_path, capsys):
+    from experiments import enjoy, evaluate
+
+    config = normalized_run / "oa_ppo_fixed" / "config.yml"
+    conf = tmp_path / "ppo.yml"
+    conf.write_text(yaml.safe_dump({"oa_ppo_fixed": yaml.safe_load(config.read_text())}))
+    common = ["--env", "oa_ppo_fixed", "-conf", str(conf), "--model",
+              str(normalized_run / "oa_ppo_fixed.zip")]  # fmt: skip
+    assert evaluate.main([*common, "--n-episodes", "2"]) == 0
+    assert "success" in capsys.readouterr().out
+    gif = tmp_path / "episode.gif"
+    assert enjoy.main([*common, "-o", str(gif)]) == 0 and gif.stat().st_size > 0
+
+
+def test_scripted_controller_saves_and_loads(tmp_path):
+    from experiments.algos.scripted import PotentialField
+
+    env = envs.make("swarmzoo/ObstacleAvoidance-v0")
+    pf = PotentialField(None, env, k_turn=3.0)
+    pf.save(tmp_path / "pf.zip")
+    again = load_model("potential_field", tmp_path / "pf.zip")
+    obs = np.stack([env.reset(seed=s)[0] for s in range(8)])
+    np.testing.assert_array_equal(pf.predict(obs)[0], again.predict(obs)[0])
+    assert again.settings["k_turn"] == 3.0
+    with pytest.raises(ValueError, match="unknown gain"):
+        PotentialField(None, env, k_push=1.0)

@@ -79,12 +79,39 @@ def test_car_robot_rear_axle_follows_arc_of_wheelbase_radius():
 
 
 def test_env_step_moves_by_table_3_1(make_env):
-    from tests.conftest import place
+    from tests.conftest import start_at
 
     env = make_env(map_name="empty")
-    env.reset(seed=0)
-    place(env, 0, 4.0, 4.0, 0.0, (10.0, 10.0))
+    start_at(env, [[4.0, 4.0, 0.0]], [[10.0, 10.0]])
     env.step({"circle_0": 1})  # a2 = (v_max, 0)
     np.testing.assert_allclose(env.pose[0], [4.0 + px(5), 4.0, 0.0], atol=1e-12)
     env.step({"circle_0": 9})  # a10 = (v_max, -w_max)
     assert env.pose[0, 2] == pytest.approx(-np.pi / 6)
+
+
+@pytest.mark.parametrize("v, w", [(1.0, 0.0), (0.8, 2.0), (0.5, -3.0), (0.0, 1.5)])
+def test_unicycle_is_exact(v, w):
+    from envs.core.kinematics import unicycle_step
+
+    x, y, phi, t, n = 1.0, 2.0, 0.7, 0.05, 20_000
+    h = t / n
+    sx, sy, sp = x, y, phi
+    for _ in range(n):  # midpoint rule on x' = v cos phi, y' = v sin phi, phi' = w
+        mid = sp + w * h / 2
+        sx, sy, sp = sx + h * v * np.cos(mid), sy + h * v * np.sin(mid), sp + w * h
+    got = unicycle_step(np.array([x]), np.array([y]), np.array([phi]), np.array([v]),
+                        np.array([w]), t)  # fmt: skip
+    np.testing.assert_allclose([got[0][0], got[1][0], got[2][0]], [sx, sy, sp], atol=1e-10)
+
+
+def test_p3dx_wheels():
+    from envs.core.robots import DiffDriveRobot
+
+    robot = DiffDriveRobot()
+    v, w = robot.velocities(np.array([1.0]), np.array([1.0]))
+    assert v[0] == pytest.approx(12 * 0.0975) and w[0] == pytest.approx(0.0)
+    v, w = robot.velocities(np.array([-1.0]), np.array([1.0]))  # left -6 rad/s, right +12
+    assert v[0] == pytest.approx(3 * 0.0975) and w[0] == pytest.approx(18 * 0.0975 / 0.33)
+    angles, mounts = robot.sonars()
+    assert len(angles) == 16 and mounts.shape == (16, 2)
+    assert np.degrees(angles[:8]).round().tolist() == [-90, -50, -30, -10, 10, 30, 50, 90]

@@ -3,7 +3,8 @@
 import pytest
 
 from experiments.config import get_experiment
-from experiments.evaluate import outcome_counts, run_episodes
+from experiments.evaluate import run_episodes
+from experiments.metrics import value
 from experiments.vectorize import make_vec_env
 
 
@@ -16,5 +17,5 @@ def test_ppo_learns_the_empty_map():
     model = PPO(exp.policy, venv, seed=0, device="cpu", verbose=0, **exp.algo_kwargs)
     model.learn(150_000)
     venv.close()
-    counts = outcome_counts(run_episodes(model, exp.env_id, exp.env_kwargs, 100, seed=123_456))
-    assert counts["success"] >= 90
+    episodes = run_episodes(model, exp.env_id, exp.env_kwargs, 100, seed=123_456)
+    assert value(exp.env_id, "success", episodes) >= 0.9

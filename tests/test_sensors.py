@@ -12,9 +12,9 @@ WALL = polygon_edges([np.array([[5.0, -20.0], [6.0, -20.0], [6.0, 20.0], [5.0, 2
 def scan(scanner, origins, headings, segments=WALL, circles=None, owner=None):
     circles = np.zeros((0, 3)) if circles is None else circles
     owner = np.arange(len(origins)) if owner is None else owner
+    pose = np.column_stack([np.asarray(origins, float), np.asarray(headings, float)])
     return scanner.scan(
-        np.asarray(origins, float),
-        np.asarray(headings, float),
+        pose,
         segments,
         np.full(len(segments), -1),
         circles,

@@ -3,7 +3,6 @@ import pytest
 from stable_baselines3 import PPO
 
 from experiments.vectorize import PADDING, make_vec_env
-from tests.conftest import place
 
 ENV = "multi_robot_navigation_v0"
 
@@ -23,9 +22,10 @@ def test_timeouts_are_marked_truncated_with_terminal_observation():
 
 def test_finished_robot_slot_is_padded_until_the_episode_ends():
     venv = make_vec_env(ENV, {"map_name": "fig6_1", "max_steps": 40}, n_envs=1, seed=0)
-    venv.reset()
+    poses = [[3.0, 3.0 + 0.6 + 0.05, -np.pi / 2], [3.0, 6.0, 0.0], [3.0, 8.0, 0.0]]
+    venv.set_options({"poses": poses, "goals": [[12.0, 6.0], [11, 6], [11, 9]]})
+    venv.reset()  # robot 0 faces the corridor wall
     env = venv.unwrapped.vec_envs[0].par_env.env  # the raw env inside SuperSuit
-    place(env, 0, 3.0, 3.0 + 0.6 + 0.05, -np.pi / 2, (12.0, 6.0))  # facing the corridor wall
     # robot 0 drives into the wall; the others stand still
     ended_at, padding_seen, episode_end = None, 0, None
     for t in range(40):
@@ -119,3 +119,32 @@ def test_render_mode_survives_vectorization():
     frame = venv.venv.venv.render()
     assert frame.ndim == 3
     venv.close()
+
+
+def test_single_robot_env_goes_through_sb3_make_vec_env(tmp_path):
+    from stable_baselines3.common.monitor import Monitor
+    from stable_baselines3.common.vec_env import DummyVecEnv
+
+    venv = make_vec_env("swarmzoo/ObstacleAvoidance-v0", {"max_steps": 5}, n_envs=2, seed=0,
+                        monitor_dir=tmp_path)  # fmt: skip
+    assert isinstance(venv, DummyVecEnv) and isinstance(venv.envs[0], Monitor)
+    obs = venv.reset()
+    assert obs.shape == (2, 20)
+    for _ in range(5):
+        _, _, dones, infos = venv.step(np.zeros((2, 2), dtype=np.float32))
+    assert dones.all() and all(i["outcome"] == "timeout" for i in infos)
+    assert all(i["TimeLimit.truncated"] for i in infos)
+    venv.close()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["0.monitor.csv", "1.monitor.csv"]
+    assert "outcome" in (tmp_path / "0.monitor.csv").read_text().splitlines()[1]
+
+
+def test_single_robot_vec_env_is_seeded():
+    def first(seed):
+        venv = make_vec_env("swarmzoo/ObstacleAvoidance-v0", {"pairs": "random"}, 3, seed)
+        obs = venv.reset()
+        venv.close()
+        return obs
+
+    np.testing.assert_array_equal(first(4), first(4))
+    assert not np.array_equal(first(4), first(5))

@@ -1,15 +1,16 @@
-# PPO experiments of seed 001 (the thesis's Table 5.1: lr 3e-4, gamma 0.99,
-# GAE 0.95, clip 0.2, c1 = vf_coef 0.5; 20 envs per update). The thesis does
-# not give n_steps, batch size, epochs or the entropy bonus: n_steps 128 is
-# its 126-step epoch, the rest are SB3 / RL Zoo defaults for PPO.
-# `env` and `env_kwargs` name the environment; everything else is RL Zoo.
+# PPO experiments in the RL Zoo format; `env` names the environment of an entry not
+# keyed by an env id, `env_kwargs` its arguments. Shared settings are written once,
+# as YAML anchors (`&name`) merged into entries (`<<: *name`).
 #
-# The shipped agents train with distance_reward: progress. Eq. 4.5 as printed
-# pays r_dist_max (d0 - d) / d0 at every step, so circling just outside the
-# goal pays more than arriving (+2, then nothing): agents trained with it time
-# out instead of arriving (the *_printed experiments; results/tables/ reports them).
+# Seed 001 (the thesis's Table 5.1: lr 3e-4, gamma 0.99, GAE 0.95, clip 0.2,
+# c1 = vf_coef 0.5; 20 envs per update). The thesis does not give n_steps, batch
+# size, epochs or the entropy bonus: n_steps 128 is its 126-step epoch, the rest are
+# SB3 / RL Zoo defaults for PPO. The shipped agents train with distance_reward:
+# progress. Eq. 4.5 as printed pays r_dist_max (d0 - d) / d0 at every step, so
+# circling just outside the goal pays more than arriving (+2, then nothing): agents
+# trained with it time out instead of arriving (the *_printed experiments).
 
-nav_circle3_fig6_1:           # Table 6.2: three circle robots, Fig. 6.1 map
+nav_circle3_fig6_1: &thesis_ppo   # Table 6.2: three circle robots, Fig. 6.1 map
   env: multi_robot_navigation_v0
   env_kwargs: {map_name: fig6_1, distance_reward: progress}
   n_timesteps: !!float 3e6
@@ -26,104 +27,60 @@ nav_circle3_fig6_1:           # Table 6.2: three circle robots, Fig. 6.1 map
   ent_coef: 0.01
   policy_kwargs: "dict(features_extractor_class=LaserCNN, net_arch=[], share_features_extractor=True)"
 
-nav_circle1_empty:            # Fig. 6.4: one circle robot, no obstacles
-  env: multi_robot_navigation_v0
+nav_circle1_empty:                # Fig. 6.4: one circle robot, no obstacles
+  <<: *thesis_ppo
   env_kwargs: {map_name: empty, distance_reward: progress}
   n_timesteps: !!float 3e5
-  policy: MlpPolicy
-  n_envs: 20
-  n_steps: 128
   batch_size: 640
-  n_epochs: 10
-  learning_rate: !!float 3e-4
-  gamma: 0.99
-  gae_lambda: 0.95
-  clip_range: 0.2
-  vf_coef: 0.5
-  ent_coef: 0.01
-  policy_kwargs: "dict(features_extractor_class=LaserCNN, net_arch=[], share_features_extractor=True)"
 
-nav_circle4_difficult:        # Fig. 6.6: four circle robots, narrow passages, 256 steps
-  env: multi_robot_navigation_v0
+nav_circle4_difficult:            # Fig. 6.6: four circle robots, narrow passages, 256 steps
+  <<: *thesis_ppo
   env_kwargs: {map_name: difficult, distance_reward: progress}
   n_timesteps: !!float 5e6
-  policy: MlpPolicy
-  n_envs: 20
   n_steps: 256
   batch_size: 1280
-  n_epochs: 10
-  learning_rate: !!float 3e-4
-  gamma: 0.99
-  gae_lambda: 0.95
-  clip_range: 0.2
-  vf_coef: 0.5
-  ent_coef: 0.01
-  policy_kwargs: "dict(features_extractor_class=LaserCNN, net_arch=[], share_features_extractor=True)"
 
-nav_car1_corridor:            # Table 6.3: one car-like robot, corridor of Fig. 6.7
-  env: multi_robot_navigation_v0
+nav_car1_corridor:                # Table 6.3: one car-like robot, corridor of Fig. 6.7
+  <<: *thesis_ppo
   env_kwargs: {map_name: corridor, distance_reward: progress}
   n_timesteps: !!float 6e5
-  policy: MlpPolicy
-  n_envs: 20
-  n_steps: 128
   batch_size: 640
-  n_epochs: 10
-  learning_rate: !!float 3e-4
-  gamma: 0.99
-  gae_lambda: 0.95
-  clip_range: 0.2
-  vf_coef: 0.5
-  ent_coef: 0.01
-  policy_kwargs: "dict(features_extractor_class=LaserCNN, net_arch=[], share_features_extractor=True)"
 
-nav_car2_random:              # Table 6.4: two car-like robots, random maps of Fig. 6.9
-  env: multi_robot_navigation_v0
+nav_car2_random:                  # Table 6.4: two car-like robots, random maps of Fig. 6.9
+  <<: *thesis_ppo
   env_kwargs: {map_name: car2_random, distance_reward: progress}
-  n_timesteps: !!float 3e6
-  policy: MlpPolicy
-  n_envs: 20
-  n_steps: 128
   batch_size: 640
-  n_epochs: 10
-  learning_rate: !!float 3e-4
-  gamma: 0.99
-  gae_lambda: 0.95
-  clip_range: 0.2
-  vf_coef: 0.5
-  ent_coef: 0.01
-  policy_kwargs: "dict(features_extractor_class=LaserCNN, net_arch=[], share_features_extractor=True)"
 
-nav_circle3_fig6_1_printed:   # Table 6.2 with eq. 4.5 as printed
-  env: multi_robot_navigation_v0
+nav_circle3_fig6_1_printed:       # Table 6.2 with eq. 4.5 as printed
+  <<: *thesis_ppo
   env_kwargs: {map_name: fig6_1, distance_reward: per_step}
   n_timesteps: !!float 6e5
-  policy: MlpPolicy
-  n_envs: 20
-  n_steps: 128
-  batch_size: 960
-  n_epochs: 10
-  learning_rate: !!float 3e-4
-  gamma: 0.99
-  gae_lambda: 0.95
-  clip_range: 0.2
-  vf_coef: 0.5
-  ent_coef: 0.01
-  policy_kwargs: "dict(features_extractor_class=LaserCNN, net_arch=[], share_features_extractor=True)"
 
-nav_circle1_empty_printed:    # Fig. 6.4 with eq. 4.5 as printed
-  env: multi_robot_navigation_v0
+nav_circle1_empty_printed:        # Fig. 6.4 with eq. 4.5 as printed
+  <<: *thesis_ppo
   env_kwargs: {map_name: empty, distance_reward: per_step}
   n_timesteps: !!float 3e5
-  policy: MlpPolicy
-  n_envs: 20
-  n_steps: 128
   batch_size: 640
+
+# Seed 004, beyond the paper: continuous PPO for comparison with DDPG (RL Zoo-like
+# settings for small continuous-control tasks; actor and critic MLPs 200-100 as the
+# seed's DDPG networks).
+oa_ppo_fixed: &oa_ppo
+  env: swarmzoo/ObstacleAvoidance-v0
+  env_kwargs: {pairs: fixed}
+  n_timesteps: !!float 1e6
+  policy: MlpPolicy
+  n_envs: 8
+  n_steps: 512
+  batch_size: 256
   n_epochs: 10
   learning_rate: !!float 3e-4
   gamma: 0.99
   gae_lambda: 0.95
   clip_range: 0.2
-  vf_coef: 0.5
-  ent_coef: 0.01
-  policy_kwargs: "dict(features_extractor_class=LaserCNN, net_arch=[], share_features_extractor=True)"
+  ent_coef: 0.0
+  policy_kwargs: "dict(net_arch=dict(pi=[200, 100], vf=[200, 100]), log_std_init=-0.5)"
+
+oa_ppo_random:
+  <<: *oa_ppo
+  env_kwargs: {pairs: random}

@@ -66,3 +66,32 @@ def bicycle_step(
     x_new = np.where(straight, x + v * dt * np.cos(phi), x_arc)
     y_new = np.where(straight, y + v * dt * np.sin(phi), y_arc)
     return x_new, y_new, phi_new
+
+
+@njit(cache=True)
+def unicycle_step(
+    x: np.ndarray, y: np.ndarray, phi: np.ndarray, v: np.ndarray, w: np.ndarray, dt: float
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Differential drive: x' = v cos(phi), y' = v sin(phi), phi' = w, exact for constant v, w.
+
+    The body follows an arc of radius v / w (a straight line when w = 0).
+
+    :param x: axle centre x [m].
+    :param y: axle centre y [m].
+    :param phi: heading [rad].
+    :param v: linear speed [m/s].
+    :param w: angular speed [rad/s].
+    :param dt: duration of the iteration [s].
+    :return: the new ``(x, y, phi)``.
+    """
+    dphi = w * dt
+    phi_new = phi + dphi
+    straight = np.abs(dphi) < 1e-12
+    safe_w = np.where(straight, 1.0, w)
+    x_new = np.where(
+        straight, x + v * dt * np.cos(phi), x + v / safe_w * (np.sin(phi_new) - np.sin(phi))
+    )
+    y_new = np.where(
+        straight, y + v * dt * np.sin(phi), y - v / safe_w * (np.cos(phi_new) - np.cos(phi))
+    )
+    return x_new, y_new, phi_new

@@ -1,25 +1,31 @@
-"""The pymunk scene: static obstacles, kinematic robots, collision bookkeeping.
+"""The pymunk scene: static obstacles, kinematic robots, collision bookkeeping, sensing geometry.
 
 Robots are kinematic bodies: their poses come from the kinematic models
 (exact over one iteration, so they are set, not integrated), ``Space.step``
 brings pymunk's spatial index up to date, and ``Space.shape_query`` reports
 which shapes overlap, so a collision is a real shape intersection.
+:meth:`World.sensing_scene` gives the sensors every obstacle edge and circle
+and every robot's outline, each marked with its owner.
 """
 
 import numpy as np
 import pymunk
 
-from envs.core.robots import CarRobot, CircleRobot
-from envs.core.units import DT
+from envs.core.robots import Robot
 
 PARKED = (-1e6, -1e6)
 """Where a robot waits, far from everything, until it is placed."""
+NO_SEGMENTS = np.zeros((0, 2, 2))
+NO_CIRCLES = np.zeros((0, 3))
 
 
-def polygon_edges(polygons: list[np.ndarray]) -> np.ndarray:
+def polygon_edges(polygons: list[np.ndarray] | np.ndarray) -> np.ndarray:
     """Every edge of every polygon as segments, shape (s, 2, 2)."""
-    if not polygons:
-        return np.zeros((0, 2, 2))
+    if len(polygons) == 0:
+        return NO_SEGMENTS
+    if isinstance(polygons, np.ndarray):  # (n, k, 2): n polygons of k vertices
+        edges = np.stack([polygons, np.roll(polygons, -1, axis=1)], axis=2)
+        return edges.reshape(-1, 2, 2)
     return np.concatenate([np.stack([p, np.roll(p, -1, axis=0)], axis=1) for p in polygons])
 
 
@@ -28,10 +34,12 @@ class World:
 
     :param robot: the robot kind (all robots of a world share it).
     :param n_robots: how many robots the world holds.
+    :param dt: the time step handed to ``Space.step`` [s].
     """
 
-    def __init__(self, robot: CircleRobot | CarRobot, n_robots: int) -> None:
+    def __init__(self, robot: Robot, n_robots: int, dt: float) -> None:
         self.robot = robot
+        self.dt = dt
         self.space = pymunk.Space()
         self.bodies: list[pymunk.Body] = []
         self.shapes: list[pymunk.Shape] = []
@@ -46,18 +54,48 @@ class World:
             self.robot_of_shape[shape] = i
         self.obstacle_shapes: list[pymunk.Shape] = []
         self.obstacles: list[np.ndarray] = []
-        self.obstacle_segments = np.zeros((0, 2, 2))
+        self.obstacle_circles = NO_CIRCLES
+        self.obstacle_segments = NO_SEGMENTS
+        self.set_obstacles([])
 
-    def set_obstacles(self, polygons: list[np.ndarray]) -> None:
-        """Replace the static obstacles by convex ``polygons`` (vertices in metres)."""
+    def set_obstacles(self, polygons: list[np.ndarray], circles: np.ndarray | None = None) -> None:
+        """Replace the static obstacles by convex ``polygons`` and ``circles`` (x, y, r) [m]."""
         if self.obstacle_shapes:
             self.space.remove(*self.obstacle_shapes)
-        self.obstacle_shapes = [
-            pymunk.Poly(self.space.static_body, [tuple(v) for v in p]) for p in polygons
-        ]
-        self.space.add(*self.obstacle_shapes)
+        circles = NO_CIRCLES if circles is None or len(circles) == 0 else np.asarray(circles)
+        static = self.space.static_body
+        self.obstacle_shapes = [pymunk.Poly(static, [tuple(v) for v in p]) for p in polygons]
+        self.obstacle_shapes += [pymunk.Circle(static, r, (x, y)) for x, y, r in circles]
+        if self.obstacle_shapes:
+            self.space.add(*self.obstacle_shapes)
         self.obstacles = list(polygons)
-        self.obstacle_segments = polygon_edges(polygons)
+        self.obstacle_circles = circles.astype(float)
+        self.obstacle_segments = polygon_edges(self.obstacles)
+        n = len(self.bodies)
+        k = self.robot.polygons(np.zeros((1, 3))).shape[1]
+        has_circle = len(self.robot.circles(np.zeros((1, 3))))
+        self._segment_owner = np.concatenate(
+            [np.full(len(self.obstacle_segments), -1), np.repeat(np.arange(n), k)]
+        ).astype(np.int64)
+        self._circle_owner = np.concatenate(
+            [np.full(len(circles), -1), np.arange(n if has_circle else 0)]
+        ).astype(np.int64)
+
+    def sensing_scene(self, pose: np.ndarray) -> tuple[np.ndarray, ...]:
+        """What range sensors see: ``segments, segment_owner, circles, circle_owner``.
+
+        :param pose: every robot's pose (n, 3), placed or not (robots that stopped
+            still block beams).
+        """
+        segments = self.obstacle_segments
+        edges = polygon_edges(self.robot.polygons(pose))
+        if len(edges):
+            segments = np.concatenate([segments, edges])
+        circles = self.obstacle_circles
+        robot_circles = self.robot.circles(pose)
+        if len(robot_circles):
+            circles = np.concatenate([circles, robot_circles]) if len(circles) else robot_circles
+        return segments, self._segment_owner, circles, self._circle_owner
 
     def place(self, i: int, x: float, y: float, phi: float) -> None:
         """Put robot ``i`` at a pose at once (no motion, no collision check)."""
@@ -76,7 +114,7 @@ class World:
             body = self.bodies[i]
             body.position = (x, y)
             body.angle = phi
-        self.space.step(DT)
+        self.space.step(self.dt)
 
     def contacts(self, i: int) -> tuple[bool, list[int]]:
         """Whether robot ``i`` overlaps the world, and the robots it overlaps."""

@@ -1,0 +1,6 @@
+"""Algorithms SB3 lacks, each SB3-style (``learn`` / ``predict`` / ``save`` / ``load``)."""
+
+from experiments.algos.scripted import PotentialField
+
+ALGO_CLASSES = {"potential_field": PotentialField}
+"""Registered by :mod:`experiments.registry` under these names."""

@@ -1,0 +1,65 @@
+table: seed004_obstacle_avoidance
+title: 'Seed 004: one P3-DX robot avoiding obstacles on its way to a goal'
+source: 'seed 004, Results: ''a success rate exceeding 50%'' for DDPG over 100 evaluation episodes (Figs.
+  8-9); no other figure is published'
+metrics:
+- success
+- collision
+- timeout
+- time_to_goal
+- success@100
+curves:
+- y: success
+  window: 100
+  title: 'Seed 004 Fig. 9: success rate during training (rolling 100 episodes)'
+rows:
+- row: DDPG, the 15 fixed pairs
+  experiment: oa_ddpg_fixed
+  algo: ddpg
+  agent: results/trained_agents/ddpg/oa_ddpg_fixed_1/oa_ddpg_fixed.zip
+  paper:
+    success@100: '> 0.5'
+- row: TD3, the 15 fixed pairs
+  experiment: oa_td3_fixed
+  algo: td3
+  agent: results/trained_agents/td3/oa_td3_fixed_1/oa_td3_fixed.zip
+- row: DDPG + HER (goal variant), the 15 fixed pairs
+  experiment: oa_ddpg_her_fixed
+  algo: ddpg
+  agent: results/trained_agents/ddpg/oa_ddpg_her_fixed_1/oa_ddpg_her_fixed.zip
+- row: TD3 + HER (goal variant), the 15 fixed pairs
+  experiment: oa_td3_her_fixed
+  algo: td3
+  agent: results/trained_agents/td3/oa_td3_her_fixed_1/oa_td3_her_fixed.zip
+- row: PPO (continuous), the 15 fixed pairs
+  experiment: oa_ppo_fixed
+  algo: ppo
+  agent: results/trained_agents/ppo/oa_ppo_fixed_1/oa_ppo_fixed.zip
+- row: potential field (scripted, no learning), the 15 fixed pairs
+  experiment: oa_pf_fixed
+  algo: potential_field
+  agent: results/trained_agents/potential_field/oa_pf_fixed_1/oa_pf_fixed.zip
+- row: DDPG, random pairs
+  experiment: oa_ddpg_random
+  algo: ddpg
+  agent: results/trained_agents/ddpg/oa_ddpg_random_1/oa_ddpg_random.zip
+- row: TD3, random pairs
+  experiment: oa_td3_random
+  algo: td3
+  agent: results/trained_agents/td3/oa_td3_random_1/oa_td3_random.zip
+- row: DDPG + HER (goal variant), random pairs
+  experiment: oa_ddpg_her_random
+  algo: ddpg
+  agent: results/trained_agents/ddpg/oa_ddpg_her_random_1/oa_ddpg_her_random.zip
+- row: TD3 + HER (goal variant), random pairs
+  experiment: oa_td3_her_random
+  algo: td3
+  agent: results/trained_agents/td3/oa_td3_her_random_1/oa_td3_her_random.zip
+- row: PPO (continuous), random pairs
+  experiment: oa_ppo_random
+  algo: ppo
+  agent: results/trained_agents/ppo/oa_ppo_random_1/oa_ppo_random.zip
+- row: potential field (scripted, no learning), random pairs
+  experiment: oa_pf_random
+  algo: potential_field
+  agent: results/trained_agents/potential_field/oa_pf_random_1/oa_pf_random.zip

@@ -1,0 +1,100 @@
+"""Seed 001's env beyond the shared conformance tests: eqs. 3.4-3.7, its maps, its API corners."""
+
+import numpy as np
+import pytest
+from pettingzoo.test import api_test
+
+import envs
+from envs import multi_robot_navigation
+from tests.conftest import start_at
+
+
+def test_observation_layout_eq_3_4(make_env):
+    env = make_env(map_name="empty")
+    obs, _ = env.reset(seed=0)
+    o = obs["circle_0"]
+    assert o.shape == (4 * 16 + 3,)
+    np.testing.assert_array_equal(o[:16], o[16:32])  # t = 0: the first frame repeated
+    np.testing.assert_array_equal(o[:16], o[48:64])
+    assert np.linalg.norm(o[64:66]) == pytest.approx(1.0, abs=1e-6)  # eq. 3.6
+    assert 0.0 <= o[66] < 1.0  # eq. 3.7
+    first = o[:16].copy()
+    obs, *_ = env.step({"circle_0": 1})
+    np.testing.assert_array_equal(obs["circle_0"][16:32], first)  # newest first, then older
+
+
+def test_observation_space_declares_the_true_bounds(make_env):
+    space = make_env(map_name="fig6_1").observation_space("circle_0")
+    assert (space.low[:64] == 0).all() and (space.high[:64] == 1).all()  # lasers / l_max
+    assert list(space.low[64:]) == [-1, -1, 0] and list(space.high[64:]) == [1, 1, 1]
+    centred = make_env(map_name="fig6_1", heading_range="pm_pi").observation_space("circle_0")
+    assert centred.low[-1] == -0.5 and centred.high[-1] == 0.5
+
+
+def test_random_maps_change_per_episode(make_env):
+    env = make_env(map_name="car2_random")
+    env.reset(seed=1)
+    first = [p.copy() for p in env.world.obstacles]
+    env.reset(seed=2)
+    assert len(first) != len(env.world.obstacles) or any(
+        not np.array_equal(a, b) for a, b in zip(first, env.world.obstacles, strict=False)
+    )
+
+
+def test_heading_range_choice_of_eq_3_7(make_env):
+    for heading_range, expected in (
+        ("0_2pi", 1 - 0.1 / (2 * np.pi)),
+        ("pm_pi", -0.1 / (2 * np.pi)),
+    ):
+        env = make_env(map_name="empty", heading_range=heading_range)
+        start_at(env, [[8.0, 8.0, -0.1]], [[12.0, 8.0]])
+        obs, *_ = env.step({"circle_0": 0})  # a1: stand still, heading -0.1 rad
+        assert obs["circle_0"][-1] == pytest.approx(expected, abs=1e-6)
+
+
+def test_reset_options_place_robots_exactly_and_are_checked(make_env):
+    env = make_env(map_name="fig6_1")
+    poses = [[3.0, 5.0, 0.1], [3.0, 6.5, 0.2], [3.0, 8.0, 0.3]]
+    start_at(env, poses, [[11, 3], [11, 6], [11, 9]])
+    np.testing.assert_array_equal(env.pose, poses)
+    with pytest.raises(ValueError, match="poses"):
+        env.reset(options={"poses": [[1.0, 2.0, 0.0]]})
+
+
+def test_step_after_the_end_is_empty_and_before_reset_is_an_error(make_env):
+    env = make_env(map_name="fig6_1", max_steps=2)
+    with pytest.raises(RuntimeError, match="reset"):
+        env.step({})
+    env.reset(seed=0)
+    while env.agents:
+        env.step({a: 0 for a in env.agents})
+    assert env.step({}) == ({}, {}, {}, {}, {})
+
+
+def test_mixed_end_then_empty_step_as_rllib_does(make_env):
+    """One robot terminates and the others time out on the same last step (RLlib then
+    calls step({}), issue 10): the empty step must answer five empty dicts."""
+    env = make_env(map_name="fig6_1", max_steps=1)
+    v = 0.1
+    start_at(env, [[0.6 + v / 2, 6.0, np.pi], [3.0, 6.0, 0.0], [3.0, 8.0, 0.0]],
+             [[11, 3], [11, 6], [11, 9]])  # fmt: skip
+    _, _, term, trunc, _ = env.step({"circle_0": 1, "circle_1": 0, "circle_2": 0})
+    assert term["circle_0"] and trunc["circle_1"] and trunc["circle_2"]
+    assert env.agents == [] and env.step({}) == ({}, {}, {}, {}, {})
+
+
+def test_pettingzoo_module_exports_and_max_cycles():
+    assert multi_robot_navigation.raw_env is multi_robot_navigation.MultiRobotNavigationEnv
+    api_test(multi_robot_navigation.env(map_name="fig6_1"), num_cycles=50)
+    env = multi_robot_navigation.parallel_env(map_name="fig6_1", max_cycles=7)
+    assert env.max_steps == 7
+    with pytest.raises(ValueError, match="max_cycles"):
+        multi_robot_navigation.parallel_env(max_cycles=7, max_steps=8)
+
+
+def test_navigation_maps_only(make_env):
+    with pytest.raises(ValueError, match="map_name='p3dx_arena'"):
+        make_env(map_name="p3dx_arena")
+    assert {v["map_name"] for v in envs.env_class("multi_robot_navigation_v0").variants()} == {
+        "fig6_1", "empty", "difficult", "corridor", "car2_random",
+    }  # fmt: skip

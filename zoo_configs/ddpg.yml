@@ -1,0 +1,59 @@
+# DDPG for seed 004 (one P3-DX avoiding obstacles), in the RL Zoo format. The seed
+# gives actor and critic MLPs of 200 and 100 ReLU units trained with Adam (SB3's
+# defaults for activation and optimiser); the rest are RL Zoo-like settings for small
+# continuous-control tasks. The entry keyed `swarmzoo/ObstacleAvoidance-v0` is what
+# the real RL Zoo reads:
+#   python -m rl_zoo3.train --algo ddpg --env swarmzoo/ObstacleAvoidance-v0 \
+#       --gym-packages envs -conf zoo_configs/ddpg.yml
+
+oa_ddpg_fixed: &oa_ddpg            # the seed's 15 start/goal pairs
+  env: swarmzoo/ObstacleAvoidance-v0
+  env_kwargs: {pairs: fixed}
+  n_timesteps: !!float 3e5
+  policy: MlpPolicy
+  learning_rate: !!float 1e-3
+  buffer_size: 300000
+  learning_starts: 5000
+  batch_size: 256
+  gamma: 0.99
+  tau: 0.005
+  train_freq: 1
+  gradient_steps: 1
+  noise_type: normal
+  noise_std: 0.2
+  policy_kwargs: "dict(net_arch=[200, 100])"
+
+oa_ddpg_random:                    # a start and a goal drawn anywhere free, every episode
+  <<: *oa_ddpg
+  env_kwargs: {pairs: random}
+
+swarmzoo/ObstacleAvoidance-v0:     # the RL Zoo's own key: the same as oa_ddpg_fixed
+  n_timesteps: !!float 3e5
+  policy: MlpPolicy
+  learning_rate: !!float 1e-3
+  buffer_size: 300000
+  learning_starts: 5000
+  batch_size: 256
+  gamma: 0.99
+  tau: 0.005
+  train_freq: 1
+  gradient_steps: 1
+  noise_type: normal
+  noise_std: 0.2
+  policy_kwargs: "dict(net_arch=[200, 100])"
+
+# DDPG + HER on the goal variant (sparse reward 0 / -1; a collision costs 50, see
+# envs/obstacle_avoidance.py). copy_info_dict hands each stored step's info (its
+# collision flag) to compute_reward when HER relabels it.
+oa_ddpg_her_fixed: &oa_ddpg_her
+  <<: *oa_ddpg
+  env: swarmzoo/ObstacleAvoidanceGoal-v0
+  env_kwargs: {pairs: fixed}
+  policy: MultiInputPolicy
+  gamma: 0.98
+  replay_buffer_class: HerReplayBuffer
+  replay_buffer_kwargs: "dict(n_sampled_goal=4, goal_selection_strategy='future', copy_info_dict=True)"
+
+oa_ddpg_her_random:
+  <<: *oa_ddpg_her
+  env_kwargs: {pairs: random}
