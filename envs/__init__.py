@@ -10,19 +10,19 @@ dataclass ``params_class``; :func:`env_class` gives the class behind a name.
 
 from collections.abc import Callable
 from dataclasses import MISSING, fields
+from types import ModuleType
 
 import gymnasium
 
 from envs import multi_robot_navigation, obstacle_avoidance
 from envs.core.metrics import Metric
 
-PARALLEL_ENVS: dict[str, Callable] = {
-    "multi_robot_navigation_v0": multi_robot_navigation.parallel_env,
+PARALLEL_MODULES: dict[str, ModuleType] = {
+    "multi_robot_navigation_v0": multi_robot_navigation,
 }
-"""Multi-robot envs: name -> ``parallel_env`` constructor."""
-PARALLEL_CLASSES: dict[str, type] = {
-    "multi_robot_navigation_v0": multi_robot_navigation.MultiRobotNavigationEnv,
-}
+"""Multi-robot envs: name -> module exporting ``env()``, ``parallel_env()`` and ``raw_env``."""
+PARALLEL_ENVS: dict[str, Callable] = {k: m.parallel_env for k, m in PARALLEL_MODULES.items()}
+PARALLEL_CLASSES: dict[str, type] = {k: m.raw_env for k, m in PARALLEL_MODULES.items()}
 GYM_ENVS: dict[str, type[gymnasium.Env]] = {
     "swarmzoo/ObstacleAvoidance-v0": obstacle_avoidance.ObstacleAvoidanceEnv,
     "swarmzoo/ObstacleAvoidanceGoal-v0": obstacle_avoidance.ObstacleAvoidanceGoalEnv,

@@ -28,7 +28,7 @@ from pettingzoo import ParallelEnv
 
 from envs.core.maps import available_maps, draw_layout, load_map
 from envs.core.metrics import Metric, outcome_rates
-from envs.core.render import draw_scene
+from envs.core.render import HumanWindow, draw_scene
 from envs.core.robots import ROBOT_KINDS
 from envs.core.sensors import LaserScanner
 from envs.core.units import DT, px
@@ -157,7 +157,8 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
     heading / 2 pi. Actions: Table 3.1. Each robot's last ``info`` holds its
     ``outcome`` (one of :data:`OUTCOMES`), ``steps`` and ``navigation_time`` [s].
 
-    :param render_mode: None or ``"rgb_array"``.
+    :param render_mode: None, ``"rgb_array"`` (``render()`` returns a frame) or ``"human"``
+        (a pygame window, refreshed every step at ``metadata["render_fps"]``).
     :param record_trajectories: put each robot's path (k, 2) [m], its goal and the
         episode's obstacles (``scene``) in its last ``info``.
     :param max_cycles: PettingZoo's name for ``max_steps``.
@@ -166,7 +167,7 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
 
     metadata = {
         "name": "multi_robot_navigation_v0",
-        "render_modes": ["rgb_array"],
+        "render_modes": ["human", "rgb_array"],
         "is_parallelizable": True,
         "render_fps": int(1 / DT),
     }
@@ -204,7 +205,10 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
                 f"known: {sorted(NavigationParams.__dataclass_fields__)}"
             )
         if render_mode not in (None, *self.metadata["render_modes"]):
-            raise ValueError(f"render_mode={render_mode!r} must be None or 'rgb_array'")
+            raise ValueError(
+                f"render_mode={render_mode!r} must be None or one of {self.metadata['render_modes']}"
+            )
+        self.window = HumanWindow(self.metadata["name"], self.metadata["render_fps"])
         self.params = NavigationParams(**kwargs)
         self.map = load_map(self.params.map_name)
         self.robot = ROBOT_KINDS[self.map.robot]
@@ -285,6 +289,8 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
         if self.record_trajectories:
             self.paths = [[self.pose[i, :2].copy()] for i in range(n)]
         obs = self._observe(slice(None))
+        if self.render_mode == "human":
+            self.render()
         return dict(zip(self.agents, obs, strict=True)), {a: {} for a in self.agents}
 
     def _options(self, options: dict | None, goals: np.ndarray) -> tuple:
@@ -359,6 +365,8 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
             self._live_array = np.flatnonzero(self.active)
             self._live = self._live_array.tolist()
             self.agents = [self.possible_agents[i] for i in self._live]
+        if self.render_mode == "human":
+            self.render()
         return (
             dict(zip(names, obs, strict=True)),
             dict(zip(names, reward.tolist(), strict=True)),
@@ -418,12 +426,16 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
 
     # --- rendering ---------------------------------------------------------------------------
     def render(self) -> np.ndarray | None:
-        if self.render_mode != "rgb_array":
+        if self.render_mode is None:
             return None
-        return draw_scene(
+        frame = draw_scene(
             self.map.size, self.world, self.pose, self.goals, self.robot.goal_tolerance,
             self.active, self.scanner, self.frames[:, 0],
         )  # fmt: skip
+        if self.render_mode == "human":
+            self.window.show(frame)
+            return None
+        return frame
 
     def raw_step(self) -> None:
         """The scene's cost alone: every robot moved a little, one pymunk step, every laser cast.
@@ -437,7 +449,7 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
         self._scan(slice(None), self._live)
 
     def close(self) -> None:
-        pass
+        self.window.close()
 
     def describe(self) -> dict:
         """The parameters in force, for configs and result files."""

@@ -45,12 +45,14 @@ A collision still ends the episode; it pays -c_collision, whose default 50 is
 any detour of more than one step, and HER would learn to crash.
 """
 
+import math
 from dataclasses import asdict, dataclass
 
 import gymnasium
 import numpy as np
 import pymunk
 from gymnasium.utils import EzPickle
+from numba import njit
 
 from envs.core.maps import available_maps, draw_layout, load_map
 from envs.core.metrics import Metric, outcome_rates
@@ -68,6 +70,7 @@ METRICS = (
     ),
 )  # fmt: skip
 PAIRS = ("fixed", "random")
+OUTCOME_OF_CODE = (None, "success", "collision")
 
 
 @dataclass(frozen=True)
@@ -205,6 +208,7 @@ class ObstacleAvoidanceEnv(gymnasium.Env, EzPickle):
         self.steps = 0
         self.path: list[np.ndarray] = []
         self._owner = np.zeros(1, dtype=np.int64)
+        self._robot = [0]
 
     # --- spaces ------------------------------------------------------------------------------
     def _velocity_bounds(self) -> tuple[np.ndarray, np.ndarray]:
@@ -281,14 +285,14 @@ class ObstacleAvoidanceEnv(gymnasium.Env, EzPickle):
 
     # --- step --------------------------------------------------------------------------------
     def step(self, action):
-        action = np.asarray(action, dtype=float).reshape(2)
-        if not np.all(np.isfinite(action)):
-            raise ValueError(f"action {action} is not finite")
-        u = np.clip(action, -1.0, 1.0)
-        v, w = self.robot.velocities(u[:1], u[1:])
-        x, y, phi = self.robot.move(self.pose[:, 0], self.pose[:, 1], self.pose[:, 2], u[:1], u[1:])
+        u = np.asarray(action, dtype=float).reshape(2)
+        if not np.isfinite(u).all():
+            raise ValueError(f"action {u} is not finite")
+        x, y, phi, v, w = self.robot.drive(
+            self.pose[:, 0], self.pose[:, 1], self.pose[:, 2], u[:1], u[1:]
+        )
         self.pose[0] = (x[0], y[0], phi[0])
-        self.world.move([0], self.pose.tolist())
+        self.world.move(self._robot, [(x[0], y[0], phi[0])])
         self.velocity[:] = (v[0], w[0])
         self.steps += 1
         self.sonar = self._scan()
@@ -296,8 +300,7 @@ class ObstacleAvoidanceEnv(gymnasium.Env, EzPickle):
             self.path.append(self.pose[0, :2].copy())
 
         hit_world, _ = self.world.contacts(0)
-        d = float(np.hypot(*(self.goal - self.pose[0, :2])))
-        reward, outcome = self._reward_eq_8(hit_world, d)
+        reward, outcome = self._reward_eq_8(hit_world)
         truncated = outcome is None and self.steps >= self.max_steps
         if truncated:
             outcome = "timeout"
@@ -307,21 +310,14 @@ class ObstacleAvoidanceEnv(gymnasium.Env, EzPickle):
         terminated = outcome in ("success", "collision")
         return self._observe(), reward, terminated, truncated, info
 
-    def _reward_eq_8(self, collision: bool, d: float) -> tuple[float, str | None]:
+    def _reward_eq_8(self, collision: bool) -> tuple[float, str | None]:
         """Eq. 8 (our reading, module docstring): the reward and the outcome, if any."""
         p = self.params
-        if collision:
-            return -p.c_collision, "collision"
-        if d < p.d_th:
-            return p.r_goal, "success"
-        if self.sonar.min() < p.d_prox:
-            return -p.c_prox, None
-        return float(self.velocity[0] * np.cos(self._bearing())), None
-
-    def _bearing(self) -> float:
-        """The goal's direction relative to the heading, in [-pi, pi) [rad]."""
-        gx, gy = self.goal - self.pose[0, :2]
-        return float((np.arctan2(gy, gx) - self.pose[0, 2] + np.pi) % (2 * np.pi) - np.pi)
+        reward, code = reward_eq_8(
+            self.pose[0], self.goal, self.sonar, self.velocity[0], collision,
+            p.d_th, p.d_prox, p.r_goal, p.c_collision, p.c_prox,
+        )  # fmt: skip
+        return reward, OUTCOME_OF_CODE[code]
 
     def _final_info(self, outcome: str) -> dict:
         info = {
@@ -347,15 +343,10 @@ class ObstacleAvoidanceEnv(gymnasium.Env, EzPickle):
         return self.scanner.scan(self.pose, *self.world.sensing_scene(self.pose), self._owner)[0]
 
     def _observe(self) -> np.ndarray:
-        d = np.hypot(*(self.goal - self.pose[0, :2]))
-        obs = np.concatenate(
-            [
-                self.sonar / self.params.sonar_range,
-                [min(d / self.d_max, 1.0), self._bearing() / np.pi],
-                [self.velocity[0] / self.robot.v_max, self.velocity[1] / self.robot.w_max],
-            ]
-        )
-        return obs.astype(np.float32)
+        return observation(
+            self.pose[0], self.goal, self.sonar, self.velocity, self.params.sonar_range,
+            self.d_max, self.robot.v_max, self.robot.w_max,
+        )  # fmt: skip
 
     # --- rendering, benchmarking -------------------------------------------------------------
     def render(self) -> np.ndarray | None:
@@ -369,7 +360,7 @@ class ObstacleAvoidanceEnv(gymnasium.Env, EzPickle):
     def raw_step(self) -> None:
         """The scene's cost alone: move the robot, step pymunk, cast the 16 sonar rays."""
         self.pose[0, 2] += 0.01
-        self.world.move([0], self.pose.tolist())
+        self.world.move(self._robot, self.pose.tolist())
         self._scan()
 
     def describe(self) -> dict:
@@ -414,11 +405,12 @@ class ObstacleAvoidanceGoalEnv(ObstacleAvoidanceEnv):
             "desired_goal": self.goal.astype(np.float32),
         }
 
-    def _reward_eq_8(self, collision: bool, d: float) -> tuple[float, str | None]:
+    def _reward_eq_8(self, collision: bool) -> tuple[float, str | None]:
         achieved = self.pose[0, :2]
         reward = float(self.compute_reward(achieved, self.goal, {"collision": collision}))
         if collision:
             return reward, "collision"
+        d = math.hypot(*(self.goal - achieved))
         return reward, ("success" if d < self.params.d_th else None)
 
     def compute_reward(self, achieved_goal, desired_goal, info) -> np.ndarray | float:
@@ -436,3 +428,40 @@ class ObstacleAvoidanceGoalEnv(ObstacleAvoidanceEnv):
             collided, -self.params.c_collision, np.where(d < self.params.d_th, 0.0, -1.0)
         )
         return reward.astype(np.float32) if reward.ndim else float(reward)
+
+
+@njit(cache=True)
+def goal_bearing(pose, goal) -> float:
+    """The goal's direction relative to the heading ``pose[2]``, in [-pi, pi) [rad]."""
+    angle = math.atan2(goal[1] - pose[1], goal[0] - pose[0]) - pose[2]
+    return (angle + math.pi) % (2 * math.pi) - math.pi
+
+
+@njit(cache=True)
+def reward_eq_8(pose, goal, sonar, v, collision, d_th, d_prox, r_goal, c_collision, c_prox):
+    """Eq. 8, our reading (module docstring), compiled: ``(reward, code)``, the code 0 while
+    running, 1 at the goal, 2 on a collision. ``pose`` (3,) and ``goal`` (2,) [m], ``sonar``
+    the readings [m], ``v`` the linear speed [m/s], then the constants of eq. 8."""
+    if collision:
+        return -c_collision, 2
+    if math.hypot(goal[0] - pose[0], goal[1] - pose[1]) < d_th:
+        return r_goal, 1
+    if sonar.min() < d_prox:
+        return -c_prox, 0
+    return v * math.cos(goal_bearing(pose, goal)), 0  # v_L cos(theta)
+
+
+@njit(cache=True)
+def observation(pose, goal, sonar, velocity, sonar_range, d_max, v_max, w_max):
+    """The seed's state: sonars / range, goal distance / d_max and bearing / pi, v / v_max,
+    w / w_max (float32)."""
+    n = sonar.shape[0]
+    obs = np.empty(n + 4, dtype=np.float32)
+    for k in range(n):
+        obs[k] = sonar[k] / sonar_range
+    d = math.hypot(goal[0] - pose[0], goal[1] - pose[1])
+    obs[n] = min(d / d_max, 1.0)
+    obs[n + 1] = goal_bearing(pose, goal) / math.pi
+    obs[n + 2] = velocity[0] / v_max
+    obs[n + 3] = velocity[1] / w_max
+    return obs

@@ -131,6 +131,8 @@ def bench_env(entry: dict, seconds: float, rounds: int, rollouts: int) -> dict:
     env = envs.make(env_id, **kwargs)
     n_agents = len(env.possible_agents) if multi else 1
     peer, peer_multi = _peer(entry["peer"])
+    agent_steps_per_s(env, multi, 0.2)  # warm-up: compiled kernels, caches
+    agent_steps_per_s(peer, peer_multi, 0.2)
     ours, theirs, raw = [], [], []
     for _ in range(rounds):  # interleaved: load on the machine hits both alike
         ours.append(agent_steps_per_s(env, multi, seconds))

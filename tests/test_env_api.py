@@ -137,3 +137,51 @@ def test_single_robot_envs_are_gymnasium_registered():
     for env_id in envs.GYM_ENVS:
         assert env_id.startswith("swarmzoo/") and env_id in gymnasium.registry
         assert isinstance(gymnasium.make(env_id).unwrapped, envs.GYM_ENVS[env_id])
+
+
+def _module_for(env_id: str, kwargs: dict):
+    """The env's PettingZoo module with this setting's arguments bound (env, parallel_env)."""
+    from functools import partial
+    from types import SimpleNamespace
+
+    mod = envs.PARALLEL_MODULES[env_id]
+    return SimpleNamespace(
+        env=partial(mod.env, **kwargs), parallel_env=partial(mod.parallel_env, **kwargs)
+    )
+
+
+@pytest.mark.parametrize("item", MULTI_AGENT, ids=variant_id)
+def test_pettingzoo_render_and_max_cycles_tests(item, monkeypatch):
+    from pettingzoo.test import max_cycles_test, render_test
+
+    monkeypatch.setenv("SDL_VIDEODRIVER", "dummy")
+    env_id, kwargs = item
+    mod = _module_for(env_id, kwargs)
+    render_test(lambda render_mode=None: mod.env(render_mode=render_mode))
+    max_cycles_test(mod)
+
+
+@pytest.mark.parametrize("item", MULTI_AGENT, ids=variant_id)
+def test_aec_api_through_parallel_to_aec(item):
+    from pettingzoo.test import api_test
+
+    env_id, kwargs = item
+    api_test(_module_for(env_id, kwargs).env(), num_cycles=50)
+
+
+@pytest.mark.parametrize("item", ENV_VARIANTS, ids=variant_id)
+def test_observations_stay_within_the_declared_bounds(item):
+    env_id, kwargs = item
+    env = envs.make(env_id, **kwargs)
+    multi = envs.is_multi_agent(env_id)
+    space = env.observation_space(env.possible_agents[0]) if multi else env.observation_space
+    obs, _ = env.reset(seed=0)
+    episode, seen = 0, 0
+    while seen < 10_000:
+        for o in obs.values() if multi else [obs]:
+            assert space.contains(o), (env_id, kwargs, o)
+            seen += 1
+        obs, _, term, trunc, _ = env.step(_random_actions(env, multi, None))
+        if (multi and not env.agents) or (not multi and (term or trunc)):
+            episode += 1
+            obs, _ = env.reset(seed=episode)

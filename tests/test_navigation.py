@@ -2,7 +2,6 @@
 
 import numpy as np
 import pytest
-from pettingzoo.test import api_test
 
 import envs
 from envs import multi_robot_navigation
@@ -85,7 +84,6 @@ def test_mixed_end_then_empty_step_as_rllib_does(make_env):
 
 def test_pettingzoo_module_exports_and_max_cycles():
     assert multi_robot_navigation.raw_env is multi_robot_navigation.MultiRobotNavigationEnv
-    api_test(multi_robot_navigation.env(map_name="fig6_1"), num_cycles=50)
     env = multi_robot_navigation.parallel_env(map_name="fig6_1", max_cycles=7)
     assert env.max_steps == 7
     with pytest.raises(ValueError, match="max_cycles"):

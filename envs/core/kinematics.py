@@ -95,3 +95,32 @@ def unicycle_step(
         straight, y + v * dt * np.sin(phi), y - v / safe_w * (np.cos(phi_new) - np.cos(phi))
     )
     return x_new, y_new, phi_new
+
+
+@njit(cache=True)
+def diff_drive_step(
+    x: np.ndarray,
+    y: np.ndarray,
+    phi: np.ndarray,
+    u_left: np.ndarray,
+    u_right: np.ndarray,
+    wheel_lo: float,
+    wheel_hi: float,
+    wheel_radius: float,
+    track: float,
+    dt: float,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Differential drive for controls in [-1, 1]: wheel speeds, body speeds, then the exact arc.
+
+    Each control maps linearly onto [wheel_lo, wheel_hi] [rad/s]; v = r (w_l + w_r) / 2,
+    w = r (w_r - w_l) / track; the pose follows :func:`unicycle_step`.
+
+    :return: the new ``(x, y, phi)`` and the body's ``(v, w)`` [m/s, rad/s].
+    """
+    half_span = (wheel_hi - wheel_lo) / 2
+    left = wheel_lo + (np.minimum(np.maximum(u_left, -1.0), 1.0) + 1.0) * half_span
+    right = wheel_lo + (np.minimum(np.maximum(u_right, -1.0), 1.0) + 1.0) * half_span
+    v = wheel_radius * (left + right) / 2
+    w = wheel_radius * (right - left) / track
+    x_new, y_new, phi_new = unicycle_step(x, y, phi, v, w, dt)
+    return x_new, y_new, phi_new, v, w

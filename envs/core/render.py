@@ -135,3 +135,42 @@ def draw_scene(
     canvas.rays(scanner, pose, readings, active)
     canvas.robots(world.robot, pose, active)
     return canvas.array()
+
+
+class HumanWindow:
+    """A pygame window showing frames at the env's ``render_fps`` (``render_mode="human"``).
+
+    pygame is imported on first use, so envs that never show a window do not need it;
+    headless machines set ``SDL_VIDEODRIVER=dummy``.
+
+    :param title: the window's caption.
+    :param fps: frames per second the window is held to.
+    """
+
+    def __init__(self, title: str, fps: int) -> None:
+        self.title, self.fps = title, fps
+        self.screen = None
+        self.clock = None
+
+    def show(self, frame: np.ndarray) -> None:
+        import pygame
+
+        if self.screen is None:
+            pygame.init()
+            pygame.display.init()
+            pygame.display.set_caption(self.title)
+            self.screen = pygame.display.set_mode(frame.shape[1::-1])
+            self.clock = pygame.time.Clock()
+        pygame.event.pump()
+        surface = pygame.surfarray.make_surface(np.transpose(frame, (1, 0, 2)))
+        self.screen.blit(surface, (0, 0))
+        pygame.display.flip()
+        self.clock.tick(self.fps)
+
+    def close(self) -> None:
+        if self.screen is not None:
+            import pygame
+
+            pygame.display.quit()
+            pygame.quit()
+            self.screen = None

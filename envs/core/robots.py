@@ -17,7 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 import pymunk
 
-from envs.core.kinematics import bicycle_step, circle_step, unicycle_step
+from envs.core.kinematics import bicycle_step, circle_step, diff_drive_step
 from envs.core.units import DT, px
 
 NO_CIRCLES = np.zeros((0, 3))
@@ -222,22 +222,21 @@ class DiffDriveRobot(Robot):
         lo, hi = self.wheel_speed_range
         return self.wheel_radius * (hi - lo) / self.track
 
-    def wheel_speeds(self, u0: np.ndarray, u1: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Left and right wheel speeds [rad/s] for controls in [-1, 1]."""
+    def drive(self, x, y, phi, u0, u1) -> tuple[np.ndarray, ...]:
+        """One iteration for left/right controls ``u0, u1``: the new ``(x, y, phi)`` and the
+        body's linear and angular speed ``(v, w)`` [m/s, rad/s] (a compiled kernel)."""
         lo, hi = self.wheel_speed_range
-        scale = lambda u: lo + (np.clip(u, -1.0, 1.0) + 1.0) * (hi - lo) / 2  # noqa: E731
-        return scale(u0), scale(u1)
+        return diff_drive_step(
+            x, y, phi, u0, u1, lo, hi, self.wheel_radius, self.track, self.dt
+        )  # fmt: skip
 
     def velocities(self, u0: np.ndarray, u1: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Linear [m/s] and angular [rad/s] speed of the body for controls in [-1, 1]."""
-        left, right = self.wheel_speeds(u0, u1)
-        v = self.wheel_radius * (left + right) / 2
-        w = self.wheel_radius * (right - left) / self.track
-        return v, w
+        zero = np.zeros(np.shape(u0))
+        return self.drive(zero, zero, zero, np.asarray(u0, float), np.asarray(u1, float))[3:]
 
     def move(self, x, y, phi, u0, u1):
-        v, w = self.velocities(u0, u1)
-        return unicycle_step(x, y, phi, v, w, self.dt)
+        return self.drive(x, y, phi, u0, u1)[:3]
 
     def make_shape(self, body: pymunk.Body) -> pymunk.Shape:
         return pymunk.Poly(body, [tuple(p) for p in _p3dx_outline()])

@@ -24,8 +24,9 @@ def polygon_edges(polygons: list[np.ndarray] | np.ndarray) -> np.ndarray:
     if len(polygons) == 0:
         return NO_SEGMENTS
     if isinstance(polygons, np.ndarray):  # (n, k, 2): n polygons of k vertices
-        edges = np.stack([polygons, np.roll(polygons, -1, axis=1)], axis=2)
-        return edges.reshape(-1, 2, 2)
+        k = polygons.shape[1]
+        ends = np.stack([np.arange(k), (np.arange(k) + 1) % k], axis=1)
+        return polygons[:, ends].reshape(-1, 2, 2)
     return np.concatenate([np.stack([p, np.roll(p, -1, axis=0)], axis=1) for p in polygons])
 
 
@@ -71,15 +72,21 @@ class World:
         self.obstacles = list(polygons)
         self.obstacle_circles = circles.astype(float)
         self.obstacle_segments = polygon_edges(self.obstacles)
-        n = len(self.bodies)
-        k = self.robot.polygons(np.zeros((1, 3))).shape[1]
-        has_circle = len(self.robot.circles(np.zeros((1, 3))))
+        # a robot's rays ignore its own outline, so a lone robot's outline is never needed
+        n = len(self.bodies) if len(self.bodies) > 1 else 0
+        k = self.robot.polygons(np.zeros((1, 3))).shape[1] if n else 0
+        c = len(self.robot.circles(np.zeros((1, 3)))) if n else 0
+        static_s, static_c = len(self.obstacle_segments), len(circles)
+        self._segments = np.concatenate([self.obstacle_segments, np.zeros((n * k, 2, 2))])
+        self._circles = np.concatenate([self.obstacle_circles, np.zeros((n * c, 3))])
+        self._robot_segments = self._segments[static_s:]
+        self._robot_circles = self._circles[static_c:]
         self._segment_owner = np.concatenate(
-            [np.full(len(self.obstacle_segments), -1), np.repeat(np.arange(n), k)]
+            [np.full(static_s, -1), np.repeat(np.arange(n), k)]
         ).astype(np.int64)
-        self._circle_owner = np.concatenate(
-            [np.full(len(circles), -1), np.arange(n if has_circle else 0)]
-        ).astype(np.int64)
+        self._circle_owner = np.concatenate([np.full(static_c, -1), np.arange(n * c)]).astype(
+            np.int64
+        )
 
     def sensing_scene(self, pose: np.ndarray) -> tuple[np.ndarray, ...]:
         """What range sensors see: ``segments, segment_owner, circles, circle_owner``.
@@ -87,15 +94,11 @@ class World:
         :param pose: every robot's pose (n, 3), placed or not (robots that stopped
             still block beams).
         """
-        segments = self.obstacle_segments
-        edges = polygon_edges(self.robot.polygons(pose))
-        if len(edges):
-            segments = np.concatenate([segments, edges])
-        circles = self.obstacle_circles
-        robot_circles = self.robot.circles(pose)
-        if len(robot_circles):
-            circles = np.concatenate([circles, robot_circles]) if len(circles) else robot_circles
-        return segments, self._segment_owner, circles, self._circle_owner
+        if len(self._robot_segments):
+            self._robot_segments[:] = polygon_edges(self.robot.polygons(pose))
+        if len(self._robot_circles):
+            self._robot_circles[:] = self.robot.circles(pose)
+        return self._segments, self._segment_owner, self._circles, self._circle_owner
 
     def place(self, i: int, x: float, y: float, phi: float) -> None:
         """Put robot ``i`` at a pose at once (no motion, no collision check)."""
