@@ -205,9 +205,8 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
                 f"known: {sorted(NavigationParams.__dataclass_fields__)}"
             )
         if render_mode not in (None, *self.metadata["render_modes"]):
-            raise ValueError(
-                f"render_mode={render_mode!r} must be None or one of {self.metadata['render_modes']}"
-            )
+            modes = self.metadata["render_modes"]
+            raise ValueError(f"render_mode={render_mode!r} must be None or one of {modes}")
         self.window = HumanWindow(self.metadata["name"], self.metadata["render_fps"])
         self.params = NavigationParams(**kwargs)
         self.map = load_map(self.params.map_name)
