@@ -19,6 +19,8 @@ import numpy as np  # noqa: E402
 from matplotlib.patches import Circle, Polygon  # noqa: E402
 from stable_baselines3.common.monitor import load_results  # noqa: E402
 
+from envs.core.metrics import Metric  # noqa: E402
+
 PALETTE = ["tab:green", "tab:red", "tab:purple", "tab:orange", "tab:blue", "tab:brown"]
 
 
@@ -98,21 +100,24 @@ def training_log(run_dir: Path):
 
 def plot_training_curves(
     runs: list[tuple[str, Path]],
-    y: str,
+    metric: Metric | None,
     title: str,
     path: Path,
-    outcomes: tuple[str, ...] = (),
     window: int = 100,
+    x: str = "episodes",
+    by_agent: bool = False,
 ) -> None:
-    """Training curves of several runs in one panel.
+    """Training curves of several runs in one panel, rolling means of ``window`` episodes.
 
     :param runs: ``(label, run folder)`` pairs; runs without monitor files are skipped.
-    :param y: ``"reward"`` (episode reward against environment steps) or a rate's name,
-        its share of the last ``window`` episodes against training episodes.
+    :param metric: a declared metric (a rate: its share of episodes; a mean or time: the
+        value of its info key), or None for the episode reward.
     :param title: the figure's title.
     :param path: the PNG to write.
-    :param outcomes: for a rate, the outcomes it counts.
     :param window: episodes in each rolling mean.
+    :param x: ``episodes`` (training episodes; for a per-episode metric each env episode
+        once) or ``steps`` (environment agent-steps).
+    :param by_agent: one curve per robot (the monitor's ``agent`` column).
     """
     fig, ax = plt.subplots(figsize=(7, 4))
     for label, run in runs:
@@ -120,15 +125,25 @@ def plot_training_curves(
             log = training_log(run)
         except Exception:  # noqa: BLE001 - SB3 raises LoadMonitorResultsError or pandas errors
             continue
-        if y == "reward":
-            ax.plot(log["l"].cumsum(), log["r"].rolling(window, min_periods=1).mean(), label=label)
-        else:
-            hit = log["outcome"].isin(outcomes).astype(float)
-            ax.plot(
-                np.arange(1, len(log) + 1), hit.rolling(window, min_periods=1).mean(), label=label
-            )
-    ax.set_xlabel("environment steps" if y == "reward" else "training episodes")
-    ax.set_ylabel(f"episode reward (mean of {window})" if y == "reward" else f"{y} (last {window})")
+        groups = [(label, log)]
+        if by_agent and "agent" in log:
+            groups = [(f"{label}: {a}", part) for a, part in log.groupby("agent", sort=True)]
+        elif metric is not None and metric.per_episode and "agent" in log:
+            groups = [(label, log[log["agent"] == log["agent"].iloc[0]])]  # one row per episode
+        for name, part in groups:
+            if metric is None:
+                values = part["r"]
+            elif metric.kind == "rate":
+                values = part["outcome"].isin(metric.outcomes).astype(float)
+            else:
+                values = part[metric.key].astype(float)
+            scale = 100.0 if metric is not None and metric.shown_as_percent else 1.0
+            xs = part["l"].cumsum() if x == "steps" else np.arange(1, len(part) + 1)
+            ax.plot(xs, scale * values.rolling(window, min_periods=1).mean(), label=name)
+    ylabel = "episode reward" if metric is None else metric.name
+    unit = "%" if metric is not None and metric.shown_as_percent else ""
+    ax.set_xlabel("agent-steps" if x == "steps" else "training episodes")
+    ax.set_ylabel(f"{ylabel} {unit}(mean of {window})")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7)
     ax.set_title(title, fontsize=10)

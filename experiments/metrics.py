@@ -35,9 +35,16 @@ def lookup(env_id: str, name: str) -> Metric:
     return declared[base]
 
 
+def _robots(metric: Metric, episode: dict) -> list[dict]:
+    """The final infos the metric reads: every robot's, or one named agent's."""
+    if metric.agent is not None:
+        return [episode["robots"][metric.agent]] if metric.agent in episode["robots"] else []
+    return list(episode["robots"].values())
+
+
 def _timed(metric: Metric, episode: dict) -> list[float]:
     """A mean's or time's single values in one episode (once per episode or per robot)."""
-    robots = list(episode["robots"].values())
+    robots = _robots(metric, episode)
     chosen = robots[:1] if metric.per_episode else robots
     return [
         float(i[metric.key])
@@ -49,7 +56,7 @@ def _timed(metric: Metric, episode: dict) -> list[float]:
 def _values(metric: Metric, episode: dict) -> tuple[float, int]:
     """The episode's sum of the metric's values and how many values it has."""
     if metric.kind == "rate":
-        robots = episode["robots"].values()
+        robots = _robots(metric, episode)
         return float(sum(i["outcome"] in metric.outcomes for i in robots)), len(robots)
     values = _timed(metric, episode)
     return float(sum(values)), len(values)

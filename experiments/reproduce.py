@@ -9,8 +9,9 @@ and ``.csv`` (columns :data:`CSV_COLUMNS`), a trajectory figure per row
 curves. A spec lists any metrics its envs declare (``name`` or ``name@N``, the
 first N episodes); a row names its experiment, algorithm, shipped agent and the
 paper's values (a number, or a bound such as ``"> 0.5"``). A row may set its own
-``n_episodes`` (then the table says so). Everything is seeded: two runs write
-identical files.
+``n_episodes`` and ``env_kwargs`` (e.g. a test map; both shown in the table). A spec's
+``curves`` are training curves from the rows' monitor files. Everything is seeded:
+two runs write identical files.
 """
 
 import argparse
@@ -72,7 +73,12 @@ def config_file(row: dict) -> Path | None:
 
 
 def row_experiment(row: dict) -> Experiment:
-    return get_experiment(row["algo"], row["experiment"], config_file(row))
+    """The row's experiment; a row's own ``env_kwargs`` (e.g. a test map) override its config's."""
+    exp = get_experiment(row["algo"], row["experiment"], config_file(row))
+    if row.get("env_kwargs"):
+        exp.env_kwargs = {**exp.env_kwargs, **row["env_kwargs"]}
+        envs.make(exp.env_id, **exp.env_kwargs).close()  # a bad override fails here, by name
+    return exp
 
 
 def check_spec(spec: dict) -> None:
@@ -222,7 +228,9 @@ def table_markdown(spec: dict, results: list[RowResult]) -> str:
             f"## {res.spec['row']}",
             "",
             f"Agent `{res.spec['agent']}` ({res.spec['algo']}, experiment "
-            f"`{res.spec['experiment']}` on `{res.exp.env_id}`), {res.n_episodes} test episodes "
+            f"`{res.spec['experiment']}` on `{res.exp.env_id}`"
+            + "".join(f", {k}={v!r}" for k, v in (res.spec.get("env_kwargs") or {}).items())
+            + f"), {res.n_episodes} test episodes "
             f"(seeds {TEST_SEED}...{TEST_SEED + res.n_episodes - 1}).",
         ]
         if line := _training_line(res):
@@ -265,20 +273,32 @@ def _figures(spec: dict, results: list[RowResult], models: list, out: Path) -> l
             model, res.exp.env_id, res.exp.env_kwargs, count, TEST_SEED,
             normalizer=normalizer, record_trajectories=True,
         )  # fmt: skip
-        figure = out / "figures" / f"{spec['table']}_{res.spec['experiment']}_trajectories.png"
+        figure = out / "figures" / f"{spec['table']}_{_row_key(res.spec)}_trajectories.png"
         outcomes = envs.env_class(res.exp.env_id).outcomes
         plot_trajectories(shown, outcomes, f"{res.spec['row']} (first test seeds)", figure)
         written.append(figure)
     for curve in spec.get("curves", []):
         y = curve["y"]
-        runs = [(r.spec["row"], (ROOT / r.spec["agent"]).parent) for r in results]
-        outcomes = () if y == "reward" else lookup(results[0].exp.env_id, y).outcomes
-        figure = out / "figures" / f"{spec['table']}_training_{y}.png"
+        runs, seen = [], set()
+        for r in results:
+            run = (ROOT / r.spec["agent"]).parent
+            if run not in seen:
+                seen.add(run)
+                runs.append((r.spec.get("curve_label", r.spec["experiment"]), run))
+        metric = None if y == "reward" else lookup(results[0].exp.env_id, y)
+        figure = out / "figures" / f"{spec['table']}_training_{curve.get('name', y)}.png"
         plot_training_curves(
-            runs, y, curve.get("title", spec["title"]), figure, outcomes, curve.get("window", 100)
-        )
+            runs, metric, curve.get("title", spec["title"]), figure, curve.get("window", 100),
+            curve.get("x", "episodes"), curve.get("by_agent", False),
+        )  # fmt: skip
         written.append(figure)
     return written
+
+
+def _row_key(row: dict) -> str:
+    """The row's name in file names: its experiment, and its own map if it sets one."""
+    extra = "".join(f"_{v}" for v in (row.get("env_kwargs") or {}).values())
+    return f"{row['experiment']}{extra}"
 
 
 def reproduce(names: list[str] | None, n_episodes: int, out: Path) -> list[Path]:

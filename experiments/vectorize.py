@@ -61,6 +61,8 @@ class PerAgentBlackDeath(black_death_par):
             if agent in obss:
                 ended = terms[agent] or truncs[agent]
                 info = infos.get(agent, {})
+                if ended:
+                    info = {**info, "agent": agent}
                 if ended and not episode_over:
                     info = {**info, "terminal_observation": obss[agent]}
                     obs_out[agent] = np.zeros_like(obss[agent])
@@ -144,8 +146,11 @@ def make_parallel_env(env_id: str, env_kwargs: dict | None = None) -> ParallelEn
     return envs.make(env_id, **(env_kwargs or {}))
 
 
-MONITOR_KEYS = ("outcome",)
-"""Final-``info`` keys every monitor file records beside reward and length."""
+def monitor_keys(env_id: str) -> tuple[str, ...]:
+    """Final-``info`` keys the monitor files record beside reward and length: the outcome,
+    every key the env's metrics read, and (multi-robot) the robot's name."""
+    keys = ["outcome", *dict.fromkeys(m.key for m in envs.env_class(env_id).metrics if m.key)]
+    return (*keys, "agent") if envs.is_multi_agent(env_id) else tuple(keys)
 
 
 def make_vec_env(
@@ -176,7 +181,7 @@ def make_vec_env(
             seed=seed,
             env_kwargs=env_kwargs,
             monitor_dir=None if monitor_dir is None else str(monitor_dir),
-            monitor_kwargs={"info_keywords": MONITOR_KEYS},
+            monitor_kwargs={"info_keywords": monitor_keys(env_id)},
             vec_env_cls=SubprocVecEnv if num_cpus > 1 else DummyVecEnv,
         )
     env = PerAgentBlackDeath(make_parallel_env(env_id, env_kwargs))
@@ -184,7 +189,7 @@ def make_vec_env(
     concat = ss.concat_vec_envs_v1(markov, n_envs, num_cpus=num_cpus, base_class="gymnasium")
     monitor_file = None if monitor_dir is None else str(Path(monitor_dir) / "monitor.csv")
     venv = AgentVecMonitor(
-        SeededSB3VecEnv(concat), filename=monitor_file, info_keywords=MONITOR_KEYS
+        SeededSB3VecEnv(concat), filename=monitor_file, info_keywords=monitor_keys(env_id)
     )
     if seed is not None:
         venv.seed(seed)

@@ -84,3 +84,28 @@ oa_ppo_fixed: &oa_ppo
 oa_ppo_random:
   <<: *oa_ppo
   env_kwargs: {pairs: random}
+
+# Seed 003: PPO with a CNN and parameter sharing on the 20 x 20 coverage grid. The seed
+# gives the horizon (128), the minibatch (64), clip 0.2 and gamma 0.99, and 1500 training
+# episodes of 500 steps: 750k env steps, 2.25M agent-steps for three robots. The rest
+# are SB3 defaults (lr 3e-4, GAE 0.95) with 4 epochs (not 10: a CPU budget) and a small
+# entropy bonus.
+cov_fig4: &coverage
+  env: swarm_coverage_v0
+  env_kwargs: {map_name: fig4}
+  n_timesteps: !!float 2.25e6
+  policy: MlpPolicy
+  n_envs: 8
+  n_steps: 128
+  batch_size: 64
+  n_epochs: 4
+  learning_rate: !!float 3e-4
+  gamma: 0.99
+  gae_lambda: 0.95
+  clip_range: 0.2
+  ent_coef: 0.01
+  policy_kwargs: "dict(features_extractor_class=GridCNN, net_arch=[])"
+
+cov_random:                       # beyond the paper: a new random map every episode
+  <<: *coverage
+  env_kwargs: {map_name: random}

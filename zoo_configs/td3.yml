@@ -1,16 +1,18 @@
 # TD3 for seed 004 (one P3-DX avoiding obstacles), in the RL Zoo format. The seed
 # gives actor and critic MLPs of 200 and 100 ReLU units trained with Adam (SB3's
 # defaults for activation and optimiser); the rest are RL Zoo-like settings for small
-# continuous-control tasks. The entry keyed `swarmzoo/ObstacleAvoidance-v0` is what
-# the real RL Zoo reads:
+# continuous-control tasks, with 4 envs and 2 gradient steps per 4 env steps (half an
+# update per step: SB3's per-update overhead is about 5 ms on this CPU). The entry keyed
+# `swarmzoo/ObstacleAvoidance-v0` is what the real RL Zoo reads:
 #   python -m rl_zoo3.train --algo td3 --env swarmzoo/ObstacleAvoidance-v0 \
 #       --gym-packages envs -conf zoo_configs/td3.yml
 
 oa_td3_fixed: &oa_td3            # the seed's 15 start/goal pairs
   env: swarmzoo/ObstacleAvoidance-v0
   env_kwargs: {pairs: fixed}
-  n_timesteps: !!float 3e5
+  n_timesteps: !!float 2e5
   policy: MlpPolicy
+  n_envs: 4
   learning_rate: !!float 1e-3
   buffer_size: 300000
   learning_starts: 5000
@@ -18,7 +20,7 @@ oa_td3_fixed: &oa_td3            # the seed's 15 start/goal pairs
   gamma: 0.99
   tau: 0.005
   train_freq: 1
-  gradient_steps: 1
+  gradient_steps: 2
   noise_type: normal
   noise_std: 0.2
   policy_kwargs: "dict(net_arch=[200, 100])"
@@ -28,8 +30,9 @@ oa_td3_random:                    # a start and a goal drawn anywhere free, ever
   env_kwargs: {pairs: random}
 
 swarmzoo/ObstacleAvoidance-v0:     # the RL Zoo's own key: the same as oa_td3_fixed
-  n_timesteps: !!float 3e5
+  n_timesteps: !!float 2e5
   policy: MlpPolicy
+  n_envs: 4
   learning_rate: !!float 1e-3
   buffer_size: 300000
   learning_starts: 5000
@@ -37,7 +40,7 @@ swarmzoo/ObstacleAvoidance-v0:     # the RL Zoo's own key: the same as oa_td3_fi
   gamma: 0.99
   tau: 0.005
   train_freq: 1
-  gradient_steps: 1
+  gradient_steps: 2
   noise_type: normal
   noise_std: 0.2
   policy_kwargs: "dict(net_arch=[200, 100])"

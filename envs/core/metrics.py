@@ -28,6 +28,8 @@ class Metric:
     :param per_episode: ``mean``/``time``: ``key`` is the episode's figure, the same in every
         robot's info, so it is read once per episode; otherwise once per robot.
     :param percent: show the value as a percentage (rates always are).
+    :param agent: only this agent's info counts (a per-robot figure of a table).
+    :param unit: the unit shown after the value; a time defaults to seconds.
     """
 
     name: str
@@ -38,6 +40,8 @@ class Metric:
     key: str | None = None
     per_episode: bool = False
     percent: bool = False
+    agent: str | None = None
+    unit_name: str | None = None
 
     def __post_init__(self) -> None:
         if self.kind not in KINDS:
@@ -53,6 +57,8 @@ class Metric:
 
     @property
     def unit(self) -> str:
+        if self.unit_name is not None:
+            return self.unit_name
         return "s" if self.kind == "time" else ""
 
 

@@ -12,6 +12,7 @@ from pathlib import Path
 
 import numpy as np
 from gymnasium import spaces
+from numba import njit
 
 
 class ScriptedController:
@@ -134,3 +135,90 @@ class PotentialField(ScriptedController):
         left = np.clip((v - half) / s["wheel_radius"], lo, hi)
         right = np.clip((v + half) / s["wheel_radius"], lo, hi)
         return np.stack([2 * (left - lo) / (hi - lo) - 1, 2 * (right - lo) / (hi - lo) - 1], axis=1)
+
+
+@njit(cache=True)
+def _frontier_actions(obs: np.ndarray) -> np.ndarray:
+    """Frontier greedy on (n, 4, rows, cols) grid images: each robot heads for the nearest
+    uncovered cell it is closer to than any other robot (else the nearest uncovered),
+    along a shortest path round the other robots."""
+    n, _, rows, cols = obs.shape
+    moves = np.array([[-1, 0], [1, 0], [0, -1], [0, 1]])  # actions 1-4: up, down, left, right
+    actions = np.zeros(n, dtype=np.int64)
+    for k in range(n):
+        free = obs[k, 0] < 0.5
+        robots = np.argwhere(obs[k, 1] + obs[k, 2] > 0.5)
+        me = np.argwhere(obs[k, 1] > 0.5)[0]
+        dist = np.full((len(robots), rows, cols), 1 << 20, dtype=np.int64)
+        first = np.full((rows, cols), -1, dtype=np.int64)  # my first move towards each cell
+        for j in range(len(robots)):  # breadth-first distances from every robot
+            mine = robots[j, 0] == me[0] and robots[j, 1] == me[1]
+            queue = np.empty((rows * cols, 2), dtype=np.int64)
+            queue[0] = robots[j]
+            dist[j, robots[j, 0], robots[j, 1]] = 0
+            head, tail = 0, 1
+            while head < tail:
+                r, c = queue[head]
+                head += 1
+                for m in range(4):
+                    rr, cc = r + moves[m, 0], c + moves[m, 1]
+                    # my own paths go round the other robots, or two could block each other
+                    if not (0 <= rr < rows and 0 <= cc < cols) or not free[rr, cc]:
+                        continue
+                    if not (mine and obs[k, 2, rr, cc] > 0.5):
+                        if dist[j, rr, cc] > dist[j, r, c] + 1:
+                            dist[j, rr, cc] = dist[j, r, c] + 1
+                            queue[tail, 0], queue[tail, 1] = rr, cc
+                            tail += 1
+                            if mine:
+                                first[rr, cc] = m + 1 if dist[j, r, c] == 0 else first[r, c]
+        j_me = 0
+        for j in range(len(robots)):
+            if robots[j, 0] == me[0] and robots[j, 1] == me[1]:
+                j_me = j
+        best, best_any, action, action_any = 1 << 20, 1 << 20, 0, 0
+        for r in range(rows):
+            for c in range(cols):
+                d = dist[j_me, r, c]
+                if not free[r, c] or obs[k, 3, r, c] > 0.5 or d <= 0 or d >= 1 << 20:
+                    continue
+                closest = True
+                for j in range(len(robots)):
+                    if j != j_me and dist[j, r, c] < d:
+                        closest = False
+                if closest and d < best:
+                    best, action = d, first[r, c]
+                if d < best_any:
+                    best_any, action_any = d, first[r, c]
+        chosen = action if best < 1 << 20 else action_any
+        if chosen > 0:  # a cell another robot may enter too: the robot first in (row, col) goes
+            tr, tc = me[0] + moves[chosen - 1, 0], me[1] + moves[chosen - 1, 1]
+            for j in range(len(robots)):
+                rj, cj = robots[j, 0], robots[j, 1]
+                near = abs(rj - tr) + abs(cj - tc) == 1 and not (rj == me[0] and cj == me[1])
+                if near and (rj < me[0] or (rj == me[0] and cj < me[1])):
+                    chosen = 0
+        actions[k] = chosen
+    return actions
+
+
+class FrontierGreedy(ScriptedController):
+    """Grid coverage without learning: each robot walks (breadth-first) to the nearest
+    uncovered cell that no other robot is nearer to, else to the nearest uncovered cell;
+    where another robot could enter the same cell, the one first in (row, column) order
+    goes and the others wait. Reads only the 4-channel grid image."""
+
+    supported_action_spaces = (spaces.Discrete,)
+    gains: dict[str, float] = {}
+
+    def read_env(self, env) -> dict:
+        return {}
+
+    def act(self, obs: np.ndarray) -> np.ndarray:
+        return _frontier_actions(np.ascontiguousarray(obs, dtype=np.float32))
+
+    def predict(self, observation, state=None, episode_start=None, deterministic=True):
+        obs = np.asarray(observation, dtype=np.float32)
+        single = obs.ndim == 3
+        actions = self.act(obs[None] if single else obs)
+        return (actions[0] if single else actions), state

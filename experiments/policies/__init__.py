@@ -1,7 +1,8 @@
 """Custom SB3 feature extractors and policies, addressable by short name from the zoo configs."""
 
+from experiments.policies.grid_cnn import GridCNN
 from experiments.policies.laser_cnn import LaserCNN
 
-POLICY_CLASSES = {"LaserCNN": LaserCNN}
+POLICY_CLASSES = {"LaserCNN": LaserCNN, "GridCNN": GridCNN}
 """Short names resolved in configs (``policy``, ``features_extractor_class``, ...)."""
-FEATURES_EXTRACTORS = {"LaserCNN": LaserCNN}
+FEATURES_EXTRACTORS = {"LaserCNN": LaserCNN, "GridCNN": GridCNN}

@@ -1,0 +1,113 @@
+"""Seed 003's grid: each reward term on a hand-built grid, illegal moves, no shared cells,
+the completion bonus, and the stored test maps."""
+
+import numpy as np
+import pytest
+
+import envs
+from envs.core.grids import TEST_SEEDS, is_connected, load_grid, random_grid
+
+WAIT, UP, DOWN, LEFT, RIGHT = range(5)
+A, B, C = "robot_0", "robot_1", "robot_2"
+
+
+def at(cells, covered=None, **kwargs):
+    env = envs.make("swarm_coverage_v0", **kwargs)
+    options = {"cells": cells} if covered is None else {"cells": cells, "covered": covered}
+    env.reset(seed=0, options=options)
+    return env
+
+
+def test_each_reward_term():
+    env = at([[19, 0], [19, 5], [19, 10]])  # bottom row of fig4, all free
+    _, rew, *_ = env.step({A: UP, B: WAIT, C: DOWN})  # new cell / wait / off the grid
+    assert rew[A] == pytest.approx(1.0 - 0.05)
+    assert rew[B] == pytest.approx(-0.1)
+    assert rew[C] == pytest.approx(-0.5)
+    _, rew, *_ = env.step({A: DOWN, B: WAIT, C: WAIT})  # back to a covered cell: the move only
+    assert rew[A] == pytest.approx(-0.05)
+
+
+def test_illegal_moves_change_nothing():
+    env = at([[2, 3], [0, 0], [19, 19]])  # A just above the obstacle block at rows 3-4
+    before_pos, before_owner = env.pos.copy(), env.owner.copy()
+    _, rew, *_ = env.step({A: DOWN, B: UP, C: RIGHT})  # obstacle, top edge, right edge
+    assert all(r == pytest.approx(-0.5) for r in rew.values())
+    np.testing.assert_array_equal(env.pos, before_pos)
+    np.testing.assert_array_equal(env.owner, before_owner)
+
+
+def test_two_robots_never_share_a_cell():
+    env = at([[10, 0], [10, 2], [19, 19]])
+    _, rew, *_ = env.step({A: RIGHT, B: LEFT, C: WAIT})  # both want (10, 1): both refused
+    assert rew[A] == rew[B] == pytest.approx(-0.5)
+    env = at([[10, 0], [10, 1], [19, 19]])
+    _, rew, *_ = env.step({A: RIGHT, B: LEFT, C: WAIT})  # a swap: both refused
+    assert rew[A] == rew[B] == pytest.approx(-0.5)
+    env = at([[10, 0], [10, 1], [19, 19]])
+    env.step({A: RIGHT, B: RIGHT, C: WAIT})  # B leaves, A follows into its cell: allowed
+    assert env.pos.tolist()[:2] == [[10, 1], [10, 2]]
+    rng = np.random.default_rng(0)
+    env = envs.make("swarm_coverage_v0", map_name="random")
+    for episode in range(20):
+        env.reset(seed=episode)
+        while env.agents:
+            env.step({a: int(rng.integers(5)) for a in env.agents})
+            assert len({tuple(p) for p in env.pos}) == 3
+            assert not env.obstacles[tuple(env.pos.T)].any()
+
+
+def test_full_coverage_ends_the_episode_and_pays_every_robot_once():
+    env = envs.make("swarm_coverage_v0")
+    env.reset(seed=0)
+    covered = ~env.obstacles
+    covered[19, 1] = False  # all but one cell
+    env = at([[19, 0], [0, 0], [0, 19]], covered=covered)
+    _, rew, term, trunc, info = env.step({A: RIGHT, B: WAIT, C: WAIT})
+    assert rew[A] == pytest.approx(1.0 - 0.05 + 200)
+    assert rew[B] == rew[C] == pytest.approx(-0.1 + 200)
+    assert all(term.values()) and not any(trunc.values()) and env.agents == []
+    assert info[A]["outcome"] == "complete" and info[A]["completion"] == 1.0
+    assert info[B]["team_reward"] == pytest.approx(sum(rew.values()))
+    assert env.step({}) == ({}, {}, {}, {}, {})
+
+
+def test_timeout_after_max_steps():
+    env = at([[19, 0], [19, 5], [19, 10]], max_steps=3)
+    for _ in range(3):
+        _, _, term, trunc, info = env.step({A: WAIT, B: WAIT, C: WAIT})
+    assert all(trunc.values()) and not any(term.values())
+    assert info[A]["outcome"] == "timeout" and info[A]["episode_reward"] == pytest.approx(-0.3)
+    assert info[A]["steps"] == 3
+
+
+def test_observation_channels():
+    env = at([[19, 0], [19, 5], [19, 10]])
+    obs, *_ = env.step({A: WAIT, B: WAIT, C: WAIT})
+    o = obs[B]
+    assert o.shape == (4, 20, 20)
+    np.testing.assert_array_equal(o[0], env.obstacles)
+    assert o[1].sum() == 1 and o[1, 19, 5] == 1
+    assert o[2].sum() == 2 and o[2, 19, 0] == 1 and o[2, 19, 10] == 1
+    assert o[3].sum() == 3
+
+
+def test_stored_test_maps_are_the_seeded_draws_unchanged():
+    for k, seed in enumerate(TEST_SEEDS, start=1):
+        stored = load_grid(f"test{k}")
+        np.testing.assert_array_equal(stored, random_grid(np.random.default_rng(seed)))
+        assert is_connected(stored) and 0.09 <= stored.mean() <= 0.15
+    env = envs.make("swarm_coverage_v0", map_name="test")
+    env.reset(seed=4)
+    np.testing.assert_array_equal(env.obstacles, load_grid("test5"))
+
+
+def test_rgb_frame_paints_cells_by_robot():
+    env = envs.make("swarm_coverage_v0", render_mode="rgb_array")
+    env.reset(seed=1)
+    env.step({A: UP, B: UP, C: UP})
+    image = env.coverage_image()
+    owners = env.owner[env.owner > 0]
+    assert len(set(owners.tolist())) == 3
+    assert (image[env.obstacles] == 0).all()
+    assert env.render().shape == (480, 480, 3)
