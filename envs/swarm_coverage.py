@@ -57,7 +57,7 @@ METRICS = (
     Metric("team_reward", "mean", True, "the robots' rewards summed over the episode",
            key="team_reward", per_episode=True),
     *(Metric(f"reward_{name}", "mean", True, f"agent {name}'s total reward (seed Table 1)",
-             key="episode_reward", agent=agent) for name, agent in zip("ABC", AGENTS, strict=False)),
+             key="episode_reward", agent=f"robot_{i}") for i, name in enumerate("ABC")),
 )  # fmt: skip
 TEST_MAPS = tuple(f"test{k}" for k in range(1, 10))
 COLOURS = np.array([[220, 60, 60], [60, 90, 220], [40, 170, 70], [230, 160, 30],

@@ -64,10 +64,10 @@ def is_connected(obstacles: np.ndarray) -> bool:
         r, c = queue.popleft()
         for dr, dc in ((1, 0), (-1, 0), (0, 1), (0, -1)):
             rr, cc = r + dr, c + dc
-            if 0 <= rr < free.shape[0] and 0 <= cc < free.shape[1] and free[rr, cc]:
-                if not seen[rr, cc]:
-                    seen[rr, cc] = True
-                    queue.append((rr, cc))
+            inside = 0 <= rr < free.shape[0] and 0 <= cc < free.shape[1]
+            if inside and free[rr, cc] and not seen[rr, cc]:
+                seen[rr, cc] = True
+                queue.append((rr, cc))
     return bool(seen.sum() == free.sum())
 
 

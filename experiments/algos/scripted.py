@@ -165,13 +165,13 @@ def _frontier_actions(obs: np.ndarray) -> np.ndarray:
                     # my own paths go round the other robots, or two could block each other
                     if not (0 <= rr < rows and 0 <= cc < cols) or not free[rr, cc]:
                         continue
-                    if not (mine and obs[k, 2, rr, cc] > 0.5):
-                        if dist[j, rr, cc] > dist[j, r, c] + 1:
-                            dist[j, rr, cc] = dist[j, r, c] + 1
-                            queue[tail, 0], queue[tail, 1] = rr, cc
-                            tail += 1
-                            if mine:
-                                first[rr, cc] = m + 1 if dist[j, r, c] == 0 else first[r, c]
+                    blocked = mine and obs[k, 2, rr, cc] > 0.5
+                    if not blocked and dist[j, rr, cc] > dist[j, r, c] + 1:
+                        dist[j, rr, cc] = dist[j, r, c] + 1
+                        queue[tail, 0], queue[tail, 1] = rr, cc
+                        tail += 1
+                        if mine:
+                            first[rr, cc] = m + 1 if dist[j, r, c] == 0 else first[r, c]
         j_me = 0
         for j in range(len(robots)):
             if robots[j, 0] == me[0] and robots[j, 1] == me[1]:
