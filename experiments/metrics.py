@@ -57,6 +57,7 @@ def _values(metric: Metric, episode: dict) -> tuple[float, int]:
     """The episode's sum of the metric's values and how many values it has."""
     if metric.kind == "rate":
         robots = _robots(metric, episode)
+        robots = robots[:1] if metric.per_episode else robots
         return float(sum(i["outcome"] in metric.outcomes for i in robots)), len(robots)
     values = _timed(metric, episode)
     return float(sum(values)), len(values)

@@ -33,12 +33,13 @@ def polygon_edges(polygons: list[np.ndarray] | np.ndarray) -> np.ndarray:
 class World:
     """A pymunk space holding the map's obstacles and ``n_robots`` robots of one kind.
 
-    :param robot: the robot kind (all robots of a world share it).
-    :param n_robots: how many robots the world holds.
+    :param robot: the robot kind (all robots of a world share it); None for a world of
+        dynamic bodies only (added to ``space`` by their owners, e.g. a gripped assembly).
+    :param n_robots: how many kinematic robots the world holds.
     :param dt: the time step handed to ``Space.step`` [s].
     """
 
-    def __init__(self, robot: Robot, n_robots: int, dt: float) -> None:
+    def __init__(self, robot: Robot | None, n_robots: int, dt: float) -> None:
         self.robot = robot
         self.dt = dt
         self.space = pymunk.Space()

@@ -1,0 +1,537 @@
+"""``collective_transport_v0``: four robots carrying one heavy object past a V-shaped trap (seed 002).
+
+"Multi-agent reinforcement learning for non-convex obstacle navigation in collective
+transport" (seed 002), set up after the authors' public ARGoS code (REFERENCE.md):
+a 20 x 10 m arena (walls at +-9.9 / +-4.9 m), 10 ticks/s, at most 4500 ticks; four
+robots of radius 0.085 m gripping an object (r 0.5 m, 100 kg) 0.6 m from its centre,
+evenly spaced and facing it; the object starts at x in [-9.1, -5.9] and must come
+within 2 m of the goal (4.5, 0). The physics (one compound body, wheel traction,
+ground friction) is :mod:`envs.core.assembly`.
+
+Per robot and tick:
+- action: one of 9 wheel-speed increments, {-dv, 0, +dv} for each wheel (``3 i + j``: left
+  ``i``, right ``j``), the speeds clipped to [-v_max, v_max]; with messages the action is
+  ``MultiDiscrete([9, 4])``, the second part the symbol it sends;
+- observation (REFERENCE.md's list): goal distance and angle (robot frame), left and right
+  wheel speeds, object distance and angle, object-to-goal distance, 24 proximity readings
+  (range 1 m, 1 = nothing seen), then the symbols received at t-1, one-hot (zeros before
+  the first). Distances are divided by the arena's diagonal, angles by pi, speeds by v_max;
+- reward, shared by the team (the authors' code): ``r = -2 + cos(alpha)``, alpha the angle
+  between the object's displacement this tick and its direction to the goal (a still
+  object, moving less than 1e-6 m, counts cos = 0), and ``0`` on the tick of success or
+  timeout.
+
+Our choices where seed and code are silent or cannot hold:
+- wheel speeds in [-0.1, 0.1] m/s with increments 0.001 m/s (the summary's "0 to 10" and
+  "+-0.1" read as ARGoS's cm/s), reverse allowed: with speeds >= 0 the robot opposite the
+  pusher could only brake, and the gripped team could not move along any robot's axis;
+- messages: robot i's clockwise neighbour is robot i - 1 (robots are numbered
+  counter-clockwise); ``directed``: robot i hears robot i + 1, ``undirected``: i - 1 and
+  i + 1; a message sent at tick t is read at t + 1;
+- ``message_bonus`` (0: the paper) adds the seed's future work, a reward for messages tied
+  to the receiver's next action: the sender gets ``message_bonus * log(p(a'|m) / p(a'))``,
+  the pointwise mutual information between its symbol and the receiver's next motion
+  action, from counts that decay with a half-life of 1000 ticks;
+- the assembly starts turned by a random angle in [-45, 45] degrees (the code's start pose
+  is not published), y in [-4, 4] ([-1.6, 1.6] on the narrow arena).
+
+Layouts: ``baseline`` (no obstacles), ``obstacles`` (2 cylinders r 0.5 m at x in [-5, 0]),
+``nonconvex`` (the V: two 2 m walls at (0, +-0.7) turned -+45 degrees, apex towards the
+goal, open towards the start), ``nonconvex_random`` (the V moved onto the start-goal line,
+facing the start, at a random point of it), ``nonconvex_narrow`` (the V in an arena
+5 m wide north-south).
+"""
+
+import math
+from dataclasses import asdict, dataclass
+
+import gymnasium
+import numpy as np
+from gymnasium.utils import EzPickle, seeding
+from numba import njit
+from pettingzoo import ParallelEnv
+
+from envs.core.assembly import GripParams, GrippedAssembly
+from envs.core.metrics import Metric
+from envs.core.render import COLOURS, Canvas, HumanWindow
+from envs.core.sensors import RayScanner
+from envs.core.world import World
+
+LAYOUTS = ("baseline", "obstacles", "nonconvex", "nonconvex_random", "nonconvex_narrow")
+COMMS = ("none", "directed", "undirected")
+OUTCOMES = ("success", "timeout")
+METRICS = (
+    Metric("failure", "rate", False, "share of episodes that time out (Table I)",
+           outcomes=("timeout",), per_episode=True),
+    Metric("success", "rate", True, "share of episodes bringing the object home",
+           outcomes=("success",), per_episode=True),
+    Metric("team_reward", "mean", True, "the team's reward over the episode (Table I)",
+           key="team_reward", per_episode=True),
+    Metric("ticks", "time", False, "ticks to the goal, of the episodes that arrive",
+           key="steps", per_episode=True, outcomes=("success",), unit_name="ticks"),
+)  # fmt: skip
+DT = 0.1
+"""One tick [s] (10 ticks/s, the authors' ARGoS setup)."""
+N_SYMBOLS = 4
+WALL = 0.1
+
+
+@dataclass(frozen=True)
+class TransportParams:
+    """The environment's parameters (SI units).
+
+    :param layout: one of :data:`LAYOUTS`.
+    :param comm: ``none``, ``directed`` or ``undirected`` messages.
+    :param max_steps: ticks per episode (4500 = 450 s).
+    :param goal_radius: success when the object's centre is this close to the goal [m].
+    :param v_max: the wheel speed limit [m/s].
+    :param dv: a wheel action's speed increment [m/s].
+    :param n_proximity: proximity rays per robot (24).
+    :param proximity_range: [m] (1).
+    :param r_tick: the per-tick constant of the reward (-2).
+    :param w_align: the weight of cos(alpha) (1).
+    :param message_bonus: weight of the sender's mutual-information reward (0: none).
+    """
+
+    layout: str = "baseline"
+    comm: str = "none"
+    max_steps: int = 4500
+    goal_radius: float = 2.0
+    v_max: float = 0.1
+    dv: float = 0.001
+    n_proximity: int = 24
+    proximity_range: float = 1.0
+    r_tick: float = -2.0
+    w_align: float = 1.0
+    message_bonus: float = 0.0
+
+    def __post_init__(self) -> None:
+        if self.layout not in LAYOUTS:
+            raise ValueError(f"layout={self.layout!r} must be one of {LAYOUTS}")
+        if self.comm not in COMMS:
+            raise ValueError(f"comm={self.comm!r} must be one of {COMMS}")
+        ranges = {
+            "max_steps": (1, 1_000_000), "goal_radius": (0.1, 10.0), "v_max": (1e-3, 10.0),
+            "dv": (1e-5, 1.0), "n_proximity": (1, 360), "proximity_range": (0.01, 10.0),
+            "r_tick": (-1e3, 1e3), "w_align": (0.0, 1e3), "message_bonus": (0.0, 1e3),
+        }  # fmt: skip
+        for name, (lo, hi) in ranges.items():
+            value = getattr(self, name)
+            if (
+                isinstance(value, bool)
+                or not isinstance(value, int | float)
+                or not lo <= value <= hi
+            ):
+                raise ValueError(f"{name}={value!r} is out of range: it must be in [{lo}, {hi}]")
+        for name in ("max_steps", "n_proximity"):
+            if int(getattr(self, name)) != getattr(self, name):
+                raise ValueError(f"{name}={getattr(self, name)!r} must be a whole number")
+
+
+def v_walls(centre: np.ndarray, facing: float) -> list[np.ndarray]:
+    """The V: two 0.1 x 2 m walls, apex towards ``facing`` [rad], mouth the other way.
+
+    In its own frame (apex along +x) the walls are centred at (0, +-0.7) and turned by
+    -+45 degrees, as in the authors' commented-out geometry.
+    """
+    polygons = []
+    for side in (1, -1):
+        c0 = np.array([0.0, 0.7 * side])
+        along = np.array([math.cos(-side * math.pi / 4), math.sin(-side * math.pi / 4)])
+        across = np.array([-along[1], along[0]])
+        corners = [
+            c0 + a * along + b * across for a, b in ((-1, -0.05), (1, -0.05), (1, 0.05), (-1, 0.05))
+        ]
+        rot = np.array(
+            [[math.cos(facing), -math.sin(facing)], [math.sin(facing), math.cos(facing)]]
+        )
+        polygons.append(np.array([centre + rot @ p for p in corners]))
+    return polygons
+
+
+class CollectiveTransportEnv(ParallelEnv, EzPickle):
+    """Four robots gripping an object and carrying it to a goal (seed 002).
+
+    Every robot's final ``info`` holds ``outcome`` (``success`` or ``timeout``),
+    ``steps`` (ticks), ``team_reward`` and ``contact_ticks`` (ticks the assembly touched
+    a wall or an obstacle).
+
+    :param render_mode: None, ``"rgb_array"`` or ``"human"``.
+    :param record_trajectories: put the object's and each robot's path and the arena
+        (``scene``) in the final ``info``.
+    :param max_cycles: PettingZoo's name for ``max_steps``.
+    :param kwargs: the fields of :class:`TransportParams`.
+    """
+
+    metadata = {
+        "name": "collective_transport_v0",
+        "render_modes": ["human", "rgb_array"],
+        "is_parallelizable": True,
+        "render_fps": int(1 / DT),
+    }
+    params_class = TransportParams
+    outcomes = OUTCOMES
+    metrics = METRICS
+
+    @classmethod
+    def variants(cls) -> list[dict]:
+        """One constructor argument set per distinct setting, for conformance tests."""
+        return [{"layout": layout} for layout in LAYOUTS] + [
+            {"layout": "obstacles", "comm": c} for c in COMMS[1:]
+        ]
+
+    def __init__(
+        self,
+        render_mode: str | None = None,
+        record_trajectories: bool = False,
+        max_cycles: int | None = None,
+        **kwargs,
+    ) -> None:
+        EzPickle.__init__(
+            self, render_mode=render_mode, record_trajectories=record_trajectories,
+            max_cycles=max_cycles, **kwargs,
+        )  # fmt: skip
+        if max_cycles is not None:
+            if kwargs.get("max_steps", max_cycles) != max_cycles:
+                raise ValueError(f"max_cycles={max_cycles} and max_steps disagree; give one")
+            kwargs["max_steps"] = max_cycles
+        unknown = set(kwargs) - set(TransportParams.__dataclass_fields__)
+        if unknown:
+            raise ValueError(
+                f"unknown argument(s) {sorted(unknown)} for collective_transport_v0; "
+                f"known: {sorted(TransportParams.__dataclass_fields__)}"
+            )
+        if render_mode not in (None, *self.metadata["render_modes"]):
+            modes = self.metadata["render_modes"]
+            raise ValueError(f"render_mode={render_mode!r} must be None or one of {modes}")
+        self.params = p = TransportParams(**kwargs)
+        self.grip = GripParams()
+        self.render_mode, self.record_trajectories = render_mode, record_trajectories
+        self.max_steps = p.max_steps
+        self.window = HumanWindow(self.metadata["name"], self.metadata["render_fps"])
+        n = self.grip.n_robots
+        self.possible_agents = [f"robot_{i}" for i in range(n)]
+        self.agents: list[str] = []
+        self.half = (9.9, 2.4 if p.layout == "nonconvex_narrow" else 4.9)
+        self.goal = np.array([4.5, 0.0])
+        self.world = World(None, 0, DT)
+        self.assembly = GrippedAssembly(self.world.space, self.grip)
+        angles = 2 * np.pi * np.arange(p.n_proximity) / p.n_proximity
+        self.scanner = RayScanner(angles, np.zeros((p.n_proximity, 2)), p.proximity_range)
+        self.d_norm = float(np.hypot(2 * self.half[0], 2 * self.half[1]))
+        self.n_heard = {"none": 0, "directed": 1, "undirected": 2}[p.comm]
+        obs_dim = 7 + p.n_proximity + N_SYMBOLS * self.n_heard
+        low = np.full(obs_dim, 0.0, np.float32)
+        low[[1, 2, 3, 5]] = -1.0  # the angles and the wheel speeds are signed
+        self._observation_space = gymnasium.spaces.Box(low, np.ones(obs_dim, np.float32))
+        self._action_space = (
+            gymnasium.spaces.Discrete(9)
+            if p.comm == "none"
+            else gymnasium.spaces.MultiDiscrete([9, N_SYMBOLS])
+        )
+        self.np_random, _ = seeding.np_random(None)
+        self.wheels = np.zeros((n, 2))
+        self.heard = np.zeros((n, N_SYMBOLS * max(self.n_heard, 1)), np.float32)
+        self.sent = np.full(n, -1)
+        self.last_motion = np.zeros(n, dtype=np.int64)
+        self.mi_counts = np.full((N_SYMBOLS, 9), 1.0)  # (symbol, receiver's next action)
+        self.steps, self.team_return, self.contact_ticks = 0, 0.0, 0
+        self.paths: list[list] = []
+        self.proximity = np.ones((n, p.n_proximity))
+        self._was_reset = False
+        self._owner = np.arange(n, dtype=np.int64)
+        self._no_pose = np.zeros((0, 3))
+        self._circle_owner = self._owner
+
+    def observation_space(self, agent: str) -> gymnasium.spaces.Box:
+        return self._observation_space
+
+    def action_space(self, agent: str) -> gymnasium.spaces.Space:
+        return self._action_space
+
+    # --- reset -------------------------------------------------------------------------------
+    def reset(self, seed: int | None = None, options: dict | None = None):
+        """Start an episode. ``options={"start": (x, y, angle)}`` places the assembly
+        exactly; ``options={"v": (x, y, facing)}`` puts the V there (hand-made situations)."""
+        if seed is not None:
+            self.np_random, _ = seeding.np_random(seed)
+        options = options or {}
+        rng, (hx, hy) = self.np_random, self.half
+        y_span = hy - 0.9 if self.params.layout != "nonconvex_narrow" else hy - 0.8
+        start = np.array([rng.uniform(-9.1, -5.9), rng.uniform(-y_span, y_span),
+                          rng.uniform(-np.pi / 4, np.pi / 4)])  # fmt: skip
+        if "start" in options:
+            start = np.asarray(options["start"], dtype=float)
+        polygons, circles = self._layout(start, options)
+        self.world.set_obstacles(self._arena() + polygons, circles)
+        # the circles the rays see: obstacles and the object (owner -1), robot i (owner i)
+        self._circle_owner = np.concatenate([np.full(len(circles) + 1, -1), self._owner])
+        self.assembly.place(*start)
+        self.wheels[:] = 0.0
+        self.heard[:] = 0.0
+        self.sent[:] = -1
+        self.last_motion[:] = 4  # "no change"
+        self.steps, self.team_return, self.contact_ticks = 0, 0.0, 0
+        self.agents = self.possible_agents[:]
+        self._was_reset = True
+        self.proximity = self._scan()
+        if self.record_trajectories:
+            poses = self.assembly.poses
+            self.paths = [[self.assembly.centre]] + [[q[:2].copy()] for q in poses]
+        if self.render_mode == "human":
+            self.render()
+        obs = self._observe()
+        return dict(zip(self.agents, obs, strict=True)), {a: {} for a in self.agents}
+
+    def _arena(self) -> list[np.ndarray]:
+        hx, hy, t = self.half[0], self.half[1], WALL
+        box = lambda x0, y0, x1, y1: np.array([[x0, y0], [x1, y0], [x1, y1], [x0, y1]])  # noqa: E731
+        return [box(-hx - t, -hy - t, hx + t, -hy), box(-hx - t, hy, hx + t, hy + t),
+                box(-hx - t, -hy, -hx, hy), box(hx, -hy, hx + t, hy)]  # fmt: skip
+
+    def _layout(self, start: np.ndarray, options: dict) -> tuple[list, np.ndarray]:
+        layout, rng = self.params.layout, self.np_random
+        if "v" in options:
+            x, y, facing = options["v"]
+            return v_walls(np.array([x, y]), facing), np.zeros((0, 3))
+        if layout == "baseline":
+            return [], np.zeros((0, 3))
+        if layout == "obstacles":
+            return [], np.array([[rng.uniform(-5, 0), rng.uniform(-4, 4), 0.5] for _ in range(2)])
+        if layout in ("nonconvex", "nonconvex_narrow"):
+            return v_walls(np.zeros(2), 0.0), np.zeros((0, 3))
+        # nonconvex_random: on the start-goal line, between 40 % and 75 % of the way, facing the start
+        towards = self.goal - start[:2]
+        centre = start[:2] + rng.uniform(0.4, 0.75) * towards
+        return v_walls(centre, math.atan2(towards[1], towards[0])), np.zeros((0, 3))
+
+    # --- step --------------------------------------------------------------------------------
+    def step(self, actions: dict):
+        if not self._was_reset:
+            raise RuntimeError("collective_transport_v0: call reset() before step()")
+        if not self.agents:  # the episode is over: PettingZoo's empty step
+            return {}, {}, {}, {}, {}
+        p, names = self.params, self.agents
+        try:
+            acts = [actions[a] for a in names]
+        except KeyError as exc:
+            raise KeyError(f"no action given for active agent {exc}") from None
+        if self.n_heard:
+            pairs = np.array([np.ravel(a)[:2] for a in acts], dtype=np.int64)
+            motion, symbols = pairs[:, 0], pairs[:, 1]
+            bonus = self._message_bonus(motion)
+        else:
+            motion, symbols = np.array([int(a) for a in acts], dtype=np.int64), None
+            bonus = 0.0
+        wheel_increments(self.wheels, motion, p.dv, p.v_max)
+        before = self.assembly.centre
+        self.assembly.step(self.wheels, DT)
+        after = self.assembly.centre
+        self.steps += 1
+        if self._touching():
+            self.contact_ticks += 1
+        success = np.hypot(*(after - self.goal)) < p.goal_radius
+        timeout = not success and self.steps >= self.max_steps
+        reward = (
+            0.0
+            if success or timeout
+            else reward_tick(before, after, self.goal, p.r_tick, p.w_align)
+        )
+        self.team_return += reward
+        if self.n_heard:
+            self.heard[:] = heard_messages(symbols, self.n_heard, N_SYMBOLS)
+            self.sent, self.last_motion = symbols, motion
+        self.proximity = self._scan()
+        if self.record_trajectories:
+            self.paths[0].append(after.copy())
+            for i, pose in enumerate(self.assembly.poses):
+                self.paths[i + 1].append(pose[:2].copy())
+        infos = {a: {} for a in names}
+        if success or timeout:
+            outcome = "success" if success else "timeout"
+            infos = {a: self._final_info(i, outcome) for i, a in enumerate(names)}
+            self.agents = []
+        obs = self._observe()
+        if self.render_mode == "human":
+            self.render()
+        rewards = (reward + np.zeros(len(names)) + bonus).tolist()
+        return (
+            dict(zip(names, obs, strict=True)),
+            dict(zip(names, rewards, strict=True)),
+            dict.fromkeys(names, bool(success)),
+            dict.fromkeys(names, bool(timeout)),
+            infos,
+        )
+
+    def _message_bonus(self, motion: np.ndarray) -> np.ndarray:
+        """The senders' pointwise mutual information with their receivers' action now."""
+        bonus = np.zeros(len(motion))
+        if self.params.message_bonus == 0.0 or self.sent[0] < 0:
+            return bonus
+        n = len(motion)
+        self.mi_counts *= 0.5 ** (1 / 1000)
+        for i in range(n):
+            for j in self._receivers(i):
+                self.mi_counts[self.sent[i], motion[j]] += 1.0
+                joint = self.mi_counts[self.sent[i], motion[j]] / self.mi_counts.sum()
+                p_m = self.mi_counts[self.sent[i]].sum() / self.mi_counts.sum()
+                p_a = self.mi_counts[:, motion[j]].sum() / self.mi_counts.sum()
+                bonus[i] += self.params.message_bonus * math.log(joint / (p_m * p_a))
+        return bonus
+
+    def _receivers(self, i: int) -> list[int]:
+        n = len(self.possible_agents)
+        return [(i - 1) % n] if self.n_heard == 1 else [(i - 1) % n, (i + 1) % n]
+
+    def _touching(self) -> bool:
+        """Whether the assembly touches a wall or an obstacle (pymunk's arbiters of the step)."""
+        touching = []
+        self.assembly.body.each_arbiter(lambda arbiter: touching.append(True))
+        return bool(touching)
+
+    def _final_info(self, i: int, outcome: str) -> dict:
+        info = {
+            "outcome": outcome,
+            "is_success": outcome == "success",
+            "steps": self.steps,
+            "team_reward": self.team_return,
+            "contact_ticks": self.contact_ticks,
+        }
+        if self.record_trajectories:
+            info.update(trajectory=np.array(self.paths[i + 1]), scene=self.scene(),
+                        object_trajectory=np.array(self.paths[0]), goal=self.goal.copy())  # fmt: skip
+        return info
+
+    def scene(self) -> dict:
+        """The arena for figures: ``size``, ``origin``, ``polygons``, ``circles``, the goal zone."""
+        return {
+            "size": (2 * self.half[0], 2 * self.half[1]),
+            "origin": (-self.half[0], -self.half[1]),
+            "polygons": [q.copy() for q in self.world.obstacles[4:]],
+            "circles": self.world.obstacle_circles.copy(),
+            "goal_zone": (*self.goal, self.params.goal_radius),
+        }
+
+    # --- observation -------------------------------------------------------------------------
+    def _scan(self) -> np.ndarray:
+        segments, seg_owner, circles, _ = self.world.sensing_scene(self._no_pose)
+        team = self.assembly.team_circles
+        all_circles = np.concatenate([circles, team]) if len(circles) else team
+        owners = self._circle_owner
+        return self.scanner.scan(
+            self.assembly.poses, segments, seg_owner, all_circles, owners, self._owner
+        )
+
+    def _observe(self) -> np.ndarray:
+        p = self.params
+        return observation(
+            self.assembly.poses, self.assembly.team_circles[0, :2], self.goal, self.wheels,
+            self.proximity, self.heard, self.n_heard, p.v_max, p.proximity_range, self.d_norm,
+        )  # fmt: skip
+
+    # --- rendering, benchmarking -------------------------------------------------------------
+    def render(self) -> np.ndarray | None:
+        if self.render_mode is None:
+            return None
+        canvas = Canvas((2 * self.half[0], 2 * self.half[1]), (-self.half[0], -self.half[1]))
+        canvas.obstacles(self.world)
+        canvas.circle(self.goal, self.params.goal_radius, outline=COLOURS["goal"], width=2)
+        centre = self.assembly.centre
+        canvas.circle(centre, self.grip.object_radius, fill=(80, 180, 90))
+        poses = self.assembly.poses
+        canvas.rays(self.scanner, poses, self.proximity, np.ones(len(poses), bool))
+        for i, (x, y, phi) in enumerate(poses):
+            canvas.circle((x, y), self.grip.robot_radius, fill=(50, 90, 220))
+            nose = np.array([x, y]) + 0.15 * np.array([math.cos(phi), math.sin(phi)])
+            canvas.line([x, y], nose, (0, 0, 0), width=2)
+            canvas.text([x, y], str(i), (0, 0, 0))
+        frame = canvas.array()
+        if self.render_mode == "human":
+            self.window.show(frame)
+            return None
+        return frame
+
+    def raw_step(self) -> None:
+        """The scene's cost alone: the drive solve, one pymunk step, the 96 proximity rays."""
+        self.wheels[:] = self.params.v_max
+        self.wheels[0] = -self.params.v_max
+        self.assembly.step(self.wheels, DT)
+        self._scan()
+
+    def close(self) -> None:
+        self.window.close()
+
+    def describe(self) -> dict:
+        """The parameters in force, for configs and result files."""
+        return asdict(self.params)
+
+
+@njit(cache=True)
+def reward_tick(before, after, goal, r_tick, w_align) -> float:
+    """The authors' reward: r_tick + w_align cos(angle between the displacement and the goal)."""
+    dx, dy = after[0] - before[0], after[1] - before[1]
+    gx, gy = goal[0] - before[0], goal[1] - before[1]
+    moved, away = math.hypot(dx, dy), math.hypot(gx, gy)
+    if moved < 1e-6 or away < 1e-12:
+        return r_tick
+    return r_tick + w_align * (dx * gx + dy * gy) / (moved * away)
+
+
+@njit(cache=True)
+def heard_messages(symbols, n_heard, n_symbols):
+    """One-hot symbols each robot hears: from i + 1 (directed), or i - 1 and i + 1."""
+    n = symbols.shape[0]
+    out = np.zeros((n, n_symbols * n_heard), dtype=np.float32)
+    for i in range(n):
+        for k in range(n_heard):
+            source = (i + 1) % n if n_heard == 1 or k == 1 else (i - 1) % n
+            out[i, k * n_symbols + symbols[source]] = 1.0
+    return out
+
+
+@njit(cache=True)
+def observation(poses, centre, goal, wheels, proximity, heard, n_heard, v_max, prox_range, d_norm):
+    """Per robot: goal distance and angle, wheels, object distance and angle, object-to-goal
+    distance, proximity, messages (float32, normalised as the module says)."""
+    n, n_prox = proximity.shape
+    obs = np.empty((n, 7 + n_prox + heard.shape[1] * (n_heard > 0)), dtype=np.float32)
+    object_goal = math.hypot(goal[0] - centre[0], goal[1] - centre[1])
+    for i in range(n):
+        x, y, phi = poses[i, 0], poses[i, 1], poses[i, 2]
+        gx, gy, ox, oy = goal[0] - x, goal[1] - y, centre[0] - x, centre[1] - y
+        obs[i, 0] = min(math.hypot(gx, gy) / d_norm, 1.0)
+        obs[i, 1] = ((math.atan2(gy, gx) - phi + math.pi) % (2 * math.pi) - math.pi) / math.pi
+        obs[i, 2] = wheels[i, 0] / v_max
+        obs[i, 3] = wheels[i, 1] / v_max
+        obs[i, 4] = min(math.hypot(ox, oy) / d_norm, 1.0)
+        obs[i, 5] = ((math.atan2(oy, ox) - phi + math.pi) % (2 * math.pi) - math.pi) / math.pi
+        obs[i, 6] = min(object_goal / d_norm, 1.0)
+        for k in range(n_prox):
+            obs[i, 7 + k] = proximity[i, k] / prox_range
+        if n_heard > 0:
+            for k in range(heard.shape[1]):
+                obs[i, 7 + n_prox + k] = heard[i, k]
+    return obs
+
+
+raw_env = CollectiveTransportEnv
+
+
+def parallel_env(**kwargs) -> CollectiveTransportEnv:
+    """PettingZoo-style constructor: ``collective_transport_v0.parallel_env(...)``."""
+    return CollectiveTransportEnv(**kwargs)
+
+
+def env(**kwargs):
+    """The AEC version (PettingZoo's ``env()``), through ``parallel_to_aec``."""
+    from pettingzoo.utils.conversions import parallel_to_aec
+
+    return parallel_to_aec(parallel_env(**kwargs))
+
+
+@njit(cache=True)
+def wheel_increments(wheels, motion, dv, v_max):
+    """Action ``3 i + j``: the left wheel changes by (i - 1) dv, the right by (j - 1) dv, clipped."""
+    for k in range(motion.shape[0]):
+        wheels[k, 0] = min(max(wheels[k, 0] + (motion[k] // 3 - 1) * dv, -v_max), v_max)
+        wheels[k, 1] = min(max(wheels[k, 1] + (motion[k] % 3 - 1) * dv, -v_max), v_max)
