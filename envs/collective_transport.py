@@ -1,4 +1,4 @@
-"""``collective_transport_v0``: four robots carrying one heavy object past a V-shaped trap (seed 002).
+"""``collective_transport_v0``: four robots carry a heavy object past a V-shaped trap (seed 002).
 
 "Multi-agent reinforcement learning for non-convex obstacle navigation in collective
 transport" (seed 002), set up after the authors' public ARGoS code (REFERENCE.md):
@@ -256,7 +256,7 @@ class CollectiveTransportEnv(ParallelEnv, EzPickle):
         if seed is not None:
             self.np_random, _ = seeding.np_random(seed)
         options = options or {}
-        rng, (hx, hy) = self.np_random, self.half
+        rng, hy = self.np_random, self.half[1]
         y_span = hy - 0.9 if self.params.layout != "nonconvex_narrow" else hy - 0.8
         start = np.array([rng.uniform(-9.1, -5.9), rng.uniform(-y_span, y_span),
                           rng.uniform(-np.pi / 4, np.pi / 4)])  # fmt: skip
@@ -300,7 +300,7 @@ class CollectiveTransportEnv(ParallelEnv, EzPickle):
             return [], np.array([[rng.uniform(-5, 0), rng.uniform(-4, 4), 0.5] for _ in range(2)])
         if layout in ("nonconvex", "nonconvex_narrow"):
             return v_walls(np.zeros(2), 0.0), np.zeros((0, 3))
-        # nonconvex_random: on the start-goal line, between 40 % and 75 % of the way, facing the start
+        # nonconvex_random: on the start-goal line, 40 % to 75 % of the way, facing the start
         towards = self.goal - start[:2]
         centre = start[:2] + rng.uniform(0.4, 0.75) * towards
         return v_walls(centre, math.atan2(towards[1], towards[0])), np.zeros((0, 3))
@@ -398,8 +398,12 @@ class CollectiveTransportEnv(ParallelEnv, EzPickle):
             "contact_ticks": self.contact_ticks,
         }
         if self.record_trajectories:
-            info.update(trajectory=np.array(self.paths[i + 1]), scene=self.scene(),
-                        object_trajectory=np.array(self.paths[0]), goal=self.goal.copy())  # fmt: skip
+            info.update(
+                trajectory=np.array(self.paths[i + 1]),
+                scene=self.scene(),
+                object_trajectory=np.array(self.paths[0]),
+                goal=self.goal.copy(),
+            )
         return info
 
     def scene(self) -> dict:
@@ -531,7 +535,7 @@ def env(**kwargs):
 
 @njit(cache=True)
 def wheel_increments(wheels, motion, dv, v_max):
-    """Action ``3 i + j``: the left wheel changes by (i - 1) dv, the right by (j - 1) dv, clipped."""
+    """Action ``3 i + j``: the left wheel changes by (i - 1) dv, the right by (j - 1) dv."""
     for k in range(motion.shape[0]):
         wheels[k, 0] = min(max(wheels[k, 0] + (motion[k] // 3 - 1) * dv, -v_max), v_max)
         wheels[k, 1] = min(max(wheels[k, 1] + (motion[k] % 3 - 1) * dv, -v_max), v_max)
