@@ -35,6 +35,7 @@ from stable_baselines3.common.noise import NormalActionNoise, OrnsteinUhlenbeckA
 
 import envs
 import experiments
+from experiments.algos import NAMED
 from experiments.paths import CONFIG_DIR
 from experiments.policies import POLICY_CLASSES
 from experiments.registry import check_action_space, get_algo
@@ -53,6 +54,7 @@ NAMES: dict[str, object] = {
     "NormalActionNoise": NormalActionNoise,
     "OrnsteinUhlenbeckActionNoise": OrnsteinUhlenbeckActionNoise,
     **POLICY_CLASSES,
+    **NAMED,
 }
 """Short names a config may use without a dotted path (the RL Zoo's, and ours)."""
 EVAL_NAMESPACE = {

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 from gymnasium import spaces
 from stable_baselines3 import A2C, DDPG, DQN, PPO, SAC, TD3
 
-from experiments.algos import ALGO_CLASSES
+from experiments.algos import ACTION_SPACES, ALGO_CLASSES
 
 ANY_SPACE = (spaces.Space,)
 SB3_METHODS = ("learn", "predict", "save", "load")
@@ -76,4 +76,4 @@ def check_action_space(name: str, action_space: spaces.Space, env_id: str) -> No
 
 
 for _name, _cls in ALGO_CLASSES.items():
-    register_algo(_name, _cls)
+    register_algo(_name, _cls, ACTION_SPACES.get(_name))

@@ -43,6 +43,7 @@ class World:
         self.robot = robot
         self.dt = dt
         self.space = pymunk.Space()
+        self.space.collision_slop = 1e-3  # pymunk's default, 0.1, is 10 cm in our SI world
         self.bodies: list[pymunk.Body] = []
         self.shapes: list[pymunk.Shape] = []
         self.robot_of_shape: dict[pymunk.Shape, int] = {}

@@ -1,6 +1,19 @@
 """Algorithms SB3 lacks, each SB3-style (``learn`` / ``predict`` / ``save`` / ``load``)."""
 
-from experiments.algos.scripted import FrontierGreedy, PotentialField
+from gymnasium import spaces
 
-ALGO_CLASSES = {"potential_field": PotentialField, "frontier_greedy": FrontierGreedy}
+from experiments.algos.dqn_family import DoubleDQN, HorizonReplayBuffer, MessageDDQN
+from experiments.algos.scripted import FrontierGreedy, PotentialField, TransportField
+
+ALGO_CLASSES = {
+    "potential_field": PotentialField,
+    "frontier_greedy": FrontierGreedy,
+    "transport_field": TransportField,
+    "ddqn": DoubleDQN,
+    "message_ddqn": MessageDDQN,
+}
 """Registered by :mod:`experiments.registry` under these names."""
+ACTION_SPACES = {"ddqn": (spaces.Discrete,)}
+"""Action spaces of classes that do not declare ``supported_action_spaces`` themselves."""
+NAMED = {"HorizonReplayBuffer": HorizonReplayBuffer}
+"""Short names configs may use for these classes."""

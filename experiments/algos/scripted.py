@@ -222,3 +222,56 @@ class FrontierGreedy(ScriptedController):
         single = obs.ndim == 3
         actions = self.act(obs[None] if single else obs)
         return (actions[0] if single else actions), state
+
+
+class TransportField(ScriptedController):
+    """Collective transport without learning: every robot steers its wheels towards the speed
+    its share of a potential field asks of it. The field is the goal's pull (a unit vector
+    along the goal's bearing in the robot's frame) plus a push away from each proximity
+    reading closer than ``influence``; a robot's wheels aim at ``v_max`` times the field's
+    component along its heading, one increment a tick, so the team drives the object along
+    the field without turning it. It is trapped by the V, as potential fields are.
+    Reads the env's observation only (goal and object angles, wheel speeds, proximity);
+    rays within 60 degrees of the object's bearing, which see the object, are ignored.
+
+    :param k_rep: push per metre inside ``influence``.
+    :param influence: proximity range within which obstacles push [m].
+    """
+
+    supported_action_spaces = (spaces.Discrete, spaces.MultiDiscrete)
+    gains = {"k_rep": 1.5, "influence": 0.6}
+
+    def read_env(self, env) -> dict:
+        if env is None:
+            raise ValueError("TransportField needs the env to read its sensors from")
+        params = self._attr(env, "params")
+        return {
+            "n_proximity": int(params.n_proximity),
+            "proximity_range": float(params.proximity_range),
+            "multi_discrete": isinstance(self._attr(env, "_action_space"), spaces.MultiDiscrete),
+        }
+
+    def act(self, obs: np.ndarray) -> np.ndarray:
+        s = self.settings
+        n = s["n_proximity"]
+        bearing = obs[:, 1] * np.pi
+        field = np.stack([np.cos(bearing), np.sin(bearing)], axis=1)
+        ranges = obs[:, 7 : 7 + n] * s["proximity_range"]
+        angles = 2 * np.pi * np.arange(n) / n
+        push = np.where(ranges < s["influence"], s["k_rep"] * (s["influence"] - ranges), 0.0)
+        towards_object = np.abs(np.angle(np.exp(1j * (angles[None] - obs[:, 5:6] * np.pi))))
+        push[towards_object < np.radians(60)] = 0.0  # these rays see the gripped object
+        field -= push @ np.stack([np.cos(angles), np.sin(angles)], axis=1)
+        target = np.clip(field[:, 0], -1.0, 1.0)  # along the heading, as a share of v_max
+        steps = [np.where(w < target - 0.005, 2, np.where(w > target + 0.005, 0, 1))
+                 for w in (obs[:, 2], obs[:, 3])]  # fmt: skip
+        motion = 3 * steps[0] + steps[1]
+        if s["multi_discrete"]:
+            return np.stack([motion, np.zeros_like(motion)], axis=1)
+        return motion
+
+    def predict(self, observation, state=None, episode_start=None, deterministic=True):
+        obs = np.asarray(observation, dtype=np.float32)
+        single = obs.ndim == 1
+        actions = self.act(obs[None] if single else obs)
+        return (actions[0] if single else actions), state

@@ -1,0 +1,203 @@
+"""Seed 002: the rigid grip, contacts, the drive, messages, and the DQN family's pieces."""
+
+import math
+
+import numpy as np
+import pytest
+import torch as th
+
+import envs
+from envs.collective_transport import v_walls
+
+STAY = 4  # both wheels unchanged
+FORWARD, BACKWARD = 8, 0  # both wheels +dv, both -dv
+
+
+def team_geometry(env):
+    """Each robot's distance from the object's centre and its heading relative to the object."""
+    body = env.assembly.body
+    centre = np.array(body.local_to_world(env.assembly.shapes[0].offset))
+    out = []
+    for shape, heading in zip(env.assembly.shapes[1:], env.assembly.robot_headings, strict=True):
+        p = np.array(body.local_to_world(shape.offset))
+        bearing = math.atan2(*(centre - p)[::-1])
+        out.append(
+            (np.hypot(*(p - centre)), (body.angle + heading - bearing + np.pi) % (2 * np.pi))
+        )
+    return np.array(out)
+
+
+def test_grip_stays_rigid_through_random_ticks_and_wall_contacts():
+    env = envs.make("collective_transport_v0", layout="nonconvex", max_steps=10_000)
+    env.reset(seed=0, options={"start": (-9.0, 4.0, 0.3)})  # next to two walls
+    start = team_geometry(env)
+    rng = np.random.default_rng(0)
+    into_corner = {"robot_0": FORWARD, "robot_1": BACKWARD, "robot_2": BACKWARD, "robot_3": FORWARD}
+    contacts = 0
+    for t in range(10_000):  # towards the north-west corner, then at random, in bursts
+        random = {a: int(rng.integers(9)) for a in env.agents}
+        env.step(into_corner if (t // 500) % 2 == 0 else random)
+        contacts += env._touching()
+        now = team_geometry(env)
+        assert np.abs(now[:, 0] - start[:, 0]).max() < 1e-3
+        assert np.abs(now[:, 1] - start[:, 1]).max() < 0.01
+    assert contacts > 100  # the ticks included contacts with walls
+
+
+def test_nothing_tunnels_into_the_v():
+    env = envs.make("collective_transport_v0", layout="nonconvex")
+    env.reset(seed=0, options={"start": (-3.0, 0.0, math.pi / 4)})  # in the V's mouth
+    walls = v_walls(np.zeros(2), 0.0)
+    for _ in range(600):  # diagonal full push towards +x, into the apex
+        env.step({"robot_0": BACKWARD, "robot_1": FORWARD, "robot_2": FORWARD, "robot_3": BACKWARD})
+        for x, y, r in env.assembly.team_circles:
+            for wall in walls:
+                assert _circle_polygon_depth(np.array([x, y]), r, wall) < 0.01
+    assert env.assembly.centre[0] < 0.5  # stopped by the V
+
+
+def _circle_polygon_depth(centre, r, polygon) -> float:
+    """How deep a circle reaches into a convex polygon [m] (0 when apart)."""
+    edges = np.roll(polygon, -1, axis=0) - polygon
+    normals = np.stack([edges[:, 1], -edges[:, 0]], axis=1)
+    normals /= np.linalg.norm(normals, axis=1, keepdims=True)
+    if (np.sum((centre - polygon) * normals, axis=1) > 0).sum() == 0:
+        return 1.0  # the centre is inside
+    gaps = []
+    for a, e in zip(polygon, edges, strict=True):
+        t = np.clip(np.dot(centre - a, e) / np.dot(e, e), 0, 1)
+        gaps.append(np.hypot(*(centre - (a + t * e))))
+    inside = (np.sum((centre - polygon) * normals, axis=1) <= 0).all()
+    return r + min(gaps) if inside else max(0.0, r - min(gaps))
+
+
+def test_robots_driving_straight_move_the_object_straight_and_opposite_wheels_rotate_it():
+    env = envs.make("collective_transport_v0")
+    env.reset(seed=0, options={"start": (-7.0, 0.0, 0.0)})
+    for _ in range(300):  # every robot's wheels equal: robot_2 (facing +x) forwards, robot_0 back
+        env.step({"robot_0": BACKWARD, "robot_1": STAY, "robot_2": FORWARD, "robot_3": STAY})
+    x, y = env.assembly.centre
+    assert x > -5.0 and abs(y) < 1e-3 and abs(env.assembly.body.angle) < 1e-3
+    env.reset(seed=0, options={"start": (-7.0, 0.0, 0.0)})
+    for _ in range(300):  # left wheels back, right wheels forward, on every robot
+        env.step(dict.fromkeys(env.agents, 2))
+    assert env.assembly.body.angle > 1.0
+    assert np.hypot(*(env.assembly.centre - [-7.0, 0.0])) < 1e-3
+    env.reset(seed=0, options={"start": (-7.0, 0.0, 0.0)})
+    for _ in range(300):  # one robot alone cannot move the object
+        env.step({"robot_0": STAY, "robot_1": STAY, "robot_2": FORWARD, "robot_3": STAY})
+    assert np.hypot(*(env.assembly.centre - [-7.0, 0.0])) < 1e-6
+
+
+def test_reward_is_minus_two_plus_cos():
+    env = envs.make("collective_transport_v0")
+    env.reset(seed=0, options={"start": (-7.0, 0.0, 0.0)})
+    _, rew, *_ = env.step(dict.fromkeys(env.agents, STAY))
+    assert rew["robot_0"] == -2.0  # a still object
+    for _ in range(50):
+        _, rew, *_ = env.step(
+            {"robot_0": BACKWARD, "robot_1": STAY, "robot_2": FORWARD, "robot_3": STAY}
+        )
+    assert rew["robot_0"] == pytest.approx(-1.0, abs=1e-6)  # straight at the goal (4.5, 0)
+    assert len(set(rew.values())) == 1  # shared by the team
+
+
+def test_success_pays_zero_and_ends_the_episode():
+    env = envs.make("collective_transport_v0")
+    env.reset(seed=0, options={"start": (2.6, 0.0, 0.0)})  # 1.9 m from the goal: done at once
+    _, rew, term, trunc, info = env.step(dict.fromkeys(env.agents, STAY))
+    assert rew["robot_0"] == 0.0 and all(term.values()) and not any(trunc.values())
+    assert info["robot_0"]["outcome"] == "success" and info["robot_3"]["team_reward"] == 0.0
+
+
+@pytest.mark.parametrize(
+    "comm, heard",
+    [
+        ("directed", {0: [1], 1: [2], 2: [3], 3: [0]}),
+        ("undirected", {0: [3, 1], 1: [0, 2], 2: [1, 3], 3: [2, 0]}),
+    ],
+)
+def test_messages_reach_exactly_the_named_neighbours_one_tick_later(comm, heard):
+    env = envs.make("collective_transport_v0", comm=comm)
+    obs, _ = env.reset(seed=0)
+    assert not obs["robot_0"][31:].any()  # silent before the first message
+    symbols = {f"robot_{i}": i for i in range(4)}  # robot i sends symbol i
+    obs, *_ = env.step({a: np.array([STAY, s]) for a, s in symbols.items()})
+    for i, sources in heard.items():
+        got = obs[f"robot_{i}"][31:].reshape(len(sources), 4)
+        assert got.argmax(axis=1).tolist() == sources and got.sum() == len(sources)
+    obs, *_ = env.step({a: np.array([STAY, 0]) for a in symbols})
+    assert all(o[31:].reshape(-1, 4)[:, 0].all() for o in obs.values())
+
+
+def test_message_bonus_rewards_symbols_that_predict_the_receivers_action():
+    env = envs.make("collective_transport_v0", comm="directed", message_bonus=1.0)
+    env.reset(seed=0)
+    totals = np.zeros(4)
+    for t in range(400):  # robot i + 1 repeats, one tick later, the motion robot i's symbol names
+        s = t % 4
+        acts = {"robot_0": np.array([s * 2, s])}
+        acts.update(
+            {f"robot_{i}": np.array([STAY if t == 0 else ((t - 1) % 4) * 2, 0]) for i in (1, 2, 3)}
+        )
+        _, rew, *_ = env.step(acts)
+        totals += np.array([rew[f"robot_{i}"] for i in range(4)])
+    assert totals[0] > totals[1]
+
+
+def test_double_dqn_target_on_a_hand_built_batch():
+    from experiments.algos.dqn_family import double_q_target
+
+    online = th.tensor([[1.0, 5.0, 2.0], [0.0, -1.0, 3.0]])
+    target = th.tensor([[10.0, 4.0, 20.0], [7.0, 8.0, 1.0]])
+    rewards, dones = th.tensor([[1.0], [2.0]]), th.tensor([[0.0], [1.0]])
+    y = double_q_target(online, target, rewards, dones, 0.5)
+    assert y.tolist() == [[1.0 + 0.5 * 4.0], [2.0]]  # online picks action 1; the target values it
+    dqn = rewards + (1 - dones) * 0.5 * target.max(dim=1, keepdim=True).values
+    assert dqn.tolist() == [[11.0], [2.0]] and y[0] != dqn[0]
+
+
+def test_horizon_buffer_returns_runs_that_never_cross_an_episode_end():
+    from gymnasium import spaces
+
+    from experiments.algos.dqn_family import HorizonReplayBuffer
+
+    buffer = HorizonReplayBuffer(1000, spaces.Box(-1e6, 1e6, (1,)), spaces.Discrete(2), n_envs=2,
+                                 horizon=6, device="cpu")  # fmt: skip
+    t = 0
+    for step in range(150):  # episodes of 5 steps in slot 0, 7 in slot 1; obs = time step
+        done = np.array([(step + 1) % 5 == 0, (step + 1) % 7 == 0])
+        obs = np.array([[step], [step]], dtype=np.float32)
+        buffer.add(obs, obs + 1, np.zeros((2, 1)), np.zeros(2), done, [{}, {}])
+        t += 1
+    np.random.seed(0)
+    runs = buffer.runs(400)
+    for slot, times in runs:
+        assert (np.diff(times) == 1).all()  # consecutive
+        length = 5 if slot == 0 else 7
+        assert all(t % length != length - 1 for t in times[:-1])  # no episode ends inside
+        assert times[-1] < 150  # nor past the newest transition
+    assert max(len(t) for _, t in runs) == 6 and sum(len(t) for _, t in runs) >= 400
+    batch = buffer.sample(64)
+    assert batch.observations.shape == (64, 1)
+
+
+def test_message_ddqn_saves_and_loads_with_the_same_actions(tmp_path):
+    from experiments.algos.dqn_family import MessageDDQN
+    from experiments.vectorize import make_vec_env
+
+    venv = make_vec_env("collective_transport_v0", {"comm": "undirected", "max_steps": 50}, 1, 0)
+    model = MessageDDQN("MlpPolicy", venv, learning_starts=50, seed=0, device="cpu")
+    model.learn(400)
+    model.save(tmp_path / "m.zip")
+    again = MessageDDQN.load(tmp_path / "m.zip", device="cpu")
+    obs = (
+        np.random.default_rng(0)
+        .uniform(0, 1, (16, venv.observation_space.shape[0]))
+        .astype(np.float32)
+    )
+    a, _ = model.predict(obs, deterministic=True)
+    b, _ = again.predict(obs, deterministic=True)
+    assert a.shape == (16, 2) and (a[:, 1] < 4).all()
+    np.testing.assert_array_equal(a, b)
+    venv.close()
