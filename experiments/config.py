@@ -224,11 +224,24 @@ def _action_noise(entry: dict, action_space: spaces.Space, where: str):
     return NOISES[kind](mean=np.zeros(n), sigma=float(std) * np.ones(n))
 
 
+def constructor_arguments(cls: type) -> set[str]:
+    """Named constructor arguments of ``cls``, following ``**kwargs`` up the class tree."""
+    names: set[str] = set()
+    for klass in cls.__mro__:
+        if "__init__" not in vars(klass):
+            continue
+        params = inspect.signature(klass.__init__).parameters.values()
+        names |= {p.name for p in params if p.kind not in (p.VAR_POSITIONAL, p.VAR_KEYWORD)}
+        if not any(p.kind is p.VAR_KEYWORD for p in params):
+            break
+    return names - {"self", "env"}
+
+
 def parse_entry(algo: str, name: str, raw: dict, where: str) -> Experiment:
     """Check and parse one config entry; ``where`` names it in error messages."""
     algo_class = get_algo(algo)
     entry = dict(raw)
-    arguments = set(inspect.signature(algo_class.__init__).parameters) - {"self", "env"}
+    arguments = constructor_arguments(algo_class)
     allowed = ZOO_KEYS | arguments | set(getattr(algo_class, "gains", {}))
     unknown = sorted(set(entry) - allowed)
     if unknown:

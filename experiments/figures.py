@@ -43,13 +43,19 @@ def outcome_styles(outcomes: tuple[str, ...]) -> dict[str, tuple[str, str]]:
 
 
 def _draw_scene(ax, scene: dict) -> None:
+    (x0, y0), (w, h) = scene.get("origin", (0.0, 0.0)), scene["size"]
     if "image" in scene:
-        w, h = scene["size"]
-        ax.imshow(scene["image"], extent=(0, w, 0, h), origin="upper", interpolation="nearest")
+        ax.imshow(scene["image"], extent=(x0, x0 + w, y0, y0 + h), origin="upper",
+                  interpolation="nearest")  # fmt: skip
     for poly in scene.get("polygons", []):
         ax.add_patch(Polygon(poly, closed=True, color="0.25"))
     for x, y, r in scene.get("circles", np.zeros((0, 3))):
         ax.add_patch(Circle((x, y), r, color="0.25"))
+    if "goal_zone" in scene:
+        gx, gy, r = scene["goal_zone"]
+        ax.add_patch(Circle((gx, gy), r, fill=False, ls=":", color="black"))
+    ax.set_xlim(x0, x0 + w)
+    ax.set_ylim(y0, y0 + h)
 
 
 def plot_trajectories(
@@ -79,8 +85,9 @@ def plot_trajectories(
             ax.plot(*xy[0], "o", color=colour, ms=4)
             if "goal" in info:
                 ax.plot(*info["goal"], "x", color="black", ms=6)
-        ax.set_xlim(0, w)
-        ax.set_ylim(0, h)
+        if "object_trajectory" in infos[0]:  # a carried object: its path in black
+            xy = infos[0]["object_trajectory"]
+            ax.plot(xy[:, 0], xy[:, 1], "-", color="black", lw=2.5)
         ax.set_aspect("equal")
         ax.set_title(f"seed {ep['seed']}", fontsize=8)
         ax.tick_params(labelsize=6)

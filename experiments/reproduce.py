@@ -8,9 +8,10 @@ and ``.csv`` (columns :data:`CSV_COLUMNS`), a trajectory figure per row
 ``<out>/figures/<table>_<experiment>_trajectories.png`` and the spec's training
 curves. A spec lists any metrics its envs declare (``name`` or ``name@N``, the
 first N episodes); a row names its experiment, algorithm, shipped agent and the
-paper's values (a number, or a bound such as ``"> 0.5"``). A row may set its own
-``n_episodes`` and ``env_kwargs`` (e.g. a test map; both shown in the table). A spec's
-``curves`` are training curves from the rows' monitor files. Everything is seeded:
+paper's values (a number, or a bound such as ``"> 0.5"``; ``paper_std`` for the spread
+a paper reports). A row may set its own ``n_episodes``, ``trajectories`` and ``env_kwargs``
+(e.g. a test map; shown in the table); a spec its ``n_episodes`` cap (long episodes)
+and ``curves``, training curves from the rows' monitor files. Everything is seeded:
 two runs write identical files.
 """
 
@@ -37,7 +38,8 @@ from experiments.metrics import lookup, summarize
 from experiments.paths import ROOT, TABLE_DIR
 
 CSV_COLUMNS = [
-    "table", "row", "metric", "paper", "ours", "ci_low", "ci_high", "std", "n", "n_episodes",
+    "table", "row", "metric", "paper", "ours", "ci_low", "ci_high", "std", "paper_std", "n",
+    "n_episodes",
 ]  # fmt: skip
 COMMAND = "make reproduce-table"
 FIGURE_EPISODES = 6
@@ -158,7 +160,8 @@ def table_csv(spec: dict, results: list[RowResult]) -> str:
                     spec["table"], res.spec["row"], name,
                     paper if isinstance(paper, str) else _number(paper),
                     _number(s["value"]), _number(s["ci_low"]), _number(s["ci_high"]),
-                    _number(s["std"]), s["n"], s["episodes"],
+                    _number(s["std"]), _number(res.spec.get("paper_std", {}).get(name)),
+                    s["n"], s["episodes"],
                 ]
             )  # fmt: skip
     return buf.getvalue()
@@ -252,10 +255,13 @@ def table_markdown(spec: dict, results: list[RowResult]) -> str:
             else:
                 paper_text = _show(float(paper), pct, m.unit)
             interval = f"[{_show(s['ci_low'], pct, m.unit)}, {_show(s['ci_high'], pct, m.unit)}]"
+            std = _show(s["std"], pct, m.unit)
+            paper_std = res.spec.get("paper_std", {}).get(name)
+            if paper_std is not None:
+                std += f" (paper {_show(float(paper_std), pct, m.unit)})"
             lines.append(
                 f"| {name} | {paper_text} | {_show(s['value'], pct, m.unit)} | {interval} | "
-                f"{_show(s['std'], pct, m.unit)} | {s['n']} | "
-                f"{verdict(paper, s, m.higher_is_better)} |"
+                f"{std} | {s['n']} | {verdict(paper, s, m.higher_is_better)} |"
             )
     lines += _parameters(results)
     if spec.get("notes"):
@@ -266,7 +272,7 @@ def table_markdown(spec: dict, results: list[RowResult]) -> str:
 def _figures(spec: dict, results: list[RowResult], models: list, out: Path) -> list[Path]:
     written = []
     for res, (model, normalizer) in zip(results, models, strict=True):
-        count = int(spec.get("trajectories", FIGURE_EPISODES))
+        count = int(res.spec.get("trajectories", spec.get("trajectories", FIGURE_EPISODES)))
         if count < 1:
             continue
         shown = run_episodes(
@@ -282,6 +288,8 @@ def _figures(spec: dict, results: list[RowResult], models: list, out: Path) -> l
         runs, seen = [], set()
         for r in results:
             run = (ROOT / r.spec["agent"]).parent
+            if curve.get("rows") and r.spec["experiment"] not in curve["rows"]:
+                continue
             if run not in seen:
                 seen.add(run)
                 runs.append((r.spec.get("curve_label", r.spec["experiment"]), run))
@@ -310,7 +318,8 @@ def reproduce(names: list[str] | None, n_episodes: int, out: Path) -> list[Path]
     for spec in specs:
         results, models = [], []
         for row in spec["rows"]:
-            res, model, normalizer = evaluate_row(row, spec["metrics"], n_episodes)
+            count = min(n_episodes, int(spec.get("n_episodes", n_episodes)))
+            res, model, normalizer = evaluate_row(row, spec["metrics"], count)
             results.append(res)
             models.append((model, normalizer))
         written += _figures(spec, results, models, out)

@@ -164,12 +164,10 @@ def test_horizon_buffer_returns_runs_that_never_cross_an_episode_end():
 
     buffer = HorizonReplayBuffer(1000, spaces.Box(-1e6, 1e6, (1,)), spaces.Discrete(2), n_envs=2,
                                  horizon=6, device="cpu")  # fmt: skip
-    t = 0
     for step in range(150):  # episodes of 5 steps in slot 0, 7 in slot 1; obs = time step
         done = np.array([(step + 1) % 5 == 0, (step + 1) % 7 == 0])
         obs = np.array([[step], [step]], dtype=np.float32)
         buffer.add(obs, obs + 1, np.zeros((2, 1)), np.zeros(2), done, [{}, {}])
-        t += 1
     np.random.seed(0)
     runs = buffer.runs(400)
     for slot, times in runs:

@@ -109,3 +109,21 @@ cov_fig4: &coverage
 cov_random:                       # beyond the paper: a new random map every episode
   <<: *coverage
   env_kwargs: {map_name: random}
+
+# Seed 002, beyond the paper: PPO on the V layout, the robots sharing one policy; an MLP
+# 64-128 like the DQN rows, the rest SB3's defaults with 4 env copies (16 robots).
+ct_ppo_nonconvex:
+  env: collective_transport_v0
+  env_kwargs: {layout: nonconvex}
+  n_timesteps: !!float 1.5e6
+  policy: MlpPolicy
+  n_envs: 4
+  n_steps: 512
+  batch_size: 256
+  n_epochs: 10
+  learning_rate: !!float 3e-4
+  gamma: 0.995
+  gae_lambda: 0.95
+  clip_range: 0.2
+  ent_coef: 0.01
+  policy_kwargs: "dict(net_arch=[64, 128])"

@@ -1,0 +1,27 @@
+# DQN for seed 002 (collective transport), off the shelf from SB3, in the RL Zoo format.
+# REFERENCE.md (the authors' code): MLP 64-128, ReLU, RMSprop, lr 1e-4, epsilon 1 -> 0.01,
+# batch 100, buffer 1e5, the target copied every 1000 steps. Ours where it differs:
+# gamma 0.995, not 0.99997 (values of -2 a tick over a 33,000-tick horizon, -66,000,
+# swamp the differences the team must learn; 0.995 looks 200 ticks = 20 s ahead);
+# SB3's Huber loss, not MSE; one gradient step per two ticks (8 transitions of the 4
+# robots); 1.5M agent-steps (375k ticks, about 100 to 300 episodes of the paper's 1000,
+# to fit an hour on this machine). One env copy, the 4 robots sharing the network.
+
+ct_dqn_baseline: &ct_dqn
+  env: collective_transport_v0
+  env_kwargs: {layout: baseline}
+  n_timesteps: !!float 1.5e6
+  policy: MlpPolicy
+  n_envs: 1
+  learning_rate: !!float 1e-4
+  buffer_size: 100000
+  learning_starts: 10000
+  batch_size: 100
+  gamma: 0.995
+  train_freq: 2
+  gradient_steps: 1
+  target_update_interval: 1000
+  exploration_fraction: 0.3
+  exploration_initial_eps: 1.0
+  exploration_final_eps: 0.01
+  policy_kwargs: "dict(net_arch=[64, 128], optimizer_class=th.optim.RMSprop)"

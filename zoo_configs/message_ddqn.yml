@@ -1,0 +1,41 @@
+# Double DQN with a message head (experiments/algos/dqn_family.py: MessageDDQN) for seed
+# 002's communication rows: the motion and message heads share the DQN settings of
+# zoo_configs/ddqn.yml and its horizon buffer. `message_bonus` > 0 (the last entry) is the
+# seed's future work, a reward tied to what the receiver does next (see the env).
+
+ct_msg_directed_obstacles: &ct_msg
+  env: collective_transport_v0
+  env_kwargs: {layout: obstacles, comm: directed}
+  n_timesteps: !!float 1.5e6
+  policy: MlpPolicy
+  n_envs: 1
+  learning_rate: !!float 1e-4
+  buffer_size: 100000
+  learning_starts: 10000
+  batch_size: 100
+  gamma: 0.995
+  train_freq: 2
+  gradient_steps: 1
+  target_update_interval: 1000
+  exploration_fraction: 0.3
+  exploration_initial_eps: 1.0
+  exploration_final_eps: 0.01
+  replay_buffer_class: HorizonReplayBuffer
+  replay_buffer_kwargs: "dict(horizon=10)"
+  policy_kwargs: "dict(net_arch=[64, 128], optimizer_class=th.optim.RMSprop)"
+
+ct_msg_undirected_obstacles:
+  <<: *ct_msg
+  env_kwargs: {layout: obstacles, comm: undirected}
+
+ct_msg_directed_nonconvex:
+  <<: *ct_msg
+  env_kwargs: {layout: nonconvex, comm: directed}
+
+ct_msg_undirected_nonconvex:
+  <<: *ct_msg
+  env_kwargs: {layout: nonconvex, comm: undirected}
+
+ct_msg_bonus_nonconvex:           # beyond the paper: the mutual-information message reward
+  <<: *ct_msg
+  env_kwargs: {layout: nonconvex, comm: undirected, message_bonus: 0.1}
