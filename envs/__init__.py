@@ -14,13 +14,20 @@ from types import ModuleType
 
 import gymnasium
 
-from envs import collective_transport, multi_robot_navigation, obstacle_avoidance, swarm_coverage
+from envs import (
+    collective_transport,
+    idrl_navigation,
+    multi_robot_navigation,
+    obstacle_avoidance,
+    swarm_coverage,
+)
 from envs.core.metrics import Metric
 
 PARALLEL_MODULES: dict[str, ModuleType] = {
     "multi_robot_navigation_v0": multi_robot_navigation,
     "swarm_coverage_v0": swarm_coverage,
     "collective_transport_v0": collective_transport,
+    "idrl_navigation_v0": idrl_navigation,
 }
 """Multi-robot envs: name -> module exporting ``env()``, ``parallel_env()`` and ``raw_env``."""
 PARALLEL_ENVS: dict[str, Callable] = {k: m.parallel_env for k, m in PARALLEL_MODULES.items()}

@@ -115,13 +115,20 @@ def test_render_rgb_array(item):
 
 @pytest.mark.parametrize("env_id", envs.registered())
 def test_bad_arguments_name_the_argument(env_id):
-    for kwargs, name in (
-        ({"map_name": "nowhere"}, "map_name"),
-        ({"max_steps": 2.5}, "max_steps"),
-        ({"max_steps": 0}, "max_steps"),
+    """An unknown argument, and every numeric parameter far out of range or (whole numbers)
+    fractional, raise a ValueError naming the argument."""
+    cases = [
+        ({"no_such_argument": 1}, "no_such_argument"),
         ({"render_mode": "nonsense"}, "render_mode"),
-        ({"speed": 3}, "speed"),
-    ):
+    ]
+    for name, default in envs.default_arguments(env_id).items():
+        if isinstance(default, bool) or not isinstance(default, int | float):
+            continue
+        cases.append(({name: -1e9}, name))
+        if isinstance(default, int):
+            cases.append(({name: default + 0.5}, name))
+    assert len(cases) > 4
+    for kwargs, name in cases:
         with pytest.raises(ValueError, match=name):
             envs.make(env_id, **kwargs)
 

@@ -1,0 +1,579 @@
+"""``idrl_navigation_v0``: robots reaching scattered targets among unknown obstacles (seed 000).
+
+Jin, Zhang, Yuan and Zhang, "Efficient multi-agent cooperative navigation in unknown
+environments with interlaced deep reinforcement learning", ICASSP 2019 (seed 000,
+slides only). Every target must be reached by some robot, without collisions, as soon
+as possible: the objective is the *maximum* navigation time over robots.
+
+Per robot and step (the slides' formulation):
+- state: 7 range beams over [-90, 90] degrees of the heading, the relative position of
+  every target (robot frame) with whether it is reached yet, and of every other robot;
+- action: a steering direction in [-pi/2, pi/2] relative to the heading (a ``Box`` in
+  [-1, 1]); the robot turns by it and advances ``speed * dt``;
+- reward (the slides' r_t):
+
+      r = -1                                    a step's time cost
+          + C1         once, in the step every target has been reached
+          - C2 * #(other robots within d_r)     (centre to centre)
+          - C3 * #(obstacles within d_r)        (centre to the obstacle's surface)
+
+- a target counts once, when the first robot's centre comes within ``target_radius``;
+  the episode ends when all are reached (terminated) or at ``max_time`` (truncated).
+
+A robot cannot enter an obstacle or another robot: a move that would overlap one is
+refused (the robot stays where it was) and counted as a collision.
+
+Not published, so ours (every value a field of :class:`IDRLParams`): a 30 x 30 m walled
+arena, 3 robots of radius 0.3 m at 1 m/s, 3 targets of radius 0.5 m, dt 0.1 s, 60 s per
+episode, 10 obstacles (circles and squares at random angles, size drawn from U(1, 2) or
+U(3, 4) m), kept 1.5 m from every start and target; beams of 5 m; d_r = 1 m, d_e = 2 m;
+C1 = 100, C2 = C3 = 5. With ``target_assignment="random"`` each robot is given one
+target at the start and lists it first (the slides' DDPG baseline); ``share_choices``
+adds the slides' future work, robots telling each other which target they chose: the
+action gets a second component, the announced target, and each robot observes the
+others' last announcements.
+"""
+
+import math
+from dataclasses import asdict, dataclass
+
+import gymnasium
+import numpy as np
+from gymnasium.utils import EzPickle, seeding
+from numba import njit
+from pettingzoo import ParallelEnv
+
+from envs.core.metrics import Metric
+from envs.core.render import COLOURS, Canvas, HumanWindow
+from envs.core.robots import CircleRobot
+from envs.core.sensors import RayScanner
+from envs.core.units import DT
+from envs.core.world import World
+
+OBSTACLE_SIZES = {"1-2": (1.0, 2.0), "3-4": (3.0, 4.0)}
+ASSIGNMENTS = ("free", "random")
+OUTCOMES = ("complete", "timeout")
+METRICS = (
+    Metric("arrival", "mean", True, "share of the targets reached (the slides' arrival rate)",
+           key="arrival_rate", per_episode=True),
+    Metric("max_time", "time", False,
+           "time the last target was reached; the time limit when not all were",
+           key="max_navigation_time", per_episode=True),
+    Metric("max_time_complete", "time", False, "the same, of the episodes reaching every target",
+           key="max_navigation_time", per_episode=True, outcomes=("complete",)),
+    Metric("complete", "rate", True, "share of episodes reaching every target",
+           outcomes=("complete",), per_episode=True),
+    Metric("collision", "mean", False, "share of episodes with a collision", key="collided",
+           per_episode=True, percent=True),
+)  # fmt: skip
+
+
+@dataclass(frozen=True)
+class IDRLParams:
+    """The environment's parameters (SI units); none is published, all are ours.
+
+    :param n_robots: robots.
+    :param n_targets: targets (as many as robots in the slides).
+    :param obstacle_size: ``"1-2"`` or ``"3-4"``: diameters / sides drawn from U(1, 2) or
+        U(3, 4) m, the two rows of the slides' table.
+    :param n_obstacles: obstacles per episode.
+    :param arena: side of the square arena [m].
+    :param speed: every robot's speed [m/s].
+    :param max_time: episode length [s] (``max_time / 0.1`` steps).
+    :param robot_radius: [m].
+    :param target_radius: a target is reached within this of a robot's centre [m].
+    :param n_beams: range beams, spread evenly over [-90, 90] degrees.
+    :param beam_range: [m].
+    :param d_r: the penalty distance of C2 and C3 [m].
+    :param d_e: IDRL's switch: an obstacle this close in the target's direction [m].
+    :param c1: the team's reward once every target is reached.
+    :param c2: cost per step of each other robot within d_r.
+    :param c3: cost per step of each obstacle within d_r.
+    :param clearance: obstacles keep this far from starts and targets [m].
+    :param target_assignment: ``free`` (IDRL, MADDPG) or ``random`` (one target each, first).
+    :param share_choices: robots announce a target and hear the others' announcements.
+    """
+
+    n_robots: int = 3
+    n_targets: int = 3
+    obstacle_size: str = "1-2"
+    n_obstacles: int = 10
+    arena: float = 30.0
+    speed: float = 1.0
+    max_time: float = 60.0
+    robot_radius: float = 0.3
+    target_radius: float = 0.5
+    n_beams: int = 7
+    beam_range: float = 5.0
+    d_r: float = 1.0
+    d_e: float = 2.0
+    c1: float = 100.0
+    c2: float = 5.0
+    c3: float = 5.0
+    clearance: float = 1.5
+    target_assignment: str = "free"
+    share_choices: bool = False
+
+    def __post_init__(self) -> None:
+        if self.obstacle_size not in OBSTACLE_SIZES:
+            raise ValueError(
+                f"obstacle_size={self.obstacle_size!r} must be one of {sorted(OBSTACLE_SIZES)}"
+            )
+        if self.target_assignment not in ASSIGNMENTS:
+            raise ValueError(
+                f"target_assignment={self.target_assignment!r} must be one of {ASSIGNMENTS}"
+            )
+        if not isinstance(self.share_choices, bool):
+            raise ValueError(f"share_choices={self.share_choices!r} must be true or false")
+        ranges = {
+            "n_robots": (1, 20), "n_targets": (1, 20), "n_obstacles": (0, 100),
+            "arena": (5.0, 1000.0), "speed": (0.01, 100.0), "max_time": (0.1, 1e5),
+            "robot_radius": (0.01, 5.0), "target_radius": (0.01, 5.0), "n_beams": (1, 360),
+            "beam_range": (0.1, 100.0), "d_r": (0.0, 100.0), "d_e": (0.0, 100.0),
+            "c1": (0.0, 1e6), "c2": (0.0, 1e6), "c3": (0.0, 1e6), "clearance": (0.0, 50.0),
+        }  # fmt: skip
+        for name, (lo, hi) in ranges.items():
+            value = getattr(self, name)
+            if (
+                isinstance(value, bool)
+                or not isinstance(value, int | float)
+                or not lo <= value <= hi
+            ):
+                raise ValueError(f"{name}={value!r} is out of range: it must be in [{lo}, {hi}]")
+        for name in ("n_robots", "n_targets", "n_obstacles", "n_beams"):
+            if int(getattr(self, name)) != getattr(self, name):
+                raise ValueError(f"{name}={getattr(self, name)!r} must be a whole number")
+        if self.target_assignment == "random" and self.n_targets != self.n_robots:
+            raise ValueError("target_assignment='random' needs as many targets as robots")
+
+
+class IDRLNavigationEnv(ParallelEnv, EzPickle):
+    """Robots reaching scattered targets among random obstacles (seed 000).
+
+    Every robot's final ``info`` holds the episode's ``outcome`` (``complete`` or
+    ``timeout``), ``targets_reached``, ``arrival_rate``, ``max_navigation_time`` [s] (the
+    time limit when not every target was reached), ``collisions`` and ``collided``.
+
+    :param render_mode: None, ``"rgb_array"`` or ``"human"``.
+    :param record_trajectories: put each robot's path, the targets and the arena (``scene``)
+        in its final ``info``.
+    :param max_cycles: PettingZoo's name for the episode length in steps.
+    :param kwargs: the fields of :class:`IDRLParams`.
+    """
+
+    metadata = {
+        "name": "idrl_navigation_v0",
+        "render_modes": ["human", "rgb_array"],
+        "is_parallelizable": True,
+        "render_fps": int(1 / DT),
+    }
+    params_class = IDRLParams
+    outcomes = OUTCOMES
+    metrics = METRICS
+
+    @classmethod
+    def variants(cls) -> list[dict]:
+        """One constructor argument set per distinct setting, for conformance tests."""
+        return [
+            {"obstacle_size": "1-2"}, {"obstacle_size": "3-4"},
+            {"target_assignment": "random"}, {"share_choices": True},
+        ]  # fmt: skip
+
+    def __init__(
+        self,
+        render_mode: str | None = None,
+        record_trajectories: bool = False,
+        max_cycles: int | None = None,
+        **kwargs,
+    ) -> None:
+        EzPickle.__init__(
+            self, render_mode=render_mode, record_trajectories=record_trajectories,
+            max_cycles=max_cycles, **kwargs,
+        )  # fmt: skip
+        if max_cycles is not None:
+            if "max_time" in kwargs and abs(kwargs["max_time"] - max_cycles * DT) > 1e-9:
+                raise ValueError(f"max_cycles={max_cycles} and max_time disagree; give one")
+            kwargs["max_time"] = max_cycles * DT
+        unknown = set(kwargs) - set(IDRLParams.__dataclass_fields__)
+        if unknown:
+            raise ValueError(
+                f"unknown argument(s) {sorted(unknown)} for idrl_navigation_v0; "
+                f"known: {sorted(IDRLParams.__dataclass_fields__)}"
+            )
+        if render_mode not in (None, *self.metadata["render_modes"]):
+            modes = self.metadata["render_modes"]
+            raise ValueError(f"render_mode={render_mode!r} must be None or one of {modes}")
+        self.params = p = IDRLParams(**kwargs)
+        self.render_mode, self.record_trajectories = render_mode, record_trajectories
+        self.max_steps = int(round(p.max_time / DT))
+        self.window = HumanWindow(self.metadata["name"], self.metadata["render_fps"])
+        n, m = p.n_robots, p.n_targets
+        self.possible_agents = [f"robot_{i}" for i in range(n)]
+        self.agents: list[str] = []
+        self.robot = CircleRobot(
+            radius=p.robot_radius, v_max=p.speed, w_max=(np.pi / 2) / DT,
+            goal_tolerance=p.target_radius,
+        )  # fmt: skip
+        self.world = World(self.robot, n, DT)
+        angles = np.linspace(-np.pi / 2, np.pi / 2, p.n_beams) if p.n_beams > 1 else np.zeros(1)
+        self.scanner = RayScanner(angles, np.zeros((p.n_beams, 2)), p.beam_range)
+        self.scale = p.arena * math.sqrt(2)
+        self.obs_layout = {"beams": p.n_beams, "targets": m, "robots": n - 1,
+                           "choices": (n - 1) * m if p.share_choices else 0}  # fmt: skip
+        dim = p.n_beams + 3 * m + 2 * (n - 1) + self.obs_layout["choices"]
+        low = np.concatenate(
+            [np.zeros(p.n_beams), np.tile([-1, -1, 0], m), -np.ones(2 * (n - 1)),
+             np.zeros(self.obs_layout["choices"])]
+        )  # fmt: skip
+        self._observation_space = gymnasium.spaces.Box(
+            low.astype(np.float32), np.ones(dim, np.float32)
+        )
+        self._action_space = gymnasium.spaces.Box(
+            -1.0, 1.0, (2 if p.share_choices else 1,), np.float32
+        )
+        self.state_space = gymnasium.spaces.Box(
+            np.tile(self._observation_space.low, n), np.tile(self._observation_space.high, n)
+        )
+        self.np_random, _ = seeding.np_random(None)
+        self.pose = np.zeros((n, 3))
+        self.targets = np.zeros((m, 2))
+        self.reached = np.zeros(m, dtype=bool)
+        self.assigned = np.arange(n) % m
+        self.choices = np.full(n, -1)
+        self.beams = np.full((n, p.n_beams), p.beam_range)
+        self.steps, self.collisions, self.last_arrival = 0, 0, 0.0
+        self.paths: list[list] = []
+        self._owner = np.arange(n, dtype=np.int64)
+        self._was_reset = False
+        self._obs = np.zeros((n, dim), np.float32)
+
+    def observation_space(self, agent: str) -> gymnasium.spaces.Box:
+        return self._observation_space
+
+    def action_space(self, agent: str) -> gymnasium.spaces.Box:
+        return self._action_space
+
+    def state(self) -> np.ndarray:
+        """PettingZoo's global state: every robot's observation, in agent order (MADDPG's view)."""
+        return self._obs.ravel().copy()
+
+    # --- reset -------------------------------------------------------------------------------
+    def reset(self, seed: int | None = None, options: dict | None = None):
+        """Start an episode. ``options`` may fix ``poses`` (n, 3), ``targets`` (m, 2) and
+        ``obstacles``: a list of ``("circle", x, y, diameter)`` / ``("square", x, y, side,
+        angle)`` (hand-made situations); what is not given is drawn from the seed."""
+        if seed is not None:
+            self.np_random, _ = seeding.np_random(seed)
+        p, rng, options = self.params, self.np_random, options or {}
+        n, m = p.n_robots, p.n_targets
+        for i in range(n):
+            self.world.park(i)
+        self.world.set_obstacles([])
+        points = self._free_points(n + m, 2 * p.robot_radius + 1.0)
+        self.pose[:, :2] = points[:n]
+        self.pose[:, 2] = rng.uniform(-np.pi, np.pi, n)
+        self.targets[:] = points[n:]
+        if "poses" in options:
+            self.pose[:] = np.asarray(options["poses"], dtype=float).reshape(n, 3)
+        if "targets" in options:
+            self.targets[:] = np.asarray(options["targets"], dtype=float).reshape(m, 2)
+        polygons, circles = self._obstacles(options.get("obstacles"))
+        walls = self._walls()
+        self.world.set_obstacles(walls + polygons, circles)
+        for i in range(n):
+            self.world.place(i, *self.pose[i])
+        self.n_walls = len(walls)
+        self.reached[:] = False
+        self.assigned = (
+            rng.permutation(m)[:n] if p.target_assignment == "random" else np.arange(n) % m
+        )
+        self.order = np.tile(np.arange(m), (n, 1))  # the targets' order in each robot's state
+        if p.target_assignment == "random":  # each robot lists its own target first
+            self.order = np.array([[a] + [k for k in range(m) if k != a] for a in self.assigned])
+        self.choices[:] = -1
+        self.steps, self.collisions, self.last_arrival = 0, 0, 0.0
+        self.agents = self.possible_agents[:]
+        self._was_reset = True
+        self.beams = self._scan()
+        self._obs = self._observe()
+        if self.record_trajectories:
+            self.paths = [[self.pose[i, :2].copy()] for i in range(n)]
+        if self.render_mode == "human":
+            self.render()
+        return dict(zip(self.agents, self._obs, strict=True)), {a: {} for a in self.agents}
+
+    def _free_points(self, k: int, spacing: float) -> np.ndarray:
+        """``k`` points inside the arena, ``spacing`` apart (starts, then targets)."""
+        p, rng = self.params, self.np_random
+        margin = p.robot_radius + 0.5
+        points: list[np.ndarray] = []
+        for _ in range(100_000):
+            q = rng.uniform(margin, p.arena - margin, 2)
+            if all(np.hypot(*(q - r)) >= spacing for r in points):
+                points.append(q)
+                if len(points) == k:
+                    return np.array(points)
+        raise RuntimeError("no room for the starts and targets")
+
+    def _walls(self) -> list[np.ndarray]:
+        a, t = self.params.arena, 0.5
+        box = lambda x0, y0, x1, y1: np.array([[x0, y0], [x1, y0], [x1, y1], [x0, y1]])  # noqa: E731
+        return [
+            box(-t, -t, a + t, 0),
+            box(-t, a, a + t, a + t),
+            box(-t, 0, 0, a),
+            box(a, 0, a + t, a),
+        ]
+
+    def _obstacles(self, given) -> tuple[list[np.ndarray], np.ndarray]:
+        """Circles and squares at random angles, sizes from U(lo, hi), clear of starts/targets."""
+        p, rng = self.params, self.np_random
+        lo, hi = OBSTACLE_SIZES[p.obstacle_size]
+        keep = np.vstack([self.pose[:, :2], self.targets])
+        polygons, circles = [], []
+        specs = given
+        if specs is None:
+            specs = []
+            for k in range(p.n_obstacles):
+                for _ in range(200):
+                    size = rng.uniform(lo, hi)
+                    x, y = rng.uniform(0, p.arena, 2)
+                    kind = ("circle", "square")[k % 2]
+                    reach = size / 2 * (1 if kind == "circle" else math.sqrt(2))
+                    if np.hypot(*(keep - [x, y]).T).min() >= reach + p.clearance:
+                        specs.append((kind, x, y, size, rng.uniform(0, np.pi / 2)))
+                        break
+        for kind, x, y, size, *rest in specs:
+            if kind == "circle":
+                circles.append((x, y, size / 2))
+            else:
+                a = rest[0] if rest else 0.0
+                c, s = math.cos(a), math.sin(a)
+                h = size / 2
+                corners = ((-h, -h), (h, -h), (h, h), (-h, h))
+                polygons.append(
+                    np.array([[x + c * u - s * v, y + s * u + c * v] for u, v in corners])
+                )
+        return polygons, np.array(circles, dtype=float).reshape(-1, 3)
+
+    # --- step --------------------------------------------------------------------------------
+    def step(self, actions: dict):
+        if not self._was_reset:
+            raise RuntimeError("idrl_navigation_v0: call reset() before step()")
+        if not self.agents:  # the episode is over: PettingZoo's empty step
+            return {}, {}, {}, {}, {}
+        p, names, n = self.params, self.agents, self.params.n_robots
+        try:
+            acts = np.array([np.ravel(actions[a]) for a in names], dtype=float)
+        except KeyError as exc:
+            raise KeyError(f"no action given for active agent {exc}") from None
+        steer = np.clip(acts[:, 0], -1.0, 1.0)
+        if p.share_choices:
+            share = (np.clip(acts[:, 1], -1, 1) + 1) / 2 * p.n_targets
+            self.choices = np.minimum(share.astype(int), p.n_targets - 1)
+        old = self.pose.copy()
+        x, y, phi = self.robot.move(old[:, 0], old[:, 1], old[:, 2], np.ones(n), steer)
+        self.pose[:, 0], self.pose[:, 1], self.pose[:, 2] = x, y, phi
+        self.world.move(list(range(n)), self.pose.tolist())
+        blocked = np.array([self._overlaps(i) for i in range(n)])
+        if blocked.any():  # refused moves: back to where they were (heading kept)
+            self.pose[blocked, :2] = old[blocked, :2]
+            for i in np.flatnonzero(blocked):
+                self.world.place(i, *self.pose[i])
+            self.collisions += int(blocked.sum())
+        self.steps += 1
+        before = self.reached.copy()
+        self.reached |= targets_reached(self.pose, self.targets, p.target_radius)
+        if self.reached.any() and not np.array_equal(before, self.reached):
+            self.last_arrival = self.steps * DT
+        complete = bool(self.reached.all())
+        near_robots, near_obstacles = near_counts(
+            self.pose,
+            self.world.obstacle_circles,
+            self.world.obstacle_segments[4 * self.n_walls :],
+            p.d_r,
+        )
+        rewards = -1.0 - p.c2 * near_robots - p.c3 * near_obstacles
+        if complete:
+            rewards += p.c1
+        timeout = not complete and self.steps >= self.max_steps
+        self.beams = self._scan()
+        self._obs = self._observe()
+        if self.record_trajectories:
+            for i in range(n):
+                self.paths[i].append(self.pose[i, :2].copy())
+        infos = {a: {} for a in names}
+        if complete or timeout:
+            infos = {a: self._final_info(i, "complete" if complete else "timeout")
+                     for i, a in enumerate(names)}  # fmt: skip
+            self.agents = []
+        if self.render_mode == "human":
+            self.render()
+        return (
+            dict(zip(names, self._obs, strict=True)),
+            dict(zip(names, rewards.tolist(), strict=True)),
+            dict.fromkeys(names, complete),
+            dict.fromkeys(names, timeout),
+            infos,
+        )
+
+    def _overlaps(self, i: int) -> bool:
+        hit_world, hit_robots = self.world.contacts(i)
+        return hit_world or bool(hit_robots)
+
+    def _final_info(self, i: int, outcome: str) -> dict:
+        info = {
+            "outcome": outcome,
+            "is_success": outcome == "complete",
+            "steps": self.steps,
+            "targets_reached": int(self.reached.sum()),
+            "arrival_rate": float(self.reached.mean()),
+            "max_navigation_time": self.last_arrival
+            if outcome == "complete"
+            else self.params.max_time,
+            "collisions": self.collisions,
+            "collided": float(self.collisions > 0),
+        }
+        if self.record_trajectories:
+            info.update(trajectory=np.array(self.paths[i]), scene=self.scene())
+        return info
+
+    def scene(self) -> dict:
+        """The arena for figures: ``size``, obstacle ``polygons`` and ``circles``, ``targets``."""
+        return {
+            "size": (self.params.arena, self.params.arena),
+            "polygons": [q.copy() for q in self.world.obstacles[self.n_walls :]],
+            "circles": self.world.obstacle_circles.copy(),
+            "targets": self.targets.copy(),
+        }
+
+    # --- observation -------------------------------------------------------------------------
+    def _scan(self) -> np.ndarray:
+        scene = self.world.sensing_scene(self.pose)
+        return self.scanner.scan(self.pose, *scene, self._owner)
+
+    def _observe(self) -> np.ndarray:
+        p = self.params
+        return observation(
+            self.pose, self.targets, self.reached, self.order, self.beams, self.choices,
+            p.beam_range, self.scale, p.share_choices, p.n_targets,
+        )  # fmt: skip
+
+    # --- rendering, benchmarking -------------------------------------------------------------
+    def render(self) -> np.ndarray | None:
+        if self.render_mode is None:
+            return None
+        canvas = Canvas((self.params.arena, self.params.arena))
+        canvas.obstacles(self.world)
+        for k, t in enumerate(self.targets):
+            colour = (150, 150, 150) if self.reached[k] else COLOURS["goal"]
+            canvas.circle(t, self.params.target_radius, outline=colour, width=2)
+            canvas.text(t + self.params.target_radius, str(k), colour)
+        canvas.rays(self.scanner, self.pose, self.beams, np.ones(self.params.n_robots, bool))
+        canvas.robots(self.robot, self.pose, np.ones(self.params.n_robots, bool))
+        frame = canvas.array()
+        if self.render_mode == "human":
+            self.window.show(frame)
+            return None
+        return frame
+
+    def raw_step(self) -> None:
+        """The scene's cost alone: every robot moved a little, one pymunk step, every beam cast."""
+        self.pose[:, 2] += 0.01
+        self.world.move(list(range(self.params.n_robots)), self.pose.tolist())
+        self._scan()
+
+    def close(self) -> None:
+        self.window.close()
+
+    def describe(self) -> dict:
+        """The parameters in force, for configs and result files."""
+        return asdict(self.params)
+
+
+@njit(cache=True)
+def near_counts(pose, circles, segments, d_r):
+    """Per robot: other robots with centres within ``d_r``, and obstacles (circles; convex
+    polygons given by their edges, four per square) whose surface is within ``d_r``."""
+    n = pose.shape[0]
+    robots = np.zeros(n)
+    obstacles = np.zeros(n)
+    for i in range(n):
+        x, y = pose[i, 0], pose[i, 1]
+        for j in range(n):
+            if j != i and math.hypot(pose[j, 0] - x, pose[j, 1] - y) < d_r:
+                robots[i] += 1
+        for k in range(circles.shape[0]):
+            if math.hypot(circles[k, 0] - x, circles[k, 1] - y) - circles[k, 2] < d_r:
+                obstacles[i] += 1
+        for q in range(segments.shape[0] // 4):
+            best = 1e18
+            for e in range(4 * q, 4 * q + 4):
+                ax, ay = segments[e, 0, 0], segments[e, 0, 1]
+                ex, ey = segments[e, 1, 0] - ax, segments[e, 1, 1] - ay
+                t = min(max(((x - ax) * ex + (y - ay) * ey) / (ex * ex + ey * ey), 0.0), 1.0)
+                best = min(best, math.hypot(x - ax - t * ex, y - ay - t * ey))
+            if best < d_r:
+                obstacles[i] += 1
+    return robots, obstacles
+
+
+@njit(cache=True)
+def targets_reached(pose, targets, radius):
+    """Targets with some robot's centre within ``radius``."""
+    hit = np.zeros(targets.shape[0], dtype=np.bool_)
+    for k in range(targets.shape[0]):
+        for i in range(pose.shape[0]):
+            if math.hypot(targets[k, 0] - pose[i, 0], targets[k, 1] - pose[i, 1]) < radius:
+                hit[k] = True
+    return hit
+
+
+@njit(cache=True)
+def observation(pose, targets, reached, order, beams, choices, beam_range, scale, share, m):
+    """Per robot: beams / range, then per target (in ``order``) its relative (x, y) in the
+    robot frame / scale and whether it is reached, then every other robot's relative (x, y),
+    then (``share``) the others' announced targets, one-hot."""
+    n, b = pose.shape[0], beams.shape[1]
+    dim = b + 3 * m + 2 * (n - 1) + ((n - 1) * m if share else 0)
+    obs = np.zeros((n, dim), dtype=np.float32)
+    for i in range(n):
+        c, s = math.cos(pose[i, 2]), math.sin(pose[i, 2])
+        for k in range(b):
+            obs[i, k] = beams[i, k] / beam_range
+        for j in range(m):
+            t = order[i, j]
+            dx, dy = targets[t, 0] - pose[i, 0], targets[t, 1] - pose[i, 1]
+            obs[i, b + 3 * j] = (c * dx + s * dy) / scale
+            obs[i, b + 3 * j + 1] = (-s * dx + c * dy) / scale
+            obs[i, b + 3 * j + 2] = 1.0 if reached[t] else 0.0
+        col = b + 3 * m
+        for j in range(n):
+            if j == i:
+                continue
+            dx, dy = pose[j, 0] - pose[i, 0], pose[j, 1] - pose[i, 1]
+            obs[i, col] = (c * dx + s * dy) / scale
+            obs[i, col + 1] = (-s * dx + c * dy) / scale
+            col += 2
+        if share:
+            for j in range(n):
+                if j != i:
+                    if choices[j] >= 0:
+                        obs[i, col + choices[j]] = 1.0
+                    col += m
+    return obs
+
+
+raw_env = IDRLNavigationEnv
+
+
+def parallel_env(**kwargs) -> IDRLNavigationEnv:
+    """PettingZoo-style constructor: ``idrl_navigation_v0.parallel_env(...)``."""
+    return IDRLNavigationEnv(**kwargs)
+
+
+def env(**kwargs):
+    """The AEC version (PettingZoo's ``env()``), through ``parallel_to_aec``."""
+    from pettingzoo.utils.conversions import parallel_to_aec
+
+    return parallel_to_aec(parallel_env(**kwargs))

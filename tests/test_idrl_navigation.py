@@ -1,0 +1,117 @@
+"""Seed 000's env: obstacles clear of starts and targets, each reward term on a hand-built
+situation, a target counting once, blocked moves, the global state."""
+
+import numpy as np
+import pytest
+
+import envs
+
+ENV = "idrl_navigation_v0"
+FAR = [[25.0, 25.0], [28.0, 25.0], [25.0, 28.0]]  # targets out of the way
+
+
+def hand_made(poses, targets=FAR, obstacles=(), **kwargs):
+    env = envs.make(ENV, **kwargs)
+    env.reset(seed=0, options={"poses": poses, "targets": targets, "obstacles": list(obstacles)})
+    return env
+
+
+@pytest.mark.parametrize("size", ["1-2", "3-4"])
+def test_obstacles_never_overlap_starts_or_targets(size):
+    env = envs.make(ENV, obstacle_size=size)
+    lo, hi = (1.0, 2.0) if size == "1-2" else (3.0, 4.0)
+    for seed in range(30):
+        env.reset(seed=seed)
+        keep = np.vstack([env.pose[:, :2], env.targets])
+        for x, y, r in env.world.obstacle_circles:
+            assert lo <= 2 * r <= hi
+            assert np.hypot(*(keep - [x, y]).T).min() - r >= 1.5
+        for polygon in env.world.obstacles[4:]:
+            side = np.hypot(*(polygon[1] - polygon[0]))
+            assert lo <= side <= hi
+            assert np.hypot(*(keep[:, None] - polygon[None]).transpose(2, 0, 1)).min() >= 1.5
+
+
+def test_time_cost_and_no_penalty_in_the_open():
+    env = hand_made([[5, 5, 0], [5, 10, 0], [5, 15, 0]])
+    _, rew, *_ = env.step({a: np.zeros(1) for a in env.agents})
+    assert all(r == -1.0 for r in rew.values())
+
+
+def test_robot_and_obstacle_penalties():
+    env = hand_made(
+        [[5, 5, 0], [5.8, 5, np.pi], [5, 15, 0]], obstacles=[("circle", 5.0, 16.9, 2.0)]
+    )  # surface 0.9 m from robot 2 after its step
+    _, rew, *_ = env.step({"robot_0": np.zeros(1), "robot_1": np.zeros(1), "robot_2": np.zeros(1)})
+    # robots 0 and 1 are 0.6 m apart after moving 0.1 m towards each other: C2 each
+    assert rew["robot_0"] == rew["robot_1"] == pytest.approx(-1.0 - 5.0)
+    assert rew["robot_2"] == pytest.approx(-1.0 - 5.0)  # 0.9 m from the circle's surface: C3
+
+
+def test_square_obstacle_penalty():
+    env = hand_made(
+        [[5, 5, 0], [5, 10, 0], [5, 20, 0]], obstacles=[("square", 7.0, 5.0, 2.0, 0.0)]
+    )  # face at x = 6, 0.9 m ahead
+    _, rew, *_ = env.step({a: np.zeros(1) for a in env.agents})
+    assert rew["robot_0"] == pytest.approx(-6.0) and rew["robot_1"] == -1.0
+
+
+def test_a_target_counts_once_and_completion_pays_c1():
+    targets = [[5.5, 5.0], [5.0, 10.5], [20.0, 20.0]]
+    env = hand_made([[5, 5, 0], [5, 10, np.pi / 2], [19.25, 20, 0]], targets=targets)
+    _, rew, term, *_ = env.step({a: np.zeros(1) for a in env.agents})
+    assert env.reached.tolist() == [True, True, False] and not any(term.values())
+    env.step({a: np.zeros(1) for a in env.agents})  # robot 0 still near target 0: no second count
+    assert env.reached.sum() == 2
+    obs, rew, term, trunc, info = env.step({a: np.zeros(1) for a in env.agents})
+    assert all(term.values()) and rew["robot_0"] == pytest.approx(-1.0 + 100.0)
+    assert info["robot_0"]["arrival_rate"] == 1.0
+    assert info["robot_0"]["max_navigation_time"] == pytest.approx(0.3)
+    assert obs["robot_0"][7 + 2] == 1.0  # target 0 is flagged reached in the state
+
+
+def test_moves_into_obstacles_are_refused_and_counted():
+    env = hand_made(
+        [[5, 5, 0], [5, 10, 0], [5, 15, 0]], obstacles=[("square", 6.35, 5.0, 1.0, 0.0)]
+    )  # face at x = 5.85
+    before = env.pose[0, :2].copy()
+    for _ in range(8):
+        env.step({a: np.zeros(1) for a in env.agents})
+    assert env.pose[0, 0] < 5.85 - 0.3 + 1e-9 and env.collisions >= 1
+    assert env.pose[0, 0] >= before[0]
+
+
+def test_timeout_reports_the_limit_as_maximum_navigation_time():
+    env = hand_made([[5, 5, 0], [5, 10, 0], [5, 15, 0]], max_time=0.3)
+    for _ in range(3):
+        *_, trunc, info = env.step({a: np.zeros(1) for a in env.agents})
+    assert all(trunc.values()) and info["robot_1"]["max_navigation_time"] == 0.3
+    assert info["robot_1"]["outcome"] == "timeout"
+
+
+def test_state_is_every_observation_in_agent_order():
+    env = envs.make(ENV)
+    obs, _ = env.reset(seed=3)
+    np.testing.assert_array_equal(
+        env.state(), np.concatenate([obs[a] for a in env.possible_agents])
+    )
+    assert env.state_space.contains(env.state())
+
+
+def test_random_assignment_lists_each_robots_target_first():
+    env = envs.make(ENV, target_assignment="random")
+    obs, _ = env.reset(seed=1)
+    for i, a in enumerate(env.possible_agents):
+        t = env.targets[env.assigned[i]] - env.pose[i, :2]
+        c, s = np.cos(env.pose[i, 2]), np.sin(env.pose[i, 2])
+        expected = np.array([c * t[0] + s * t[1], -s * t[0] + c * t[1]]) / env.scale
+        np.testing.assert_allclose(obs[a][7:9], expected, atol=1e-6)
+
+
+def test_shared_choices_are_heard():
+    env = envs.make(ENV, share_choices=True)
+    env.reset(seed=0)
+    obs, *_ = env.step({"robot_0": np.array([0.0, -1.0]), "robot_1": np.array([0.0, 1.0]),
+                        "robot_2": np.array([0.0, 0.0])})  # fmt: skip
+    heard = obs["robot_2"][-6:].reshape(2, 3)  # from robots 0 and 1
+    assert heard.argmax(axis=1).tolist() == [0, 2] and heard.sum() == 2
