@@ -60,3 +60,27 @@ oa_ddpg_her_fixed: &oa_ddpg_her
 oa_ddpg_her_random:
   <<: *oa_ddpg_her
   env_kwargs: {pairs: random}
+
+# Seed 000's DDPG baseline: parameter-shared, each robot given a random target in advance
+# (target_assignment: random) and learning only to steer; networks and budget as IDRL's.
+idrl_ddpg_small: &idrl_ddpg
+  env: idrl_navigation_v0
+  env_kwargs: {obstacle_size: "1-2", target_assignment: random}
+  n_timesteps: !!float 1.5e6
+  policy: MlpPolicy
+  n_envs: 4
+  learning_rate: !!float 1e-3
+  buffer_size: 300000
+  learning_starts: 10000
+  batch_size: 256
+  gamma: 0.99
+  tau: 0.005
+  train_freq: 1
+  gradient_steps: 2
+  noise_type: normal
+  noise_std: 0.2
+  policy_kwargs: "dict(net_arch=[64, 64])"
+
+idrl_ddpg_large:
+  <<: *idrl_ddpg
+  env_kwargs: {obstacle_size: "3-4", target_assignment: random}

@@ -127,3 +127,20 @@ ct_ppo_nonconvex:
   clip_range: 0.2
   ent_coef: 0.01
   policy_kwargs: "dict(net_arch=[64, 128])"
+
+# Seed 000, beyond the slides: PPO in DDPG's setting (random targets in advance).
+idrl_ppo_small:
+  env: idrl_navigation_v0
+  env_kwargs: {obstacle_size: "1-2", target_assignment: random}
+  n_timesteps: !!float 1.5e6
+  policy: MlpPolicy
+  n_envs: 8
+  n_steps: 256
+  batch_size: 256
+  n_epochs: 10
+  learning_rate: !!float 3e-4
+  gamma: 0.99
+  gae_lambda: 0.95
+  clip_range: 0.2
+  ent_coef: 0.0
+  policy_kwargs: "dict(net_arch=dict(pi=[64, 64], vf=[64, 64]), log_std_init=-0.5)"

@@ -60,3 +60,22 @@ oa_td3_her_fixed: &oa_td3_her
 oa_td3_her_random:
   <<: *oa_td3_her
   env_kwargs: {pairs: random}
+
+# Seed 000, beyond the slides: TD3 in DDPG's setting (random targets in advance).
+idrl_td3_small:
+  env: idrl_navigation_v0
+  env_kwargs: {obstacle_size: "1-2", target_assignment: random}
+  n_timesteps: !!float 1.5e6
+  policy: MlpPolicy
+  n_envs: 4
+  learning_rate: !!float 1e-3
+  buffer_size: 300000
+  learning_starts: 10000
+  batch_size: 256
+  gamma: 0.99
+  tau: 0.005
+  train_freq: 1
+  gradient_steps: 2
+  noise_type: normal
+  noise_std: 0.2
+  policy_kwargs: "dict(net_arch=[64, 64])"

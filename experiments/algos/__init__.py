@@ -3,7 +3,14 @@
 from gymnasium import spaces
 
 from experiments.algos.dqn_family import DoubleDQN, HorizonReplayBuffer, MessageDDQN
-from experiments.algos.scripted import FrontierGreedy, PotentialField, TransportField
+from experiments.algos.idrl import IDRL
+from experiments.algos.maddpg import MADDPG
+from experiments.algos.scripted import (
+    FrontierGreedy,
+    GreedyTargets,
+    PotentialField,
+    TransportField,
+)
 
 ALGO_CLASSES = {
     "potential_field": PotentialField,
@@ -11,6 +18,9 @@ ALGO_CLASSES = {
     "transport_field": TransportField,
     "ddqn": DoubleDQN,
     "message_ddqn": MessageDDQN,
+    "idrl": IDRL,
+    "maddpg": MADDPG,
+    "greedy_targets": GreedyTargets,
 }
 """Registered by :mod:`experiments.registry` under these names."""
 ACTION_SPACES = {"ddqn": (spaces.Discrete,)}

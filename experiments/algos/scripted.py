@@ -275,3 +275,35 @@ class TransportField(ScriptedController):
         single = obs.ndim == 1
         actions = self.act(obs[None] if single else obs)
         return (actions[0] if single else actions), state
+
+
+class GreedyTargets(ScriptedController):
+    """Scattered targets without learning: each robot drives straight for the nearest target
+    not yet reached (the slides' state: targets' relative positions and reached flags),
+    blind to obstacles and to the other robots' choices.
+
+    :param n_targets: targets in the state.
+    :param n_beams: beams before them in the state.
+    """
+
+    supported_action_spaces = (spaces.Box,)
+    gains: dict[str, float] = {}
+
+    def read_env(self, env) -> dict:
+        if env is None:
+            raise ValueError("GreedyTargets needs the env to read its state layout from")
+        params = self._attr(env, "params")
+        return {"n_targets": int(params.n_targets), "n_beams": int(params.n_beams),
+                "n_actions": int(self._attr(env, "_action_space").shape[0])}  # fmt: skip
+
+    def act(self, obs: np.ndarray) -> np.ndarray:
+        b, m = self.settings["n_beams"], self.settings["n_targets"]
+        targets = obs[:, b : b + 3 * m].reshape(len(obs), m, 3)
+        distance = np.where(
+            targets[:, :, 2] > 0.5, np.inf, np.hypot(targets[:, :, 0], targets[:, :, 1])
+        )
+        nearest = targets[np.arange(len(obs)), distance.argmin(axis=1)]
+        steer = np.clip(np.arctan2(nearest[:, 1], nearest[:, 0]) / (np.pi / 2), -1.0, 1.0)
+        actions = np.zeros((len(obs), self.settings["n_actions"]))
+        actions[:, 0] = steer
+        return actions

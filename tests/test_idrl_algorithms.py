@@ -1,0 +1,121 @@
+"""IDRL's switch and interlaced target, MADDPG's joint view, and both saving and loading."""
+
+import numpy as np
+import pytest
+import torch as th
+
+from experiments.algos.idrl import IDRL, interlaced_target
+from experiments.algos.maddpg import MADDPG
+from experiments.vectorize import make_vec_env
+
+B = 7  # beams
+
+
+def state(target_xy, beams, reached=(0, 0, 0)):
+    """A hand-made state: 7 beams / range, 3 targets (x, y, reached), 2 other robots."""
+    obs = np.zeros(B + 9 + 4, dtype=np.float32)
+    obs[:B] = beams
+    for k in range(3):
+        obs[B + 3 * k : B + 3 * k + 2] = target_xy[k]
+        obs[B + 3 * k + 2] = reached[k]
+    return obs
+
+
+@pytest.fixture(scope="module")
+def idrl():
+    venv = make_vec_env("idrl_navigation_v0", {"max_time": 2.0}, 1, 0)
+    model = IDRL(
+        "IDRLPolicy",
+        venv,
+        learning_starts=20,
+        seed=0,
+        batch_size=32,
+        policy_kwargs={"n_targets": 3, "n_beams": B, "switch_distance": 0.4},
+    )
+    model.learn(200)
+    yield model
+    venv.close()
+
+
+def test_idrl_heads_straight_for_the_target_when_its_way_is_free(idrl):
+    p = idrl.policy
+    with th.no_grad():  # make target 1 the choice
+        p.q_ts[-1].bias[:] = th.tensor([0.0, 100.0, 0.0])
+    bearing = np.radians(50)  # target 1 at 50 degrees left: the +60 degree beam is nearest
+    target_xy = [(0.1, 0.2), (0.1 * np.cos(bearing), 0.1 * np.sin(bearing)), (-0.2, 0.0)]
+    obs = state(target_xy, np.ones(B))  # nothing seen anywhere
+    action, _ = idrl.predict(obs, deterministic=True)
+    assert action[0] == pytest.approx(bearing / (np.pi / 2), abs=1e-6)  # phi(a_ts): its bearing
+    blocked = np.ones(B)
+    blocked[5] = 0.2  # the beam at +60 degrees sees an obstacle within d_e
+    action, _ = idrl.predict(state(target_xy, blocked), deterministic=True)
+    ca, _, free = p.view(th.as_tensor(state(target_xy, blocked))[None], th.tensor([1]))
+    assert not free.item()
+    assert action[0] == pytest.approx(p.actor(ca).item(), abs=1e-6)  # mu acts
+    np.testing.assert_allclose(ca[0, :3].numpy(), [1.0, 0.2, 1.0])  # the 3 beams round 60 deg
+
+
+def test_idrl_never_chooses_a_reached_target(idrl):
+    p = idrl.policy
+    with th.no_grad():
+        p.q_ts[-1].bias[:] = th.tensor([0.0, 100.0, 0.0])
+    obs = state([(0.1, 0.0), (0.0, 0.1), (0.0, -0.1)], np.ones(B), reached=(0, 1, 0))
+    target, _, _ = p.act(th.as_tensor(obs)[None])
+    assert target.item() != 1
+
+
+def test_interlaced_target_on_a_hand_built_batch(idrl):
+    p = idrl.policy
+    free_next = state([(0.1, 0.0), (0.0, 0.1), (0.0, -0.1)], np.ones(B))  # target 0 ahead, free
+    blocked_next = free_next.copy()
+    blocked_next[3] = 0.1  # the beam straight ahead: an obstacle within d_e
+    next_obs = th.as_tensor(np.stack([free_next, blocked_next]))
+    rewards, dones = th.tensor([[-1.0], [-1.0]]), th.tensor([[0.0], [0.0]])
+    with th.no_grad():
+        p.q_ts_target[-1].weight.zero_()
+        p.q_ts_target[-1].bias[:] = th.tensor([5.0, 1.0, 2.0])  # a'* = target 0
+        y = interlaced_target(p, next_obs, rewards, dones, 0.9)
+        ca, _, _ = p.view(next_obs[1:], th.tensor([0]))
+        q_ca = p.critic_target(th.cat([ca, p.actor_target(ca)], dim=1)).item()
+    assert y[0].item() == pytest.approx(-1.0 + 0.9 * 5.0)  # free: r + gamma max Q_ts'
+    assert y[1].item() == pytest.approx(-1.0 + 0.9 * q_ca)  # blocked: r + gamma Q_ca'(o, mu'(o))
+    done = interlaced_target(p, next_obs, rewards, th.tensor([[1.0], [1.0]]), 0.9)
+    assert done.flatten().tolist() == [-1.0, -1.0]
+
+
+def test_idrl_saves_and_loads_with_the_same_actions(idrl, tmp_path):
+    idrl.save(tmp_path / "idrl.zip")
+    again = IDRL.load(tmp_path / "idrl.zip", device="cpu")
+    obs = np.random.default_rng(0).uniform(-1, 1, (16, B + 13)).astype(np.float32)
+    obs[:, :B] = np.abs(obs[:, :B])
+    np.testing.assert_array_equal(idrl.predict(obs, deterministic=True)[0],
+                                  again.predict(obs, deterministic=True)[0])  # fmt: skip
+    assert idrl.predict(obs[0], deterministic=True)[0].shape == (1,)
+
+
+def test_maddpg_critic_sees_one_episodes_robots_in_agent_order(tmp_path):
+    venv = make_vec_env("idrl_navigation_v0", {"max_time": 2.0}, 2, 0)  # 2 copies x 3 robots
+    model = MADDPG("MlpPolicy", venv, n_agents=3, learning_starts=10, seed=0, batch_size=16)
+    model.learn(120)
+    buffer = model.replay_buffer
+    obs = buffer.observations[: buffer.pos]
+    for copy in range(2):  # each copy's row of the buffer is its 3 robots' states, in order
+        robots = obs[:, copy].reshape(-1, 3, venv.observation_space.shape[0])
+        # robot i sees robot j (j != i) where robot j sees robot i mirrored: same distances
+        d01 = np.hypot(*robots[:, 0, B + 9 : B + 11].T)
+        d10 = np.hypot(*robots[:, 1, B + 9 : B + 11].T)
+        np.testing.assert_allclose(d01, d10, atol=1e-5)
+    model.save(tmp_path / "maddpg.zip")
+    again = MADDPG.load(tmp_path / "maddpg.zip", device="cpu")
+    probe = obs[:5, 0, : venv.observation_space.shape[0]]
+    np.testing.assert_array_equal(model.predict(probe, deterministic=True)[0],
+                                  again.predict(probe, deterministic=True)[0])  # fmt: skip
+    venv.close()
+
+
+def test_maddpg_joint_grouping_is_copy_major():
+    venv = make_vec_env("idrl_navigation_v0", {}, 2, 0)
+    model = MADDPG("MlpPolicy", venv, n_agents=3, learning_starts=10)
+    slots = np.arange(6 * 2).reshape(6, 2)  # slot k holds (2k, 2k + 1)
+    np.testing.assert_array_equal(model.joint(slots), [[0, 1, 2, 3, 4, 5], [6, 7, 8, 9, 10, 11]])
+    venv.close()

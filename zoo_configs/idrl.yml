@@ -1,0 +1,40 @@
+# Interlaced DRL for seed 000 (experiments/algos/idrl.py), in the RL Zoo format; the
+# slides give no hyperparameters, so these are ours: the three networks 64-64 (ReLU,
+# Adam, lr 1e-3), batch 256, buffer 300k, polyak 0.005, gamma 0.99, epsilon 1 -> 0.05
+# over 30 % of training, Gaussian noise 0.2 on mu; 4 env copies (12 robots), two
+# gradient steps per step of the 12. 1.5M agent-steps (500k env steps, about 1000
+# episodes). d_e / beam range = 2 m / 5 m = 0.4.
+
+idrl_small: &idrl                 # obstacles U(1, 2) m
+  env: idrl_navigation_v0
+  env_kwargs: {obstacle_size: "1-2"}
+  n_timesteps: !!float 1.5e6
+  policy: IDRLPolicy
+  n_envs: 4
+  learning_rate: !!float 1e-3
+  buffer_size: 300000
+  learning_starts: 10000
+  batch_size: 256
+  gamma: 0.99
+  tau: 0.005
+  train_freq: 1
+  gradient_steps: 2
+  exploration_fraction: 0.3
+  exploration_initial_eps: 1.0
+  exploration_final_eps: 0.05
+  noise_type: normal
+  noise_std: 0.2
+  policy_kwargs: "dict(n_targets=3, n_beams=7, switch_distance=0.4)"
+
+idrl_large:                       # obstacles U(3, 4) m
+  <<: *idrl
+  env_kwargs: {obstacle_size: "3-4"}
+
+idrl_small_5:                     # the slides' future work: 5 robots, 5 targets (retrained)
+  <<: *idrl
+  env_kwargs: {obstacle_size: "1-2", n_robots: 5, n_targets: 5}
+  policy_kwargs: "dict(n_targets=5, n_beams=7, switch_distance=0.4)"
+
+idrl_small_shared:                # the slides' future work: robots announce their targets
+  <<: *idrl
+  env_kwargs: {obstacle_size: "1-2", share_choices: true}
