@@ -30,7 +30,7 @@ from envs.core.maps import available_maps, draw_layout, load_map
 from envs.core.metrics import Metric, outcome_rates
 from envs.core.render import HumanWindow, draw_scene
 from envs.core.robots import ROBOT_KINDS
-from envs.core.sensors import LaserScanner
+from envs.core.sensors import LaserScanner, clearance
 from envs.core.units import DT, px
 from envs.core.world import World
 
@@ -345,9 +345,7 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
             for i in live:
                 self.paths[i].append(self.pose[i, :2].copy())
 
-        contacts = [self.world.contacts(i) for i in live]
-        hit_world = np.array([w for w, _ in contacts], dtype=bool)
-        hit_agent = np.array([bool(r) for _, r in contacts], dtype=bool)
+        hit_world, hit_agent = self._contacts(idx, live)
         lasers = self._scan(idx, live)
         reward, d, outcome = self._reward(idx, lasers, hit_world, hit_agent)
         self.d_prev[idx] = d
@@ -373,6 +371,17 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
             dict(zip(names, timed_out.tolist(), strict=True)),
             infos,
         )
+
+    def _contacts(self, idx, live: list[int]) -> tuple[np.ndarray, np.ndarray]:
+        """Which live robots touch the world and which touch another robot: pymunk's exact
+        shape queries, asked only of robots within reach of something (a cheap bound)."""
+        scene = self.world.sensing_scene(self.pose)
+        near = clearance(self.pose[idx, :2], *scene, self._live_array) < self.robot.bounding_radius
+        hit_world, hit_agent = np.zeros(len(live), bool), np.zeros(len(live), bool)
+        for k in np.flatnonzero(near):
+            world, robots = self.world.contacts(live[k])
+            hit_world[k], hit_agent[k] = world, bool(robots)
+        return hit_world, hit_agent
 
     def _final_info(self, i: int, outcome: str) -> dict:
         info = {

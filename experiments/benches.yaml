@@ -12,3 +12,18 @@
   train:
     - {algo: ddpg, exp: oa_ddpg_fixed}
     - {algo: td3, exp: oa_td3_fixed}
+- env: collective_transport_v0
+  env_kwargs: {layout: nonconvex}
+  peer: mpe2 simple_spread_v3 (N=3)
+  train:
+    - {algo: dqn, exp: ct_dqn_baseline}
+- env: idrl_navigation_v0
+  env_kwargs: {obstacle_size: "1-2"}
+  peer: mpe2 simple_spread_v3 (N=3)
+  train:
+    - {algo: idrl, exp: idrl_small}
+- env: swarm_coverage_v0
+  env_kwargs: {map_name: fig4}
+  peer: mpe2 simple_spread_v3 (N=3)
+  train:
+    - {algo: ppo, exp: cov_fig4, ceiling: true}

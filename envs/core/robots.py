@@ -87,7 +87,10 @@ class CircleRobot(Robot):
         return np.full(beam_angles.shape, self.radius)
 
     def circles(self, pose: np.ndarray) -> np.ndarray:
-        return np.column_stack([pose[:, :2], np.full(len(pose), self.radius)])
+        out = np.empty((len(pose), 3))
+        out[:, :2] = pose[:, :2]
+        out[:, 2] = self.radius
+        return out
 
 
 @dataclass(frozen=True)

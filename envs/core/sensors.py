@@ -118,3 +118,32 @@ class LaserScanner(RayScanner):
     def __init__(self, n_beams: int, max_range: float, offset: float = 0.0) -> None:
         angles = 2 * np.pi * np.arange(n_beams) / n_beams
         super().__init__(angles, np.tile([offset, 0.0], (n_beams, 1)), max_range)
+
+
+@njit(cache=True)
+def clearance(points, segments, segment_owner, circles, circle_owner, point_owner):
+    """Distance from each point to the nearest segment or circle surface it does not own.
+
+    A cheap bound before exact collision queries: a robot whose centre is farther than its
+    bounding radius from everything cannot touch anything.
+    """
+    n = points.shape[0]
+    out = np.full(n, np.inf)
+    for i in range(n):
+        px, py, own = points[i, 0], points[i, 1], point_owner[i]
+        best = np.inf
+        for k in range(segments.shape[0]):
+            if segment_owner[k] == own:
+                continue
+            ax, ay = segments[k, 0, 0], segments[k, 0, 1]
+            ex, ey = segments[k, 1, 0] - ax, segments[k, 1, 1] - ay
+            length2 = ex * ex + ey * ey
+            t = 0.0 if length2 == 0.0 else ((px - ax) * ex + (py - ay) * ey) / length2
+            t = min(max(t, 0.0), 1.0)
+            best = min(best, math.hypot(px - ax - t * ex, py - ay - t * ey))
+        for k in range(circles.shape[0]):
+            if circle_owner[k] == own:
+                continue
+            best = min(best, math.hypot(px - circles[k, 0], py - circles[k, 1]) - circles[k, 2])
+        out[i] = best
+    return out

@@ -59,6 +59,7 @@ class World:
         self.obstacles: list[np.ndarray] = []
         self.obstacle_circles = NO_CIRCLES
         self.obstacle_segments = NO_SEGMENTS
+        self._pending: list = []
         self.set_obstacles([])
 
     def set_obstacles(self, polygons: list[np.ndarray], circles: np.ndarray | None = None) -> None:
@@ -104,6 +105,7 @@ class World:
 
     def place(self, i: int, x: float, y: float, phi: float) -> None:
         """Put robot ``i`` at a pose at once (no motion, no collision check)."""
+        self.sync()
         body = self.bodies[i]
         body.position = (float(x), float(y))
         body.angle = float(phi)
@@ -114,15 +116,27 @@ class World:
         self.place(i, *PARKED, 0.0)
 
     def move(self, moving: list[int], new_pose: list[list[float]]) -> None:
-        """Put the ``moving`` robots at ``new_pose`` (rows ``x, y, phi``) and step the space."""
-        for i, (x, y, phi) in zip(moving, new_pose, strict=True):
-            body = self.bodies[i]
-            body.position = (x, y)
-            body.angle = phi
-        self.space.step(self.dt)
+        """Put the ``moving`` robots at ``new_pose`` (rows ``x, y, phi``).
+
+        The poses reach pymunk (bodies moved, one ``Space.step`` to re-index them) when a
+        contact is next asked for: an env that asks only of robots near something (see
+        :func:`~envs.core.sensors.clearance`) skips pymunk in the steps where none is.
+        """
+        self._pending.extend(zip(moving, new_pose, strict=True))
+
+    def sync(self) -> None:
+        """Hand the moves since the last query to pymunk."""
+        if self._pending:
+            for i, (x, y, phi) in self._pending:
+                body = self.bodies[i]
+                body.position = (x, y)
+                body.angle = phi
+            self._pending.clear()
+            self.space.step(self.dt)
 
     def contacts(self, i: int) -> tuple[bool, list[int]]:
         """Whether robot ``i`` overlaps the world, and the robots it overlaps."""
+        self.sync()
         hit_world, hit_robots = False, []
         for info in self.space.shape_query(self.shapes[i]):
             other = self.robot_of_shape.get(info.shape)
