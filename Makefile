@@ -11,13 +11,14 @@ TRIALS ?= 40
 FOLDER ?= logs
 ARGS ?=
 
-.PHONY: help venv test test-all lint format train train-table enjoy reproduce-table gifs bench tune clean
+.PHONY: help venv test test-all lint format train train-table ship enjoy reproduce-table gifs bench tune clean
 
 help:
 	@echo "make test              run the test suite (fast; slow training checks: make test-all)"
 	@echo "make reproduce-table   evaluate the shipped agents, write results/tables and figures"
 	@echo "make train EXP=...     train one experiment of zoo_configs/$(ALGO).yml into $(FOLDER)/"
 	@echo "make train-table TABLE=...   train every row of experiments/tables/<TABLE>.yaml"
+	@echo "make ship RUN=logs/<algo>/<exp>_<N> [SHIP_AS=<exp>_<M>]   copy a run into results/trained_agents"
 	@echo "make enjoy EXP=...     run a shipped agent and write a GIF to results/figures/"
 	@echo "make gifs              a GIF of every shipped agent (results/figures/<exp>.gif)"
 	@echo "make bench             env and training speed, written to results/bench.json"
@@ -49,6 +50,12 @@ train: $(STAMP)
 
 train-table: $(STAMP)
 	$(PY) -m experiments.train_table --table $(TABLE) -f $(FOLDER) $(ARGS)
+
+# A shipped agent is its run folder without the checkpoints (kept small).
+ship:
+	test -f $(RUN)/train_info.yml
+	d=results/trained_agents/$$(basename $$(dirname $(RUN)))/$(or $(SHIP_AS),$$(basename $(RUN))); \
+	  mkdir -p $$d && cp -r $$(ls -d $(RUN)/* | grep -v -e rl_model_ -e best_model) $$d/ && echo "shipped $$d"
 
 enjoy: $(STAMP)
 	$(PY) -m experiments.enjoy --algo $(ALGO) --env $(EXP) $(ARGS)

@@ -119,7 +119,7 @@ def evaluate_row(
     exp = row_experiment(row)
     agent = ROOT / row["agent"]
     model, normalizer = load_agent(row["algo"], agent, exp.normalize is not None)
-    n = int(row.get("n_episodes", n_episodes))
+    n = min(int(row.get("n_episodes", n_episodes)), n_episodes)  # --n-episodes caps every row
     episodes = run_episodes(model, exp.env_id, exp.env_kwargs, n, TEST_SEED, normalizer=normalizer)
     summaries = {name: summarize(exp.env_id, name, episodes) for name in metrics}
     return RowResult(row, exp, summaries, n, train_chain(agent)), model, normalizer

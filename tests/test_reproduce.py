@@ -1,59 +1,86 @@
 import csv
+import math
 
 import pytest
 
+import envs
 from experiments import reproduce
-from experiments.reproduce import CSV_COLUMNS, load_specs
+from experiments.metrics import lookup
+from experiments.reproduce import CSV_COLUMNS, load_specs, row_experiment
 
 
-def test_every_spec_names_a_shipped_agent_and_a_config():
-    from experiments.config import get_experiment
+def test_every_spec_names_a_shipped_agent_a_config_and_declared_metrics():
     from experiments.reproduce import ROOT
 
     specs = load_specs()
-    assert {s["table"] for s in specs} >= {"table_6_2", "table_6_3", "table_6_4", "fig_6_4"}
+    assert {s["table"] for s in specs} >= {
+        "table_6_2", "table_6_3", "table_6_4", "fig_6_4", "seed004_obstacle_avoidance",
+    }  # fmt: skip
     for spec in specs:
+        reproduce.check_spec(spec)
         for row in spec["rows"]:
             assert (ROOT / row["agent"]).is_file(), row["agent"]
-            get_experiment(row["algo"], row["experiment"], reproduce._config_file(row))
-            assert set(row["paper"]) <= set(spec["metrics"])
 
 
 @pytest.fixture(scope="module")
 def tiny_tables(tmp_path_factory):
     out = tmp_path_factory.mktemp("results")
-    assert reproduce.main(["-n", "3", "--out", str(out)]) == 0
+    assert reproduce.main(["--n-episodes", "2", "--out", str(out)]) == 0
     return out
 
 
-def test_tiny_reproduce_fills_every_row(tiny_tables):
+def test_tiny_reproduce_fills_every_row_of_every_table(tiny_tables):
     for spec in load_specs():
         folder = tiny_tables / spec.get("folder", "tables")
         rows = list(csv.DictReader((folder / f"{spec['table']}.csv").open()))
         assert list(rows[0]) == CSV_COLUMNS
         assert len(rows) == len(spec["rows"]) * len(spec["metrics"])
+        for spec_row, first in zip(spec["rows"], rows[:: len(spec["metrics"])], strict=True):
+            assert first["row"] == spec_row["row"]
         for r in rows:
-            assert r["ours"] != "" and 0.0 <= float(r["ours"]) <= 1.0
-            assert float(r["ci_low"]) <= float(r["ours"]) <= float(r["ci_high"])
-            assert r["n_episodes"] == "3"
+            env_id = row_experiment(next(x for x in spec["rows"] if x["row"] == r["row"])).env_id
+            metric = lookup(env_id, r["metric"])
+            if r["ours"] == "":  # only a filtered mean or time may have no value at all
+                assert metric.kind != "rate" and metric.outcomes
+                continue
+            value = float(r["ours"])
+            assert math.isfinite(value) and r["n_episodes"] == "2"
+            if metric.kind == "rate":
+                assert 0.0 <= value <= 1.0
+                assert float(r["ci_low"]) <= value <= float(r["ci_high"])
+        md = (folder / f"{spec['table']}.md").read_text()
+        assert "make reproduce-table" in md and "Environment parameters" in md
+        for row in spec["rows"]:
+            if int(row.get("trajectories", spec.get("trajectories", 6))) > 0:
+                figure = f"{spec['table']}_{reproduce._row_key(row)}_trajectories.png"
+                assert (tiny_tables / "figures" / figure).stat().st_size > 0
+
+
+def test_outcome_rates_partition_the_robots(tiny_tables):
+    for spec in load_specs():
+        folder = tiny_tables / spec.get("folder", "tables")
+        rows = list(csv.DictReader((folder / f"{spec['table']}.csv").open()))
+        env_id = row_experiment(spec["rows"][0]).env_id
+        outcomes = set(envs.env_class(env_id).outcomes)
+        if not outcomes <= set(spec["metrics"]):
+            continue
         total = {}
         for r in rows:
-            total[r["row"]] = total.get(r["row"], 0.0) + float(r["ours"])
-        assert all(t == pytest.approx(1.0, abs=1e-3) for t in total.values())  # outcomes partition
-        md = (folder / f"{spec['table']}.md").read_text()
-        assert "make reproduce-table" in md
-        for row in spec["rows"]:
-            figure = f"{spec['table']}_{row['experiment']}_trajectories.png"
-            assert (tiny_tables / "figures" / figure).stat().st_size > 0
+            if r["metric"] in outcomes:
+                total[r["row"]] = total.get(r["row"], 0.0) + float(r["ours"])
+        assert all(t == pytest.approx(1.0, abs=1e-3) for t in total.values())
 
 
 def test_reproduce_is_deterministic(tiny_tables, tmp_path):
-    assert reproduce.main(["-n", "3", "--out", str(tmp_path), "--tables", "table_6_3"]) == 0
+    out = ["--n-episodes", "2", "--out", str(tmp_path), "--tables", "table_6_3"]
+    assert reproduce.main(out) == 0
     for suffix in (".csv", ".md"):
         a = (tiny_tables / "tables" / f"table_6_3{suffix}").read_bytes()
         assert a == (tmp_path / "tables" / f"table_6_3{suffix}").read_bytes()
 
 
 def test_unknown_table_is_an_error(tmp_path, capsys):
-    assert reproduce.main(["-n", "1", "--out", str(tmp_path), "--tables", "table_9_9"]) == 2
+    assert (
+        reproduce.main(["--n-episodes", "1", "--out", str(tmp_path), "--tables", "table_9_9"]) == 2
+    )
     assert "table_9_9" in capsys.readouterr().err
