@@ -1,0 +1,196 @@
+"""Train a multi-robot experiment with RLlib's PPO, on this machine or a Ray cluster.
+
+    pip install -e ".[rllib]"
+    python -m experiments.rllib_train --exp nav_circle3_fig6_1            # a local Ray
+    python -m experiments.rllib_train --exp nav_circle3_fig6_1 --address auto   # a cluster
+
+The experiment comes from ``zoo_configs/ppo.yml`` (the same env and env arguments as
+SB3's run); its PPO settings are mapped to RLlib's names (:data:`SB3_TO_RLLIB`) and
+every robot acts with one shared policy. The network is RLlib's default MLP with
+``--hidden`` units (RLlib does not run SB3's features extractors such as LaserCNN).
+Checkpoints go to ``logs/rllib/<exp>_<N>/``; the run ends with the seeded evaluation of
+``experiments.evaluate`` (test seeds, deterministic actions), so an RLlib number and an
+SB3 number mean the same thing.
+
+RLlib's ``ParallelPettingZooEnv`` sets neither ``__all__`` flag when, on the last
+step, some robots terminate and others are truncated, and then steps the env with no
+actions; our envs answer that empty step with five empty dicts, which ends the episode.
+"""
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+import torch
+
+import envs
+from experiments import cli
+from experiments.agents import next_run_dir, write_yaml_atomic
+from experiments.config import ConfigError, get_experiment, with_overrides
+from experiments.evaluate import run_episodes
+
+SB3_TO_RLLIB = {
+    "learning_rate": "lr",
+    "gamma": "gamma",
+    "gae_lambda": "lambda_",
+    "clip_range": "clip_param",
+    "vf_coef": "vf_loss_coeff",
+    "ent_coef": "entropy_coeff",
+    "n_epochs": "num_epochs",
+    "batch_size": "minibatch_size",
+}
+"""SB3's PPO argument names and RLlib's for the same settings."""
+POLICY = "shared"
+
+
+def ppo_config(exp, env_name: str, hidden: list[int], n_runners: int, seed: int):
+    """RLlib's PPOConfig with the experiment's settings, one policy for every robot."""
+    from ray.rllib.algorithms.ppo import PPOConfig
+    from ray.rllib.core.rl_module.default_model_config import DefaultModelConfig
+
+    env = envs.make(exp.env_id, **exp.env_kwargs)
+    n_agents = len(env.possible_agents)
+    training = {
+        SB3_TO_RLLIB[k]: v
+        for k, v in exp.algo_kwargs.items()
+        if k in SB3_TO_RLLIB and not callable(v)
+    }
+    n_steps = exp.algo_kwargs.get("n_steps", 128)
+    training["train_batch_size_per_learner"] = n_steps * exp.n_envs * n_agents
+    return (
+        PPOConfig()
+        .environment(env_name, env_config={"env_id": exp.env_id, **exp.env_kwargs})
+        .env_runners(num_env_runners=n_runners, num_envs_per_env_runner=1)
+        .multi_agent(policies={POLICY}, policy_mapping_fn=lambda agent_id, *a, **k: POLICY)
+        .rl_module(model_config=DefaultModelConfig(fcnet_hiddens=hidden))
+        .training(**training)
+        .debugging(seed=seed)
+    )
+
+
+def register(env_name: str) -> None:
+    """Make our PettingZoo envs known to Ray under ``env_name``."""
+    from ray.rllib.env.wrappers.pettingzoo_env import ParallelPettingZooEnv
+    from ray.tune.registry import register_env
+
+    def build(config: dict):
+        config = dict(config)
+        return ParallelPettingZooEnv(envs.make(config.pop("env_id"), **config))
+
+    register_env(env_name, build)
+
+
+class RLlibAgent:
+    """A trained RLlib module seen through SB3's ``predict``, for our seeded evaluation."""
+
+    def __init__(self, module, action_space) -> None:
+        self.module, self.action_space = module, action_space
+
+    def predict(self, observation, state=None, episode_start=None, deterministic=True):
+        obs = torch.as_tensor(np.asarray(observation, dtype=np.float32))
+        single = obs.ndim == 1
+        with torch.no_grad():
+            out = self.module.forward_inference({"obs": obs[None] if single else obs})
+        logits = out["action_dist_inputs"]
+        if hasattr(self.action_space, "n"):
+            action = logits.argmax(dim=-1).numpy()
+        else:  # a Gaussian's mean, then its log-std: the mean is the deterministic action
+            mean = logits[..., : self.action_space.shape[0]].numpy()
+            action = np.clip(mean, self.action_space.low, self.action_space.high)
+        return (action[0] if single else action), state
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawTextHelpFormatter,
+        parents=[cli.experiment_parent()],
+    )  # fmt: skip
+    p.set_defaults(algo="ppo")
+    p.add_argument(
+        "-n", "--n-timesteps", type=int, default=-1, help="agent-steps (default: config's)"
+    )
+    p.add_argument("--iterations", type=int, default=0, help="stop after N training iterations")
+    p.add_argument("--seed", type=int, default=0, help="random seed of the run")
+    p.add_argument(
+        "--address", default=None, help="a running Ray cluster (e.g. auto); default: local"
+    )
+    p.add_argument("--num-cpus", type=int, default=None, help="CPUs of a local Ray")
+    p.add_argument(
+        "--env-runners", type=int, default=0, help="RLlib env runner processes (0: sample here)"
+    )
+    p.add_argument(
+        "--train-batch", type=int, default=0, help="agent-steps per iteration (0: the config's)"
+    )
+    p.add_argument("--hidden", type=int, nargs="+", default=[256, 256], help="MLP layer sizes")
+    p.add_argument("-f", "--folder", default="logs/rllib", help="where checkpoints are written")
+    p.add_argument("--eval-episodes", type=int, default=100, help="seeded test episodes at the end")
+    args = p.parse_args(argv)
+    try:
+        exp = with_overrides(get_experiment("ppo", args.exp, args.conf_file), None, args.env_kwargs)
+        if not envs.is_multi_agent(exp.env_id):
+            raise ValueError(
+                f"{exp.env_id} is a single-robot env; use the RL Zoo or experiments.train"
+            )
+    except (ConfigError, ValueError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    import ray
+    from ray.rllib.algorithms.algorithm import Algorithm
+
+    ray.init(address=args.address, num_cpus=args.num_cpus, include_dashboard=False,
+             ignore_reinit_error=True, log_to_driver=False)  # fmt: skip
+    env_name = f"swarmzoo_{exp.env_id}"
+    register(env_name)
+    config = ppo_config(exp, env_name, args.hidden, args.env_runners, args.seed)
+    if args.train_batch:
+        config = config.training(
+            train_batch_size_per_learner=args.train_batch,
+            minibatch_size=min(args.train_batch, config.minibatch_size or args.train_batch),
+        )
+    algo = config.build_algo()
+    budget = exp.n_timesteps if args.n_timesteps < 0 else args.n_timesteps
+    run_dir = next_run_dir(Path(args.folder), "ppo", exp.name)
+    iteration, steps, result = 0, 0, {}
+    while (args.iterations and iteration < args.iterations) or (
+        not args.iterations and steps < budget
+    ):
+        result = algo.train()
+        iteration += 1
+        steps = int(
+            result.get("num_env_steps_sampled_lifetime", 0)
+            or result.get("env_runners", {}).get("num_env_steps_sampled_lifetime", 0)
+        )
+        print(f"iteration {iteration}: {steps} env steps", flush=True)
+    checkpoint = run_dir / "checkpoint"
+    algo.save_to_path(str(checkpoint.resolve()))
+    restored = Algorithm.from_checkpoint(str(checkpoint.resolve()))
+    agent = RLlibAgent(
+        restored.get_module(POLICY),
+        envs.make(exp.env_id, **exp.env_kwargs).action_space(
+            envs.make(exp.env_id, **exp.env_kwargs).possible_agents[0]
+        ),
+    )
+    episodes = run_episodes(agent, exp.env_id, exp.env_kwargs, args.eval_episodes)
+    summary = {m.name: float(np.nan_to_num(_value(exp.env_id, m.name, episodes), nan=-1.0))
+               for m in envs.env_class(exp.env_id).metrics}  # fmt: skip
+    write_yaml_atomic(run_dir / "train_info.yml", {
+        "experiment": exp.name, "engine": "rllib", "iterations": iteration, "env_steps": steps,
+        "checkpoint": str(checkpoint), "evaluation": summary, "eval_episodes": args.eval_episodes,
+    })  # fmt: skip
+    print(json.dumps(summary))
+    algo.stop()
+    restored.stop()
+    ray.shutdown()
+    return 0
+
+
+def _value(env_id: str, name: str, episodes: list[dict]) -> float:
+    from experiments.metrics import value
+
+    return value(env_id, name, episodes)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
