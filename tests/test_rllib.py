@@ -12,8 +12,9 @@ ray = pytest.importorskip("ray")
 def test_rllib_trains_saves_restores_and_is_evaluated_by_our_code(tmp_path):
     from experiments import rllib_train
 
-    code = rllib_train.main(["--exp", "nav_circle1_empty", "--iterations", "2", "--num-cpus", "2",
-                             "--train-batch", "256", "--eval-episodes", "3", "-f", str(tmp_path)])  # fmt: skip
+    args = ["--exp", "nav_circle1_empty", "--iterations", "2", "--num-cpus", "2",
+            "--train-batch", "256", "--eval-episodes", "3", "-f", str(tmp_path)]  # fmt: skip
+    code = rllib_train.main(args)
     assert code == 0
     run = tmp_path / "ppo" / "nav_circle1_empty_1"
     info = yaml.safe_load((run / "train_info.yml").read_text())
