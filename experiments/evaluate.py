@@ -96,6 +96,7 @@ def run_episodes(
     n_parallel: int = 32,
     normalizer: VecNormalize | None = None,
     record_trajectories: bool = False,
+    deterministic: bool = True,
 ) -> list[dict]:
     """Play ``n_episodes`` seeded episodes; one entry per episode with each robot's final info.
 
@@ -107,6 +108,9 @@ def run_episodes(
     :param n_parallel: env copies stepped together (changes speed, not results).
     :param normalizer: the run's VecNormalize statistics when it trained with them.
     :param record_trajectories: keep every robot's path and the arena in its info.
+    :param deterministic: the policy's deterministic actions; False samples them, from
+        torch's generator seeded with ``seed`` (then the episodes are reproducible for the
+        same ``n_parallel``, the batches' order being part of the draw).
     :return: ``[{"seed": s, "robots": {agent: final info}}, ...]`` in episode order.
     """
     kwargs = {**env_kwargs, "record_trajectories": record_trajectories}
@@ -124,7 +128,8 @@ def run_episodes(
         else:
             slots[j] = None
 
-    with torch_threads(1):
+    with torch_threads(1), torch.random.fork_rng():
+        torch.manual_seed(seed)
         for j in range(len(pool)):
             start(j)
         while any(s is not None for s in slots):
@@ -132,7 +137,7 @@ def run_episodes(
             batch = stack([slots[j][1][agent] for j, agent in keys])
             if normalizer is not None:
                 batch = normalizer.normalize_obs(batch)
-            actions, _ = model.predict(batch, deterministic=True)
+            actions, _ = model.predict(batch, deterministic=deterministic)
             discrete = isinstance(pool[0].action_space(keys[0][1]), spaces.Discrete)
             per_env: dict[int, dict] = {}
             for (j, agent), action in zip(keys, actions, strict=True):

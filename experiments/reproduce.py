@@ -120,7 +120,10 @@ def evaluate_row(
     agent = ROOT / row["agent"]
     model, normalizer = load_agent(row["algo"], agent, exp.normalize is not None)
     n = min(int(row.get("n_episodes", n_episodes)), n_episodes)  # --n-episodes caps every row
-    episodes = run_episodes(model, exp.env_id, exp.env_kwargs, n, TEST_SEED, normalizer=normalizer)
+    episodes = run_episodes(
+        model, exp.env_id, exp.env_kwargs, n, TEST_SEED, normalizer=normalizer,
+        deterministic=row.get("deterministic", True),
+    )  # fmt: skip
     summaries = {name: summarize(exp.env_id, name, episodes) for name in metrics}
     return RowResult(row, exp, summaries, n, train_chain(agent)), model, normalizer
 
@@ -233,7 +236,9 @@ def table_markdown(spec: dict, results: list[RowResult]) -> str:
             f"Agent `{res.spec['agent']}` ({res.spec['algo']}, experiment "
             f"`{res.spec['experiment']}` on `{res.exp.env_id}`"
             + "".join(f", {k}={v!r}" for k, v in (res.spec.get("env_kwargs") or {}).items())
-            + f"), {res.n_episodes} test episodes "
+            + f"), {res.n_episodes} test episodes"
+            + ("" if res.spec.get("deterministic", True) else ", actions sampled from the policy")
+            + " "
             f"(seeds {TEST_SEED}...{TEST_SEED + res.n_episodes - 1}).",
         ]
         if line := _training_line(res):
@@ -278,6 +283,7 @@ def _figures(spec: dict, results: list[RowResult], models: list, out: Path) -> l
         shown = run_episodes(
             model, res.exp.env_id, res.exp.env_kwargs, count, TEST_SEED,
             normalizer=normalizer, record_trajectories=True,
+            deterministic=res.spec.get("deterministic", True),
         )  # fmt: skip
         figure = out / "figures" / f"{spec['table']}_{_row_key(res.spec)}_trajectories.png"
         outcomes = envs.env_class(res.exp.env_id).outcomes

@@ -117,3 +117,16 @@ def test_scripted_controller_saves_and_loads(tmp_path):
     assert again.settings["k_turn"] == 3.0
     with pytest.raises(ValueError, match="unknown gain"):
         PotentialField(None, env, k_push=1.0)
+
+
+def test_sampled_actions_are_reproducible_for_a_seed():
+    from stable_baselines3 import PPO
+
+    from experiments.evaluate import run_episodes
+
+    model = PPO.load("results/trained_agents/ppo/cov_fig4_1/cov_fig4.zip", device="cpu")
+    run = lambda seed: run_episodes(model, "swarm_coverage_v0", {"max_steps": 30}, 4, seed,  # noqa: E731
+                                    deterministic=False)  # fmt: skip
+    a, b, c = run(7), run(7), run(8)
+    key = lambda eps: [ep["robots"]["robot_0"]["episode_reward"] for ep in eps]  # noqa: E731
+    assert key(a) == key(b) and key(a) != key(c)

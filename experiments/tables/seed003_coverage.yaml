@@ -33,6 +33,7 @@ rows:
     reward_B: -1.25
     reward_C: 16.8
     completion: 0.915
+  deterministic: false
 - row: 'test map 2: PPO + CNN, shared policy, trained on fig4'
   experiment: cov_fig4
   algo: ppo
@@ -46,6 +47,7 @@ rows:
     reward_B: 16.1
     reward_C: 8.95
     completion: 0.906
+  deterministic: false
 - row: 'test map 3: PPO + CNN, shared policy, trained on fig4'
   experiment: cov_fig4
   algo: ppo
@@ -59,6 +61,7 @@ rows:
     reward_B: 5.35
     reward_C: 8.35
     completion: 0.84
+  deterministic: false
 - row: 'test map 4: PPO + CNN, shared policy, trained on fig4'
   experiment: cov_fig4
   algo: ppo
@@ -72,6 +75,7 @@ rows:
     reward_B: -7.2
     reward_C: 12.8
     completion: 0.773
+  deterministic: false
 - row: 'test map 5: PPO + CNN, shared policy, trained on fig4'
   experiment: cov_fig4
   algo: ppo
@@ -85,6 +89,7 @@ rows:
     reward_B: -38
     reward_C: 0.35
     completion: 0.754
+  deterministic: false
 - row: 'test map 6: PPO + CNN, shared policy, trained on fig4'
   experiment: cov_fig4
   algo: ppo
@@ -98,6 +103,7 @@ rows:
     reward_B: -4.8
     reward_C: 10.1
     completion: 0.847
+  deterministic: false
 - row: 'test map 7: PPO + CNN, shared policy, trained on fig4'
   experiment: cov_fig4
   algo: ppo
@@ -111,6 +117,7 @@ rows:
     reward_B: 6.35
     reward_C: 9.05
     completion: 0.832
+  deterministic: false
 - row: 'test map 8: PPO + CNN, shared policy, trained on fig4'
   experiment: cov_fig4
   algo: ppo
@@ -119,6 +126,7 @@ rows:
     map_name: test8
   n_episodes: 100
   curve_label: PPO, fig4 (shared)
+  deterministic: false
 - row: 'test map 9: PPO + CNN, shared policy, trained on fig4'
   experiment: cov_fig4
   algo: ppo
@@ -127,20 +135,31 @@ rows:
     map_name: test9
   n_episodes: 100
   curve_label: PPO, fig4 (shared)
+  deterministic: false
 - row: 'all 9 test maps (100 episodes each): PPO, trained on fig4'
   experiment: cov_fig4
   algo: ppo
   agent: results/trained_agents/ppo/cov_fig4_1/cov_fig4.zip
-  env_kwargs:
+  env_kwargs: &id001
     map_name: test
   n_episodes: 900
   paper:
     completion: 0.8308
+  deterministic: false
+- row: 'all 9 test maps: PPO, trained on fig4, deterministic actions (argmax)'
+  experiment: cov_fig4
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_fig4_1/cov_fig4.zip
+  env_kwargs: *id001
+  n_episodes: 900
+  deterministic: true
+  trajectories: 0
 - row: 'the training map fig4: PPO, trained on fig4'
   experiment: cov_fig4
   algo: ppo
   agent: results/trained_agents/ppo/cov_fig4_1/cov_fig4.zip
   n_episodes: 100
+  deterministic: false
 - row: 'all 9 test maps: PPO trained on a new random map every episode (beyond the paper)'
   experiment: cov_random
   algo: ppo
@@ -149,6 +168,7 @@ rows:
     map_name: test
   n_episodes: 900
   curve_label: PPO, random maps (shared)
+  deterministic: false
 - row: 'all 9 test maps: frontier greedy, scripted, no learning'
   experiment: cov_frontier
   algo: frontier_greedy
@@ -174,4 +194,10 @@ notes: 'The paper trains one shared policy (parameter sharing, its section II.B)
 
   completing the grid pays each robot +200, so a completing episode''s reward is far above the
 
-  paper''s (its Table 1 rewards, -38 to 17, are those of episodes that did not complete).'
+  paper''s (its Table 1 rewards, -38 to 17, are those of episodes that did not complete).
+
+  The PPO rows act by sampling from the policy, as Unity ML-Agents (whose parameter names the seed
+
+  uses: time horizon, batch size) does at inference; one row shows the argmax policy, which gets
+
+  stuck in loops on maps it has not seen.'
