@@ -11,7 +11,7 @@ TRIALS ?= 40
 FOLDER ?= logs
 ARGS ?=
 
-.PHONY: help venv test test-all test-rllib lint format train train-table ship enjoy reproduce-table gifs bench tune clean
+.PHONY: help venv test test-all test-rllib maddpg-check lint format train train-table ship enjoy reproduce-table gifs bench tune clean
 
 help:
 	@echo "make test              run the test suite (fast; slow training checks: make test-all)"
@@ -77,6 +77,12 @@ enjoy: $(STAMP)
 
 reproduce-table: $(STAMP)
 	$(PY) -m experiments.reproduce --n-episodes $(EPISODES) $(ARGS)
+	$(PY) -m experiments.maddpg_check
+
+# MADDPG on MPE simple_spread against a published figure (seed 000's sanity check):
+# trains into $(FOLDER)/maddpg/simple_spread_<N>; ship it with make ship.
+maddpg-check: $(STAMP)
+	$(PY) -m experiments.maddpg_check --train -f $(FOLDER) $(ARGS)
 
 tune: $(STAMP)
 	$(PY) -m experiments.tune --exp $(EXP) --n-trials $(TRIALS) $(ARGS)

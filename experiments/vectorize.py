@@ -184,12 +184,34 @@ def make_vec_env(
             monitor_kwargs={"info_keywords": monitor_keys(env_id)},
             vec_env_cls=SubprocVecEnv if num_cpus > 1 else DummyVecEnv,
         )
-    env = PerAgentBlackDeath(make_parallel_env(env_id, env_kwargs))
-    markov = ss.pettingzoo_env_to_vec_env_v1(env)
+    return share_parameters(
+        make_parallel_env(env_id, env_kwargs), n_envs, seed, num_cpus, monitor_dir,
+        monitor_keys(env_id),
+    )  # fmt: skip
+
+
+def share_parameters(
+    env: ParallelEnv,
+    n_envs: int = 1,
+    seed: int | None = None,
+    num_cpus: int = 0,
+    monitor_dir: str | Path | None = None,
+    info_keywords: tuple[str, ...] = (),
+) -> VecEnv:
+    """Any PettingZoo ParallelEnv as a parameter-shared SB3 VecEnv (SuperSuit and our fixes).
+
+    :param env: the env (copies are rebuilt from it, EzPickle).
+    :param n_envs: copies of the env.
+    :param seed: copy k is reset with ``seed + k`` at the first reset.
+    :param num_cpus: worker processes.
+    :param monitor_dir: folder of the monitor CSV, or None.
+    :param info_keywords: final-``info`` keys the monitor records.
+    """
+    markov = ss.pettingzoo_env_to_vec_env_v1(PerAgentBlackDeath(env))
     concat = ss.concat_vec_envs_v1(markov, n_envs, num_cpus=num_cpus, base_class="gymnasium")
     monitor_file = None if monitor_dir is None else str(Path(monitor_dir) / "monitor.csv")
     venv = AgentVecMonitor(
-        SeededSB3VecEnv(concat), filename=monitor_file, info_keywords=monitor_keys(env_id)
+        SeededSB3VecEnv(concat), filename=monitor_file, info_keywords=info_keywords
     )
     if seed is not None:
         venv.seed(seed)
