@@ -70,7 +70,8 @@ def load_model(algo: str, path: Path, **kwargs):
         raise FileNotFoundError(f"no trained agent at {path}")
     try:
         return algo_class.load(path, device=kwargs.pop("device", "cpu"), **kwargs)
-    except (zipfile.BadZipFile, KeyError, ValueError, RuntimeError, EOFError, OSError) as exc:
+    except (zipfile.BadZipFile, KeyError, ValueError, RuntimeError, EOFError, OSError,
+            AssertionError) as exc:  # fmt: skip
         raise ValueError(
             f"{path} is not a loadable {algo} model ({type(exc).__name__}: {exc})"
         ) from None
@@ -109,16 +110,26 @@ def load_normalizer(model_path: Path) -> VecNormalize | None:
     return normalizer
 
 
-def load_agent(algo: str, path: Path, normalized: bool):
+def load_agent(algo: str, path: Path, normalized: bool, env_id: str | None = None,
+               env_kwargs: dict | None = None):  # fmt: skip
     """A trained agent and its VecNormalize statistics, refusing a half-shipped one.
 
     :param algo: registry name of the algorithm that saved it.
     :param path: the model's ``.zip``.
     :param normalized: whether its config trains with ``normalize``; then the statistics
         must be found, or the agent would be evaluated on raw observations without error.
+    :param env_id: its env, for models SB3 cannot load without one (HER's replay buffer).
+    :param env_kwargs: that env's arguments.
     :return: ``(model, normalizer or None)``.
     """
-    model = load_model(algo, path)
+    try:
+        model = load_model(algo, path)
+    except ValueError as exc:
+        if "HerReplayBuffer" not in str(exc) or env_id is None:
+            raise
+        from experiments.vectorize import make_vec_env
+
+        model = load_model(algo, path, env=make_vec_env(env_id, env_kwargs, 1))
     normalizer = load_normalizer(path)
     if normalized and normalizer is None:
         raise FileNotFoundError(

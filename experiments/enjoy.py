@@ -57,7 +57,9 @@ def main(argv: list[str] | None = None) -> int:
     try:
         exp = get_experiment(args.algo, args.exp, args.conf_file)
         exp = with_overrides(exp, None, args.env_kwargs)
-        model, normalizer = load_agent(args.algo, cli.agent_path(args), exp.normalize is not None)
+        model, normalizer = load_agent(
+            args.algo, cli.agent_path(args), exp.normalize is not None, exp.env_id, exp.env_kwargs
+        )
     except (ConfigError, ValueError, FileNotFoundError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

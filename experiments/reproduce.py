@@ -118,7 +118,9 @@ def evaluate_row(
     """Evaluate one row's shipped agent on its test episodes."""
     exp = row_experiment(row)
     agent = ROOT / row["agent"]
-    model, normalizer = load_agent(row["algo"], agent, exp.normalize is not None)
+    model, normalizer = load_agent(
+        row["algo"], agent, exp.normalize is not None, exp.env_id, exp.env_kwargs
+    )
     n = min(int(row.get("n_episodes", n_episodes)), n_episodes)  # --n-episodes caps every row
     episodes = run_episodes(
         model, exp.env_id, exp.env_kwargs, n, TEST_SEED, normalizer=normalizer,
