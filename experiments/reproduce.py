@@ -312,9 +312,9 @@ def _figures(spec: dict, results: list[RowResult], models: list, out: Path) -> l
 
 
 def _row_key(row: dict) -> str:
-    """The row's name in file names: its experiment, and its own map if it sets one."""
+    """The row's name in file names: its agent's run, and its own map if it sets one."""
     extra = "".join(f"_{v}" for v in (row.get("env_kwargs") or {}).values())
-    return f"{row['experiment']}{extra}"
+    return f"{Path(row['agent']).parent.name}{extra}"
 
 
 def reproduce(names: list[str] | None, n_episodes: int, out: Path) -> list[Path]:

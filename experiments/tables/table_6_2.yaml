@@ -1,34 +1,59 @@
 table: table_6_2
-title: "Table 6.2: three circle robots on the map of Fig. 6.1"
-source: "seed 001 (Bekbolinov 2024), Table 6.2: 100 episodes after 1300 epochs"
-metrics: [success, collision_world, collision_agent, timeout]
+title: 'Table 6.2: three circle robots on the map of Fig. 6.1'
+source: 'seed 001 (Bekbolinov 2024), Table 6.2: 100 episodes after 1300 epochs'
+metrics:
+- success
+- collision_world
+- collision_agent
+- timeout
 rows:
-  - row: 3 circle robots, Fig. 6.1 map (Table 6.1 weights, 6M agent-steps)
-    experiment: nav_circle3_fig6_1
-    algo: ppo
-    agent: results/trained_agents/ppo/nav_circle3_fig6_1_2/nav_circle3_fig6_1.zip
-    paper: {success: 0.78, collision_world: 0.0066, collision_agent: 0.04, timeout: 0.1733}
-  - row: 3 circle robots, Fig. 6.1 map, Optuna-tuned weights (3M agent-steps)
-    experiment: nav_circle3_fig6_1_tuned
-    config: results/optuna/nav_circle3_fig6_1_rewards_best.yml
-    algo: ppo
-    agent: results/trained_agents/ppo/nav_circle3_fig6_1_tuned_1/nav_circle3_fig6_1_tuned.zip
-    paper: {success: 0.78, collision_world: 0.0066, collision_agent: 0.04, timeout: 0.1733}
-  - row: 3 circle robots, Fig. 6.1 map, eq. 4.5 as printed (per-step distance reward)
-    experiment: nav_circle3_fig6_1_printed
-    algo: ppo
-    agent: results/trained_agents/ppo/nav_circle3_fig6_1_printed_1/nav_circle3_fig6_1_printed.zip
-    paper: {success: 0.78, collision_world: 0.0066, collision_agent: 0.04, timeout: 0.1733}
-notes: >-
-  Map: the thesis's Fig. 6.1 is not published in enough detail; ours is a corridor
-  300 px wide (the thin part) opening into a room (the thick part), robots 90 px
-  apart, goals in random order. With eq. 4.5 as printed the robots learn to hover
-  near the goal (last row). The first row trains with eq. 4.5's step-to-step
-  change for 3M agent-steps, then 3M more resumed from it (the thesis: 1300 epochs
-  x 20 envs x 126 steps x 3 robots, about 9.8M). The second row trains 3M
-  agent-steps with the reward weights of the best trial of the Optuna study in
-  results/optuna/ (tuned at 200k agent-steps a trial). What we tried: an earlier corridor 220 px wide (robots
-  collided at the start; widened); wrapping eq. 3.7's heading to [-pi, pi)
-  instead of [0, 2 pi) (41% success after 1.1M steps either way, so not kept);
-  longer training; Optuna over Table 6.1's weights. Most failures left are
-  timeouts where two robots' paths cross near their goals.
+- row: '3 circle robots, Fig. 6.1 map: the faithful row (Table 6.1 weights, the thesis budget of 9.8M
+    agent-steps)'
+  experiment: nav_circle3_fig6_1
+  algo: ppo
+  agent: results/trained_agents/ppo/nav_circle3_fig6_1_3/nav_circle3_fig6_1.zip
+  paper: &id001
+    success: 0.78
+    collision_world: 0.0066
+    collision_agent: 0.04
+    timeout: 0.1733
+- row: 3 circle robots, Fig. 6.1 map, Optuna-tuned weights, 9.8M agent-steps
+  experiment: nav_circle3_fig6_1_tuned
+  config: results/optuna/nav_circle3_fig6_1_rewards_best.yml
+  algo: ppo
+  agent: results/trained_agents/ppo/nav_circle3_fig6_1_tuned_2/nav_circle3_fig6_1_tuned.zip
+  paper: *id001
+- row: 3 circle robots, Fig. 6.1 map (Table 6.1 weights, 6M agent-steps)
+  experiment: nav_circle3_fig6_1
+  algo: ppo
+  agent: results/trained_agents/ppo/nav_circle3_fig6_1_2/nav_circle3_fig6_1.zip
+  paper: *id001
+- row: 3 circle robots, Fig. 6.1 map, Optuna-tuned weights (3M agent-steps)
+  experiment: nav_circle3_fig6_1_tuned
+  config: results/optuna/nav_circle3_fig6_1_rewards_best.yml
+  algo: ppo
+  agent: results/trained_agents/ppo/nav_circle3_fig6_1_tuned_1/nav_circle3_fig6_1_tuned.zip
+  paper:
+    success: 0.78
+    collision_world: 0.0066
+    collision_agent: 0.04
+    timeout: 0.1733
+- row: 3 circle robots, Fig. 6.1 map, eq. 4.5 as printed (per-step distance reward)
+  experiment: nav_circle3_fig6_1_printed
+  algo: ppo
+  agent: results/trained_agents/ppo/nav_circle3_fig6_1_printed_1/nav_circle3_fig6_1_printed.zip
+  paper:
+    success: 0.78
+    collision_world: 0.0066
+    collision_agent: 0.04
+    timeout: 0.1733
+notes: 'Map: the thesis''s Fig. 6.1 is not published in enough detail; ours is a corridor 300 px wide
+  (the thin part) opening into a room (the thick part), robots 90 px apart, goals in random order. With
+  eq. 4.5 as printed the robots learn to hover near the goal (last row). The first row trains with eq.
+  4.5''s step-to-step change for 3M agent-steps, then 3M more resumed from it (the thesis: 1300 epochs
+  x 20 envs x 126 steps x 3 robots, about 9.8M). The second row trains 3M agent-steps with the reward
+  weights of the best trial of the Optuna study in results/optuna/ (tuned at 200k agent-steps a trial).
+  What we tried: an earlier corridor 220 px wide (robots collided at the start; widened); wrapping eq.
+  3.7''s heading to [-pi, pi) instead of [0, 2 pi) (41% success after 1.1M steps either way, so not kept);
+  longer training; Optuna over Table 6.1''s weights. Most failures left are timeouts where two robots''
+  paths cross near their goals.'

@@ -1,0 +1,16 @@
+algo: ppo
+conf_file: null
+eval_episodes: 20
+eval_freq: 100000
+exp: nav_circle3_fig6_1
+hyperparams: null
+log_folder: logs
+n_timesteps: 3822240
+no_progress: true
+num_threads: 1
+save_freq: 200000
+seed: 0
+tensorboard_log: ''
+trained_agent: results/trained_agents/ppo/nav_circle3_fig6_1_2/nav_circle3_fig6_1.zip
+vec_env_cpus: 0
+verbose: 0

@@ -1,0 +1,9 @@
+algo: ppo
+cpu: x86_64
+env: multi_robot_navigation_v0
+experiment: nav_circle3_fig6_1_tuned
+n_timesteps: 9830400
+resumed_from: results/trained_agents/ppo/nav_circle3_fig6_1_tuned_1/nav_circle3_fig6_1_tuned.zip
+seed: 0
+torch_threads: 1
+wall_time_s: 1672.3
