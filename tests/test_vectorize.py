@@ -148,3 +148,22 @@ def test_single_robot_vec_env_is_seeded():
 
     np.testing.assert_array_equal(first(4), first(4))
     assert not np.array_equal(first(4), first(5))
+
+
+def test_masked_ppo_leaves_padding_out_of_its_batches():
+    from experiments.algos.masked_ppo import MaskedPPO
+
+    venv = make_vec_env(ENV, {"map_name": "fig6_1", "max_steps": 40}, n_envs=2, seed=0)
+    model = MaskedPPO(
+        "MlpPolicy", venv, n_steps=40, batch_size=16, n_epochs=1, seed=0, device="cpu"
+    )
+    model.learn(240)
+    buffer = model.rollout_buffer
+    kept = buffer.keep.sum()
+    assert 0 < kept <= buffer.buffer_size * buffer.n_envs
+    samples = sum(len(b.observations) for b in buffer.get(batch_size=16))
+    assert samples == kept
+    flat = buffer.swap_and_flatten(buffer.keep[..., None]).reshape(-1)
+    padded_obs = buffer.observations[~flat]
+    assert (padded_obs == 0).all()  # what was left out is exactly the zero padding
+    venv.close()

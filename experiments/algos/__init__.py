@@ -5,6 +5,7 @@ from gymnasium import spaces
 from experiments.algos.dqn_family import DoubleDQN, HorizonReplayBuffer, MessageDDQN
 from experiments.algos.idrl import IDRL
 from experiments.algos.maddpg import MADDPG
+from experiments.algos.masked_ppo import MaskedPPO
 from experiments.algos.scripted import (
     FrontierGreedy,
     GreedyTargets,
@@ -20,10 +21,14 @@ ALGO_CLASSES = {
     "message_ddqn": MessageDDQN,
     "idrl": IDRL,
     "maddpg": MADDPG,
+    "masked_ppo": MaskedPPO,
     "greedy_targets": GreedyTargets,
 }
 """Registered by :mod:`experiments.registry` under these names."""
-ACTION_SPACES = {"ddqn": (spaces.Discrete,)}
+ACTION_SPACES = {
+    "ddqn": (spaces.Discrete,),
+    "masked_ppo": (spaces.Box, spaces.Discrete, spaces.MultiDiscrete, spaces.MultiBinary),
+}
 """Action spaces of classes that do not declare ``supported_action_spaces`` themselves."""
 NAMED = {"HorizonReplayBuffer": HorizonReplayBuffer}
 """Short names configs may use for these classes."""
