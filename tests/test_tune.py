@@ -221,3 +221,25 @@ def test_a_crashing_trial_fails_and_the_study_goes_on(tmp_path):
     assert tune.main(args) == 0  # SB3 rejects batch_size 1 in every trial
     done = trials(url, "nav_circle1_empty_hyperparams")
     assert [t.state for t in done] == [TrialState.FAIL, TrialState.FAIL]
+
+
+def test_every_env_has_a_checked_reward_search_space():
+    from experiments.config import get_experiment
+    from experiments.search_space import load_search_space
+
+    for algo, exp in (("ppo", "nav_circle1_empty"), ("idrl", "idrl_small"), ("td3", "oa_td3_fixed"),
+                      ("ppo", "cov_fig4"), ("ddqn", "ct_ddqn_baseline")):  # fmt: skip
+        space = load_search_space(get_experiment(algo, exp), "rewards")
+        assert space and all(k.startswith("env:") for k in space)
+
+
+def test_objective_direction_comes_from_the_env(tmp_path, capsys):
+    args = ["--exp", "idrl_small", "--algo", "idrl", "--objective", "max_time", "--report",
+            "--out", str(tmp_path)]  # fmt: skip
+    assert tune.main(args) == 0
+    study = optuna.load_study(study_name="idrl_small_rewards",
+                              storage=f"sqlite:///{tmp_path}/idrl_small_rewards.db")  # fmt: skip
+    assert study.direction == optuna.study.StudyDirection.MINIMIZE
+    assert tune.main(["--exp", "idrl_small", "--algo", "idrl", "--objective", "speed",
+                      "--out", str(tmp_path)]) == 2  # fmt: skip
+    assert "declares no metric 'speed'" in capsys.readouterr().err
