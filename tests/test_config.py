@@ -44,7 +44,8 @@ def test_yaml_anchors_share_settings():
     raw = load_config("ppo")
     assert raw["nav_car1_corridor"]["learning_rate"] == raw["nav_circle3_fig6_1"]["learning_rate"]
     text = (CONFIG_DIR / "ppo.yml").read_text()
-    assert text.count("gae_lambda") <= 2  # written once per family, merged into the entries
+    with_it = sum("gae_lambda" in entry for entry in raw.values())
+    assert text.count("gae_lambda") < with_it / 2  # written once per family, then merged
 
 
 def test_seed_004_networks_are_200_100():
