@@ -94,6 +94,7 @@ gifs: $(STAMP)
 
 bench: $(STAMP)
 	$(PY) -m experiments.bench $(ARGS)
+	if [ -x $(RLLIB_VENV)/bin/python ]; then $(RLLIB_VENV)/bin/python -m experiments.bench --rllib; fi
 
 clean:
 	rm -rf $(VENV) .pytest_cache .ruff_cache

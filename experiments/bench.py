@@ -125,6 +125,38 @@ def ceiling_venv(exp):
     return DummyVecEnv([lambda: ZeroCostEnv(obs_space, act_space, steps)] * slots)
 
 
+def sb3_sampling_env_steps_per_s(exp, steps: int = 2000) -> float:
+    """SB3's sampling alone: the policy's ``predict`` and the VecEnv's step, no learning."""
+    venv = make_vec_env(exp.env_id, exp.env_kwargs, exp.n_envs, seed=0)
+    model = get_algo(exp.algo)(exp.policy, venv, seed=0, device="cpu", verbose=0, **exp.algo_kwargs)
+    obs = venv.reset()
+    start = time.perf_counter()
+    for _ in range(steps // exp.n_envs):
+        obs, *_ = venv.step(model.predict(obs)[0])
+    elapsed = time.perf_counter() - start
+    venv.close()
+    return (steps // exp.n_envs) * exp.n_envs / elapsed
+
+
+def rllib_sampling_env_steps_per_s(exp, steps: int = 2000) -> float:
+    """RLlib's sampling alone: its local env runner's ``sample`` (PPO's module, exploring)."""
+    import ray
+
+    from experiments import rllib_train
+
+    ray.init(num_cpus=1, include_dashboard=False, ignore_reinit_error=True, log_to_driver=False)
+    env_name = f"swarmzoo_{exp.env_id}"
+    rllib_train.register(env_name)
+    algo = rllib_train.ppo_config(exp, env_name, [256, 256], 0, 0).build_algo()
+    algo.env_runner.sample(num_timesteps=200)  # warm-up
+    start = time.perf_counter()
+    algo.env_runner.sample(num_timesteps=steps)
+    elapsed = time.perf_counter() - start
+    algo.stop()
+    ray.shutdown()
+    return steps / elapsed
+
+
 def bench_env(entry: dict, seconds: float, rounds: int, rollouts: int) -> dict:
     env_id, kwargs = entry["env"], entry.get("env_kwargs", {})
     multi = envs.is_multi_agent(env_id)
@@ -160,9 +192,34 @@ def bench_env(entry: dict, seconds: float, rounds: int, rollouts: int) -> dict:
             row["train"][f"{job['algo']}_zero_cost_env"] = round(
                 train_agent_steps_per_s(exp, ceiling_venv(exp), rollouts)
             )
+        if job.get("sampling"):
+            row["sampling_env_steps_per_s"] = {"sb3": round(sb3_sampling_env_steps_per_s(exp))}
     if row["train"]:
         row["train_agent_steps_per_s"] = next(iter(row["train"].values()))
     return row
+
+
+def add_rllib(entries: list[dict], out: Path) -> int:
+    """RLlib's sampling throughput beside SB3's, merged into an existing bench file."""
+    rows = json.loads(out.read_text())
+    for entry, row in zip(entries, rows, strict=False):
+        for job in entry.get("train", []):
+            if job.get("sampling"):
+                exp = get_experiment(job["algo"], job["exp"])
+                rate = round(rllib_sampling_env_steps_per_s(exp))
+                row.setdefault("sampling_env_steps_per_s", {})["rllib"] = rate
+                print(f"{row['env']}: sampling {row['sampling_env_steps_per_s']} env-steps/s")
+    write_json_atomic(out, rows)
+    return 0
+
+
+def write_json_atomic(out: Path, rows: list) -> None:
+    out.parent.mkdir(parents=True, exist_ok=True)
+    with tempfile.NamedTemporaryFile("w", dir=out.parent, suffix=".tmp", delete=False) as f:
+        json.dump(rows, f, indent=2)
+        f.write("\n")
+    os.chmod(f.name, 0o644)
+    os.replace(f.name, out)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -172,9 +229,15 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--train-rollouts", type=int, default=2, help="rollouts (or 1000 steps) timed")
     p.add_argument("--envs", nargs="*", default=None, help="only these env ids")
     p.add_argument("--out", default=str(ROOT / "results" / "bench.json"))
+    p.add_argument(
+        "--rllib", action="store_true",
+        help="only add RLlib's sampling throughput to --out (needs the rllib extra)",
+    )  # fmt: skip
     args = p.parse_args(argv)
     torch.set_num_threads(1)
     entries = yaml.safe_load(BENCH_FILE.read_text())
+    if args.rllib:
+        return add_rllib(entries, Path(args.out))
     rows = []
     for entry in entries:
         if args.envs and entry["env"] not in args.envs:
@@ -187,13 +250,7 @@ def main(argv: list[str] | None = None) -> int:
             f"{row['ratio_to_peer_range'][0]}-{row['ratio_to_peer_range'][1]} x), raw scene "
             f"{row['raw_agent_steps_per_s']:,}; training {row['train']}"
         )
-    out = Path(args.out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    with tempfile.NamedTemporaryFile("w", dir=out.parent, suffix=".tmp", delete=False) as f:
-        json.dump(rows, f, indent=2)
-        f.write("\n")
-    os.chmod(f.name, 0o644)
-    os.replace(f.name, out)
+    write_json_atomic(Path(args.out), rows)
     return 0
 
 
