@@ -29,12 +29,14 @@ env before vectorizing does nothing: pass ``seed`` here. With ``num_cpus``
 import time
 from pathlib import Path
 
+import gymnasium
 import numpy as np
 import supersuit as ss
 from pettingzoo import ParallelEnv
 from stable_baselines3.common.env_util import make_vec_env as sb3_make_vec_env
 from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecEnv, VecMonitor
 from supersuit.multiagent_wrappers.black_death import black_death_par
+from supersuit.vector.markov_vector_wrapper import MarkovVectorEnv
 from supersuit.vector.sb3_vector_wrapper import SB3VecEnvWrapper
 
 import envs
@@ -75,6 +77,24 @@ class PerAgentBlackDeath(black_death_par):
                 rew_out[agent], info_out[agent] = 0.0, {PADDING: True}
                 term_out[agent], trunc_out[agent] = episode_over, False
         return obs_out, rew_out, term_out, trunc_out, info_out
+
+
+class BoxMarkovVectorEnv(MarkovVectorEnv):
+    """SuperSuit's MarkovVectorEnv with a direct path for Box observations: gymnasium's
+    ``concatenate`` dispatches and allocates an empty batch on every step, the largest
+    share of the wrapper's cost per step (``make bench`` measures it as the ceiling)."""
+
+    def __init__(self, par_env, black_death: bool = False) -> None:
+        super().__init__(par_env, black_death)
+        self._box = isinstance(self.observation_space, gymnasium.spaces.Box)
+
+    def concat_obs(self, obs_dict):
+        if not self._box:
+            return super().concat_obs(obs_dict)
+        try:
+            return np.stack([obs_dict[a] for a in self.par_env.possible_agents])
+        except KeyError:
+            return super().concat_obs(obs_dict)  # SuperSuit's own error message
 
 
 class SeededSB3VecEnv(SB3VecEnvWrapper):
@@ -207,7 +227,7 @@ def share_parameters(
     :param monitor_dir: folder of the monitor CSV, or None.
     :param info_keywords: final-``info`` keys the monitor records.
     """
-    markov = ss.pettingzoo_env_to_vec_env_v1(PerAgentBlackDeath(env))
+    markov = BoxMarkovVectorEnv(PerAgentBlackDeath(env), black_death=True)
     concat = ss.concat_vec_envs_v1(markov, n_envs, num_cpus=num_cpus, base_class="gymnasium")
     monitor_file = None if monitor_dir is None else str(Path(monitor_dir) / "monitor.csv")
     venv = AgentVecMonitor(
