@@ -116,7 +116,7 @@ def plot_training_curves(
 ) -> None:
     """Training curves of several runs in one panel, rolling means of ``window`` episodes.
 
-    :param runs: ``(label, run folder)`` pairs; runs without monitor files are skipped.
+    :param runs: ``(label, run folder)`` pairs; runs without monitored episodes are skipped.
     :param metric: a declared metric (a rate: its share of episodes; a mean or time: the
         value of its info key), or None for the episode reward.
     :param title: the figure's title.
@@ -131,6 +131,8 @@ def plot_training_curves(
         try:
             log = training_log(run)
         except Exception:  # noqa: BLE001 - SB3 raises LoadMonitorResultsError or pandas errors
+            continue
+        if log.empty:  # a scripted controller's run: no training episodes to plot
             continue
         groups = [(label, log)]
         if by_agent and "agent" in log:

@@ -160,22 +160,6 @@ rows:
   agent: results/trained_agents/ppo/cov_fig4_1/cov_fig4.zip
   n_episodes: 100
   deterministic: false
-- row: 'all 9 test maps: PPO trained on a new random map every episode (beyond the paper)'
-  experiment: cov_random
-  algo: ppo
-  agent: results/trained_agents/ppo/cov_random_1/cov_random.zip
-  env_kwargs:
-    map_name: test
-  n_episodes: 900
-  curve_label: PPO, random maps (shared)
-  deterministic: false
-- row: 'all 9 test maps: frontier greedy, scripted, no learning'
-  experiment: cov_frontier
-  algo: frontier_greedy
-  agent: results/trained_agents/frontier_greedy/cov_frontier_1/cov_frontier.zip
-  env_kwargs:
-    map_name: test
-  n_episodes: 900
 notes: 'The paper trains one shared policy (parameter sharing, its section II.B) and plots
 
   each robot''s reward (agents A, B and C); we read its Figs. 6-8 as three robots of one policy,
