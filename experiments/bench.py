@@ -5,6 +5,7 @@
 What is measured is data (``experiments/benches.yaml``): per env, agent-steps/s on
 one core with random actions; the same scene's raw cost (the env's ``raw_step``:
 physics plus every sensor ray, no env logic); a peer env measured in the same run;
+where ``step``'s time goes (the share of each function it calls, from cProfile);
 and the training throughput (agent-steps/s including updates) of the listed
 configs, with PPO's ceiling: the same config on a zero-cost env with the same
 spaces. Every figure is the median of ``--rounds`` short runs, ours and the
@@ -12,8 +13,11 @@ peer's interleaved, so that load on a shared machine hits both alike.
 """
 
 import argparse
+import cProfile
+import inspect
 import json
 import os
+import pstats
 import statistics
 import tempfile
 import time
@@ -82,6 +86,32 @@ def raw_agent_steps_per_s(env, n_agents: int, seconds: float) -> float:
             raw()
         iterations += 100
     return iterations * n_agents / (time.perf_counter() - start)
+
+
+def step_split(env, multi_agent: bool, seconds: float, top: int = 6) -> dict[str, float]:
+    """Where the env's ``step`` spends its time: the share of each function ``step`` calls
+    (cProfile's cumulative time on that call edge), the largest ``top`` by name, and
+    ``step itself`` for the rest (its own lines: dict building, bookkeeping). cProfile's
+    per-call overhead inflates the many small calls, so read the shares, not the times."""
+    profiler = cProfile.Profile()
+    profiler.enable()
+    agent_steps_per_s(env, multi_agent, seconds)
+    profiler.disable()
+    table = pstats.Stats(profiler).stats  # (file, line, name) -> (cc, nc, tt, ct, callers)
+    step_cls = type(env.unwrapped if hasattr(env, "unwrapped") else env)
+    step_key = next(
+        key for key in table
+        if key[2] == "step" and key[0] == inspect.getsourcefile(step_cls.step)
+    )  # fmt: skip
+    total = table[step_key][3]
+    parts: dict[str, float] = {}
+    for key, (*_, callers) in table.items():
+        if step_key in callers:
+            name = key[2].strip("<>") if key[0] == "~" else f"{Path(key[0]).stem}.{key[2]}"
+            parts[name] = parts.get(name, 0.0) + callers[step_key][3]
+    largest = dict(sorted(parts.items(), key=lambda kv: -kv[1])[:top])
+    largest["step itself and smaller calls"] = total - sum(largest.values())
+    return {name: round(t / total, 3) for name, t in largest.items()}
 
 
 class ZeroCostEnv(gymnasium.Env):
@@ -181,6 +211,7 @@ def bench_env(entry: dict, seconds: float, rounds: int, rollouts: int) -> dict:
         "ratio_to_peer": round(statistics.median(ratios), 2),
         "ratio_to_peer_range": [round(min(ratios), 2), round(max(ratios), 2)],
         "rounds": rounds,
+        "step_split": step_split(env, multi, seconds),
         "train": {},
     }
     for job in entry.get("train", []):
