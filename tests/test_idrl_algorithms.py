@@ -119,3 +119,22 @@ def test_maddpg_joint_grouping_is_copy_major():
     slots = np.arange(6 * 2).reshape(6, 2)  # slot k holds (2k, 2k + 1)
     np.testing.assert_array_equal(model.joint(slots), [[0, 1, 2, 3, 4, 5], [6, 7, 8, 9, 10, 11]])
     venv.close()
+
+
+def test_idrl_explores_with_action_noise_on_several_envs():
+    """The config's setting: Gaussian noise on mu's steering, 2 envs of 3 robots (6 slots),
+    where SB3 wraps the noise in a VectorizedActionNoise."""
+    from stable_baselines3.common.noise import NormalActionNoise
+
+    venv = make_vec_env("idrl_navigation_v0", {"max_time": 2.0}, 2, 0)
+    noise = NormalActionNoise(np.zeros(1), 0.2 * np.ones(1))
+    model = IDRL(
+        "IDRLPolicy", venv, learning_starts=20, seed=0, batch_size=32, action_noise=noise,
+        policy_kwargs={"n_targets": 3, "n_beams": B, "switch_distance": 0.4},
+    )  # fmt: skip
+    model.learn(120)
+    stored = model.replay_buffer.actions[: model.replay_buffer.pos]
+    assert stored.shape[1:] == (6, 3)
+    assert np.all(np.abs(stored[:, :, 1]) <= 1.0)
+    assert set(np.unique(stored[:, :, 0])) <= {0.0, 1.0, 2.0}
+    venv.close()

@@ -137,7 +137,8 @@ class IDRL(OffPolicyAlgorithm):
         epsilon = 1.0 if warmup else self.exploration_rate
         target, steering, avoided = self.policy.act(obs, epsilon)
         if self.action_noise is not None:  # exploration on mu's steering only
-            noise = th.as_tensor(np.array([self.action_noise()[0] for _ in range(n_envs)]))
+            # one draw per env: SB3 wraps the noise in VectorizedActionNoise when n_envs > 1
+            noise = th.as_tensor(np.asarray(self.action_noise(), dtype=np.float32).reshape(n_envs))
             steering = th.where(avoided, th.clamp(steering + noise.float(), -1, 1), steering)
         action = self.policy.env_action(target, steering).cpu().numpy()
         buffer_action = th.stack([target.float(), steering, avoided.float()], dim=1).cpu().numpy()
