@@ -10,9 +10,10 @@ curves. A spec lists any metrics its envs declare (``name`` or ``name@N``, the
 first N episodes); a row names its experiment, algorithm, shipped agent and the
 paper's values (a number, or a bound such as ``"> 0.5"``; ``paper_std`` for the spread
 a paper reports). A row may set its own ``n_episodes``, ``trajectories`` and ``env_kwargs``
-(e.g. a test map; shown in the table); a spec its ``n_episodes`` cap (long episodes)
-and ``curves``, training curves from the rows' monitor files. Everything is seeded:
-two runs write identical files.
+(e.g. a test map; shown in the table), or ``pool``: the names of earlier rows whose
+test episodes it summarizes together, evaluating nothing again; a spec its ``n_episodes``
+cap (long episodes) and ``curves``, training curves from the rows' monitor files.
+Everything is seeded: two runs write identical files.
 """
 
 import argparse
@@ -55,6 +56,7 @@ class RowResult:
     summaries: dict[str, dict]
     n_episodes: int
     train_info: dict
+    episodes: list
 
 
 def load_specs(names: list[str] | None = None) -> list[dict]:
@@ -92,6 +94,11 @@ def check_spec(spec: dict) -> None:
         unknown = set(row.get("paper", {})) - set(spec["metrics"])
         if unknown:
             raise ValueError(f"{spec['table']}: row {row['row']!r} has paper values for {unknown}")
+    names = [row["row"] for row in spec["rows"]]
+    for k, row in enumerate(spec["rows"]):
+        missing = [n for n in row.get("pool", []) if n not in names[:k]]
+        if missing:
+            raise ValueError(f"{spec['table']}: row {row['row']!r} pools unknown rows {missing}")
 
 
 def train_chain(agent: Path) -> dict:
@@ -127,7 +134,15 @@ def evaluate_row(
         deterministic=row.get("deterministic", True),
     )  # fmt: skip
     summaries = {name: summarize(exp.env_id, name, episodes) for name in metrics}
-    return RowResult(row, exp, summaries, n, train_chain(agent)), model, normalizer
+    return RowResult(row, exp, summaries, n, train_chain(agent), episodes), model, normalizer
+
+
+def pooled_row(row: dict, parts: list[RowResult], metrics: list[str]) -> RowResult:
+    """A ``pool`` row: the episodes of earlier rows summarized together."""
+    exp = row_experiment(row)
+    episodes = [e for part in parts for e in part.episodes]
+    summaries = {name: summarize(exp.env_id, name, episodes) for name in metrics}
+    return RowResult(row, exp, summaries, len(episodes), parts[0].train_info, episodes)
 
 
 def write_atomic(path: Path, text: str) -> None:
@@ -231,6 +246,16 @@ def table_markdown(spec: dict, results: list[RowResult]) -> str:
         "`metric@N` is the metric over the first N test episodes."
     )
     for res in results:
+        if "pool" in res.spec:
+            episodes = f"the {res.n_episodes} test episodes of the rows " + "; ".join(
+                f"'{name}'" for name in res.spec["pool"]
+            )
+        else:
+            episodes = (
+                f"{res.n_episodes} test episodes"
+                + ("" if res.spec.get("deterministic", True) else ", actions sampled")
+                + f" (seeds {TEST_SEED}...{TEST_SEED + res.n_episodes - 1})"
+            )
         lines += [
             "",
             f"## {res.spec['row']}",
@@ -238,10 +263,7 @@ def table_markdown(spec: dict, results: list[RowResult]) -> str:
             f"Agent `{res.spec['agent']}` ({res.spec['algo']}, experiment "
             f"`{res.spec['experiment']}` on `{res.exp.env_id}`"
             + "".join(f", {k}={v!r}" for k, v in (res.spec.get("env_kwargs") or {}).items())
-            + f"), {res.n_episodes} test episodes"
-            + ("" if res.spec.get("deterministic", True) else ", actions sampled from the policy")
-            + " "
-            f"(seeds {TEST_SEED}...{TEST_SEED + res.n_episodes - 1}).",
+            + f"), {episodes}.",
         ]
         if line := _training_line(res):
             lines.append(line)
@@ -280,7 +302,7 @@ def _figures(spec: dict, results: list[RowResult], models: list, out: Path) -> l
     written = []
     for res, (model, normalizer) in zip(results, models, strict=True):
         count = int(res.spec.get("trajectories", spec.get("trajectories", FIGURE_EPISODES)))
-        if count < 1:
+        if count < 1 or model is None:  # a pooled row has its parts' figures
             continue
         shown = run_episodes(
             model, res.exp.env_id, res.exp.env_kwargs, count, TEST_SEED,
@@ -324,10 +346,15 @@ def reproduce(names: list[str] | None, n_episodes: int, out: Path) -> list[Path]
         check_spec(spec)
     written = []
     for spec in specs:
-        results, models = [], []
+        results, models, by_name = [], [], {}
         for row in spec["rows"]:
-            count = min(n_episodes, int(spec.get("n_episodes", n_episodes)))
-            res, model, normalizer = evaluate_row(row, spec["metrics"], count)
+            if "pool" in row:
+                parts = [by_name[name] for name in row["pool"]]
+                res, model, normalizer = pooled_row(row, parts, spec["metrics"]), None, None
+            else:
+                count = min(n_episodes, int(spec.get("n_episodes", n_episodes)))
+                res, model, normalizer = evaluate_row(row, spec["metrics"], count)
+            by_name[row["row"]] = res
             results.append(res)
             models.append((model, normalizer))
         written += _figures(spec, results, models, out)

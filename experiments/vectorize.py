@@ -122,10 +122,15 @@ class SeededSB3VecEnv(SB3VecEnvWrapper):
         return observations
 
     def get_attr(self, attr_name: str, indices=None) -> list:
-        # gymnasium's VectorEnv (under ConcatVecEnv) has no get_attr, so SB3 lost render_mode
+        # gymnasium's VectorEnv (under ConcatVecEnv) has no get_attr, so SuperSuit's own
+        # raises AttributeError: read the attribute off each slot's PettingZoo env instead
         if attr_name == "render_mode":
             return [self.render_mode] * self.num_envs
-        return super().get_attr(attr_name, indices)
+        vec_envs = getattr(self.venv, "vec_envs", None)
+        if vec_envs is None:
+            raise AttributeError(f"get_attr({attr_name!r}): the envs run in worker processes")
+        slots = [markov for markov in vec_envs for _ in range(markov.num_envs)]
+        return [getattr(slots[i].par_env.unwrapped, attr_name) for i in self._get_indices(indices)]
 
     def step_wait(self):
         observations, rewards, terminations, truncations, infos = self.venv.step_wait()

@@ -38,20 +38,21 @@ def test_tiny_reproduce_fills_every_row_of_every_table(tiny_tables):
         for spec_row, first in zip(spec["rows"], rows[:: len(spec["metrics"])], strict=True):
             assert first["row"] == spec_row["row"]
         for r in rows:
-            env_id = row_experiment(next(x for x in spec["rows"] if x["row"] == r["row"])).env_id
-            metric = lookup(env_id, r["metric"])
+            spec_row = next(x for x in spec["rows"] if x["row"] == r["row"])
+            metric = lookup(row_experiment(spec_row).env_id, r["metric"])
+            assert r["n_episodes"] == str(2 * len(spec_row.get("pool", [None])))
             if r["ours"] == "":  # only a filtered mean or time may have no value at all
                 assert metric.kind != "rate" and metric.outcomes
                 continue
             value = float(r["ours"])
-            assert math.isfinite(value) and r["n_episodes"] == "2"
+            assert math.isfinite(value)
             if metric.kind == "rate":
                 assert 0.0 <= value <= 1.0
                 assert float(r["ci_low"]) <= value <= float(r["ci_high"])
         md = (folder / f"{spec['table']}.md").read_text()
         assert "make reproduce-table" in md and "Environment parameters" in md
         for row in spec["rows"]:
-            if int(row.get("trajectories", spec.get("trajectories", 6))) > 0:
+            if int(row.get("trajectories", spec.get("trajectories", 6))) > 0 and "pool" not in row:
                 figure = f"{spec['table']}_{reproduce._row_key(row)}_trajectories.png"
                 assert (tiny_tables / "figures" / figure).stat().st_size > 0
 
@@ -84,3 +85,21 @@ def test_unknown_table_is_an_error(tmp_path, capsys):
         reproduce.main(["--n-episodes", "1", "--out", str(tmp_path), "--tables", "table_9_9"]) == 2
     )
     assert "table_9_9" in capsys.readouterr().err
+
+
+def test_a_pooled_row_summarizes_its_parts_episodes():
+    parts = [
+        reproduce.RowResult({}, None, {}, 2, {}, [{"seed": k, "robots": {}} for k in range(2)]),
+        reproduce.RowResult({}, None, {}, 1, {}, [{"seed": 9, "robots": {}}]),
+    ]
+    spec = next(s for s in load_specs() if any("pool" in r for r in s["rows"]))
+    row = next(r for r in spec["rows"] if "pool" in r)
+    res = reproduce.pooled_row(row, parts, [])
+    assert [e["seed"] for e in res.episodes] == [0, 1, 9] and res.n_episodes == 3
+
+
+def test_a_row_pooling_an_unknown_row_is_refused():
+    spec = next(s for s in load_specs() if any("pool" in r for r in s["rows"]))
+    rows = [{**r, "pool": ["no such row"]} if "pool" in r else r for r in spec["rows"]]
+    with pytest.raises(ValueError, match="no such row"):
+        reproduce.check_spec({**spec, "rows": rows})

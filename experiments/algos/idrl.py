@@ -137,8 +137,10 @@ class IDRL(OffPolicyAlgorithm):
         epsilon = 1.0 if warmup else self.exploration_rate
         target, steering, avoided = self.policy.act(obs, epsilon)
         if self.action_noise is not None:  # exploration on mu's steering only
-            # one draw per env: SB3 wraps the noise in VectorizedActionNoise when n_envs > 1
-            noise = th.as_tensor(np.asarray(self.action_noise(), dtype=np.float32).reshape(n_envs))
+            # SB3 wraps the noise in VectorizedActionNoise when n_envs > 1: one draw per env,
+            # of the env action's size; its first component perturbs the steering
+            draw = np.asarray(self.action_noise(), dtype=np.float32).reshape(n_envs, -1)
+            noise = th.as_tensor(draw[:, 0])
             steering = th.where(avoided, th.clamp(steering + noise.float(), -1, 1), steering)
         action = self.policy.env_action(target, steering).cpu().numpy()
         buffer_action = th.stack([target.float(), steering, avoided.float()], dim=1).cpu().numpy()

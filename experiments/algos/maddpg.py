@@ -225,7 +225,8 @@ class MADDPG(OffPolicyAlgorithm):
                 obs = th.as_tensor(self._last_obs, device=self.device, dtype=th.float32)
                 scaled = self.policy.actor(obs).cpu().numpy()
             if self.action_noise is not None:
-                noise = np.array([self.action_noise() for _ in range(n_envs)])
+                # with n_envs > 1, SB3 has wrapped it in a VectorizedActionNoise: one draw each
+                noise = np.asarray(self.action_noise()).reshape(scaled.shape)
             else:
                 noise = 0.1 * np.random.randn(*scaled.shape)
             scaled = np.clip(scaled + noise, -1, 1)

@@ -136,22 +136,30 @@ rows:
   n_episodes: 100
   curve_label: PPO, fig4 (shared)
   deterministic: false
-- row: 'all 9 test maps (100 episodes each): PPO, trained on fig4'
+- row: 'all 9 test maps (the 100 episodes of each above): PPO, trained on fig4'
   experiment: cov_fig4
   algo: ppo
   agent: results/trained_agents/ppo/cov_fig4_1/cov_fig4.zip
-  env_kwargs: &id001
-    map_name: test
-  n_episodes: 900
+  pool:
+  - 'test map 1: PPO + CNN, shared policy, trained on fig4'
+  - 'test map 2: PPO + CNN, shared policy, trained on fig4'
+  - 'test map 3: PPO + CNN, shared policy, trained on fig4'
+  - 'test map 4: PPO + CNN, shared policy, trained on fig4'
+  - 'test map 5: PPO + CNN, shared policy, trained on fig4'
+  - 'test map 6: PPO + CNN, shared policy, trained on fig4'
+  - 'test map 7: PPO + CNN, shared policy, trained on fig4'
+  - 'test map 8: PPO + CNN, shared policy, trained on fig4'
+  - 'test map 9: PPO + CNN, shared policy, trained on fig4'
   paper:
     completion: 0.8308
-  deterministic: false
-- row: 'all 9 test maps: PPO, trained on fig4, deterministic actions (argmax)'
+  trajectories: 0
+- row: 'all 9 test maps (20 episodes each): PPO, trained on fig4, deterministic actions (argmax)'
   experiment: cov_fig4
   algo: ppo
   agent: results/trained_agents/ppo/cov_fig4_1/cov_fig4.zip
-  env_kwargs: *id001
-  n_episodes: 900
+  env_kwargs:
+    map_name: test
+  n_episodes: 180
   deterministic: true
   trajectories: 0
 - row: 'the training map fig4: PPO, trained on fig4'
@@ -160,6 +168,22 @@ rows:
   agent: results/trained_agents/ppo/cov_fig4_1/cov_fig4.zip
   n_episodes: 100
   deterministic: false
+- row: 'all 9 test maps (100 episodes each): PPO trained on a new random map every episode (beyond the paper)'
+  experiment: cov_random
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_random_1/cov_random.zip
+  env_kwargs:
+    map_name: test
+  n_episodes: 900
+  curve_label: PPO, random maps (shared)
+  deterministic: false
+- row: 'all 9 test maps (100 episodes each): frontier greedy, scripted, no learning'
+  experiment: cov_frontier
+  algo: frontier_greedy
+  agent: results/trained_agents/frontier_greedy/cov_frontier_1/cov_frontier.zip
+  env_kwargs:
+    map_name: test
+  n_episodes: 900
 notes: 'The paper trains one shared policy (parameter sharing, its section II.B) and plots
 
   each robot''s reward (agents A, B and C); we read its Figs. 6-8 as three robots of one policy,

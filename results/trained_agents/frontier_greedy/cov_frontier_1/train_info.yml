@@ -1,0 +1,9 @@
+algo: frontier_greedy
+cpu: x86_64
+env: swarm_coverage_v0
+experiment: cov_frontier
+n_timesteps: 1
+resumed_from: null
+seed: 0
+torch_threads: 1
+wall_time_s: 0.0

@@ -1,0 +1,9 @@
+algo: ppo
+cpu: x86_64
+env: swarm_coverage_v0
+experiment: cov_random
+n_timesteps: 2251776
+resumed_from: null
+seed: 0
+torch_threads: 1
+wall_time_s: 2386.2
