@@ -11,7 +11,7 @@ TRIALS ?= 40
 FOLDER ?= logs
 ARGS ?=
 
-.PHONY: help venv test test-all test-rllib maddpg-check lint format train train-table ship enjoy reproduce-table gifs bench tune clean
+.PHONY: help venv test test-all test-rllib maddpg-check lint format train train-table ship enjoy reproduce-table visibility gifs bench tune clean
 
 help:
 	@echo "make test              run the test suite (fast; slow training checks: make test-all)"
@@ -22,6 +22,7 @@ help:
 	@echo "make enjoy EXP=...     run a shipped agent and write a GIF to results/figures/"
 	@echo "make gifs              a GIF of every shipped agent (results/figures/<exp>.gif)"
 	@echo "make bench             env and training speed, written to results/bench.json"
+	@echo "make visibility        do the two cars see each other? (beam hits, by distance)"
 	@echo "make tune EXP=... TRIALS=N   Optuna study of the experiment's reward weights"
 
 $(STAMP): pyproject.toml
@@ -78,6 +79,12 @@ enjoy: $(STAMP)
 reproduce-table: $(STAMP)
 	$(PY) -m experiments.reproduce --n-episodes $(EPISODES) $(ARGS)
 	$(PY) -m experiments.maddpg_check
+	$(PY) -m experiments.visibility --n-episodes 100
+	$(PY) -m experiments.summary
+
+# Do the two cars of Table 6.4 see each other? (results/tables/visibility_nav_car2_random.md)
+visibility: $(STAMP)
+	$(PY) -m experiments.visibility $(ARGS)
 
 # MADDPG on MPE simple_spread against a published figure (seed 000's sanity check):
 # trains into $(FOLDER)/maddpg/simple_spread_<N>; ship it with make ship.
@@ -95,6 +102,7 @@ gifs: $(STAMP)
 bench: $(STAMP)
 	$(PY) -m experiments.bench $(ARGS)
 	if [ -x $(RLLIB_VENV)/bin/python ]; then $(RLLIB_VENV)/bin/python -m experiments.bench --rllib; fi
+	$(PY) -m experiments.summary
 
 clean:
 	rm -rf $(VENV) .pytest_cache .ruff_cache

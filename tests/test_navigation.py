@@ -96,3 +96,17 @@ def test_navigation_maps_only(make_env):
     assert {v["map_name"] for v in envs.env_class("multi_robot_navigation_v0").variants()} == {
         "fig6_1", "empty", "difficult", "corridor", "car2_random",
     }  # fmt: skip
+
+
+def test_robots_next_to_each_other_see_each_other_and_never_themselves():
+    from experiments.visibility import seen_matrix
+
+    env = envs.make("multi_robot_navigation_v0", map_name="fig6_1")
+    env.reset(seed=0)
+    pose = env.pose.copy()
+    gap = 3 * env.robot.bounding_radius
+    pose[1] = pose[0] + (gap, 0.0, 0.0)
+    env.reset(options={"poses": pose})
+    seen = seen_matrix(env)
+    assert seen[0, 1] and seen[1, 0]
+    assert not seen.diagonal().any()
