@@ -67,9 +67,12 @@ train: $(STAMP)
 train-table: $(STAMP)
 	$(PY) -m experiments.train_table --table $(TABLE) -f $(FOLDER) $(ARGS)
 
-# A shipped agent is its run folder without the checkpoints (kept small).
+# A shipped agent is its run folder without the checkpoints (kept small); a run that
+# stopped early (train_info.yml: completed: false) is refused.
 ship:
 	test -f $(RUN)/train_info.yml
+	@if grep -q "^completed: false" $(RUN)/train_info.yml; then \
+	  echo "error: $(RUN) did not complete ($$(grep stopped_by $(RUN)/train_info.yml)); resume it with -i"; exit 1; fi
 	d=results/trained_agents/$$(basename $$(dirname $(RUN)))/$(or $(SHIP_AS),$$(basename $(RUN))); \
 	  mkdir -p $$d && cp -r $$(ls -d $(RUN)/* | grep -v -e rl_model_ -e best_model) $$d/ && echo "shipped $$d"
 

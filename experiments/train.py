@@ -142,7 +142,7 @@ def train(args: argparse.Namespace) -> Path:
             device="cpu",
             **exp.algo_kwargs,
         )
-    start = time.time()
+    start, stopped_by = time.time(), "an interruption"
     try:
         model.learn(
             n_timesteps,
@@ -151,6 +151,10 @@ def train(args: argparse.Namespace) -> Path:
             tb_log_name=exp.name,
             reset_num_timesteps=not args.trained_agent,
         )
+        stopped_by = None
+    except BaseException as exc:  # saved below all the same, so that -i can resume it
+        stopped_by = f"{type(exc).__name__}: {exc}"
+        raise
     finally:
         save_model_atomic(model, run_dir / f"{exp.name}.zip")
         if exp.normalize is not None:
@@ -167,6 +171,8 @@ def train(args: argparse.Namespace) -> Path:
                 "torch_threads": args.num_threads,
                 "cpu": platform.processor() or platform.machine(),
                 "resumed_from": args.trained_agent or None,
+                "completed": stopped_by is None,
+                **({"stopped_by": stopped_by} if stopped_by else {}),
             },
         )
         venv.close()

@@ -41,6 +41,26 @@ def test_save_load_gives_the_same_actions(run_dir):
     np.testing.assert_array_equal(a, b)
 
 
+def test_a_finished_run_says_so(run_dir):
+    info = yaml.safe_load((run_dir / "train_info.yml").read_text())
+    assert info["completed"] is True and "stopped_by" not in info
+
+
+def test_a_run_that_fails_is_saved_and_marked_unfinished(tmp_path, monkeypatch):
+    from stable_baselines3 import PPO
+
+    def broken_learn(self, *args, **kwargs):
+        raise RuntimeError("the env broke")
+
+    monkeypatch.setattr(PPO, "learn", broken_learn)
+    with pytest.raises(RuntimeError, match="the env broke"):
+        train.main([*EXP, "-n", "200", "-f", str(tmp_path), "--save-freq", "-1"])
+    run = tmp_path / "ppo" / "nav_circle1_empty_1"
+    info = yaml.safe_load((run / "train_info.yml").read_text())
+    assert info["completed"] is False and info["stopped_by"] == "RuntimeError: the env broke"
+    assert (run / "nav_circle1_empty.zip").is_file()  # kept, so that -i can resume it
+
+
 def test_resume_continues_the_step_count(run_dir, tmp_path):
     code = train.main(
         [*EXP, "-n", "100", "-f", str(tmp_path), "-i", str(run_dir / "nav_circle1_empty.zip")]
