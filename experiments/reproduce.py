@@ -1,7 +1,7 @@
 """Evaluate the shipped agents and print the published tables with our numbers beside them.
 
     python -m experiments.reproduce                          # every table, 1000 episodes a row
-    python -m experiments.reproduce --n-episodes 20 --out /tmp/t --tables table_6_2
+    python -m experiments.reproduce --n-episodes 20 --out /tmp/t --tables table_6_2 -j 1
 
 For each spec in ``experiments/tables/*.yaml`` it writes ``<out>/<folder>/<table>.md``
 and ``.csv`` (columns :data:`CSV_COLUMNS`), a trajectory figure per row
@@ -24,7 +24,10 @@ import os
 import re
 import sys
 import tempfile
+from concurrent.futures import ProcessPoolExecutor
+from contextlib import nullcontext
 from dataclasses import dataclass
+from multiprocessing import get_context
 from pathlib import Path
 
 import yaml
@@ -298,21 +301,24 @@ def table_markdown(spec: dict, results: list[RowResult]) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _figures(spec: dict, results: list[RowResult], models: list, out: Path) -> list[Path]:
+def row_trajectories(spec: dict, res: RowResult, model, normalizer, out: Path) -> list[Path]:
+    """The row's trajectory figure: its first test episodes (none for a pooled row)."""
+    count = int(res.spec.get("trajectories", spec.get("trajectories", FIGURE_EPISODES)))
+    if count < 1 or model is None:
+        return []
+    shown = run_episodes(
+        model, res.exp.env_id, res.exp.env_kwargs, count, TEST_SEED,
+        normalizer=normalizer, record_trajectories=True,
+        deterministic=res.spec.get("deterministic", True),
+    )  # fmt: skip
+    figure = out / "figures" / f"{spec['table']}_{_row_key(res.spec)}_trajectories.png"
+    outcomes = envs.env_class(res.exp.env_id).outcomes
+    plot_trajectories(shown, outcomes, f"{res.spec['row']} (first test seeds)", figure)
+    return [figure]
+
+
+def training_curves(spec: dict, results: list[RowResult], out: Path) -> list[Path]:
     written = []
-    for res, (model, normalizer) in zip(results, models, strict=True):
-        count = int(res.spec.get("trajectories", spec.get("trajectories", FIGURE_EPISODES)))
-        if count < 1 or model is None:  # a pooled row has its parts' figures
-            continue
-        shown = run_episodes(
-            model, res.exp.env_id, res.exp.env_kwargs, count, TEST_SEED,
-            normalizer=normalizer, record_trajectories=True,
-            deterministic=res.spec.get("deterministic", True),
-        )  # fmt: skip
-        figure = out / "figures" / f"{spec['table']}_{_row_key(res.spec)}_trajectories.png"
-        outcomes = envs.env_class(res.exp.env_id).outcomes
-        plot_trajectories(shown, outcomes, f"{res.spec['row']} (first test seeds)", figure)
-        written.append(figure)
     for curve in spec.get("curves", []):
         y = curve["y"]
         runs, seen = [], set()
@@ -339,25 +345,57 @@ def _row_key(row: dict) -> str:
     return f"{Path(row['agent']).parent.name}{extra}"
 
 
-def reproduce(names: list[str] | None, n_episodes: int, out: Path) -> list[Path]:
-    """Evaluate every row of the chosen tables; write Markdown, CSV and figures under ``out``."""
+def _row_job(spec: dict, row: dict, count: int, out: str) -> tuple[RowResult, list[Path]]:
+    """One row in a worker process: its evaluation and its trajectory figure. The
+    experiment is left out of the result (schedules do not pickle); the caller re-reads it."""
+    res, model, normalizer = evaluate_row(row, spec["metrics"], count)
+    figures = row_trajectories(spec, res, model, normalizer, Path(out))
+    res.exp = None
+    return res, figures
+
+
+def reproduce(names: list[str] | None, n_episodes: int, out: Path, jobs: int = 1) -> list[Path]:
+    """Evaluate every row of the chosen tables; write Markdown, CSV and figures under ``out``.
+
+    :param jobs: rows evaluated at once, each in its own process (every row is seeded on
+        its own, so the files do not depend on it).
+    """
     specs = load_specs(names)
     for spec in specs:  # every spec is checked before anything is evaluated or written
         check_spec(spec)
-    written = []
-    for spec in specs:
-        results, models, by_name = [], [], {}
-        for row in spec["rows"]:
+    tasks = [
+        (k, j, min(n_episodes, int(spec.get("n_episodes", n_episodes))))
+        for k, spec in enumerate(specs)
+        for j, row in enumerate(spec["rows"])
+        if "pool" not in row
+    ]
+    done: dict[tuple[int, int], RowResult] = {}
+    written: list[Path] = []
+    with (
+        ProcessPoolExecutor(jobs, mp_context=get_context("spawn"))
+        if jobs > 1
+        else nullcontext() as pool
+    ):
+        submit = pool.submit if pool else lambda f, *a: _Done(f(*a))
+        futures = {
+            (k, j): submit(_row_job, specs[k], specs[k]["rows"][j], count, str(out))
+            for k, j, count in tasks
+        }
+        for key, future in futures.items():
+            res, figures = future.result()
+            res.exp = row_experiment(res.spec)
+            done[key] = res
+            written += figures
+    for k, spec in enumerate(specs):
+        results, by_name = [], {}
+        for j, row in enumerate(spec["rows"]):
             if "pool" in row:
-                parts = [by_name[name] for name in row["pool"]]
-                res, model, normalizer = pooled_row(row, parts, spec["metrics"]), None, None
+                res = pooled_row(row, [by_name[name] for name in row["pool"]], spec["metrics"])
             else:
-                count = min(n_episodes, int(spec.get("n_episodes", n_episodes)))
-                res, model, normalizer = evaluate_row(row, spec["metrics"], count)
+                res = done[(k, j)]
             by_name[row["row"]] = res
             results.append(res)
-            models.append((model, normalizer))
-        written += _figures(spec, results, models, out)
+        written += training_curves(spec, results, out)
         folder = out / spec.get("folder", "tables")
         for path, text in (
             (folder / f"{spec['table']}.md", table_markdown(spec, results)),
@@ -369,15 +407,30 @@ def reproduce(names: list[str] | None, n_episodes: int, out: Path) -> list[Path]
     return written
 
 
+class _Done:
+    """A finished computation with ``Future``'s ``result()`` (the one-process path)."""
+
+    def __init__(self, value) -> None:
+        self.value = value
+
+    def result(self):
+        return self.value
+
+
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     p.add_argument("--n-episodes", type=int, default=1000, help="test episodes per row")
     p.add_argument("--tables", nargs="*", default=None, help="table names (default: all)")
     p.add_argument("--out", default=str(ROOT / "results"), help="results folder")
+    p.add_argument(
+        "-j", "--jobs", type=int, default=os.cpu_count() or 1,
+        help="rows evaluated at once, one process each (default: the CPU count)",
+    )  # fmt: skip
     args = p.parse_args(argv)
     cli.check_positive(p, args, "n_episodes")
+    cli.check_positive(p, args, "jobs")
     try:
-        reproduce(args.tables, args.n_episodes, Path(args.out))
+        reproduce(args.tables, args.n_episodes, Path(args.out), args.jobs)
     except (ConfigError, ValueError, FileNotFoundError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

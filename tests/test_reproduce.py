@@ -25,7 +25,7 @@ def test_every_spec_names_a_shipped_agent_a_config_and_declared_metrics():
 @pytest.fixture(scope="module")
 def tiny_tables(tmp_path_factory):
     out = tmp_path_factory.mktemp("results")
-    assert reproduce.main(["--n-episodes", "2", "--out", str(out)]) == 0
+    assert reproduce.main(["--n-episodes", "2", "--out", str(out), "-j", "2"]) == 0
     return out
 
 
@@ -72,12 +72,16 @@ def test_outcome_rates_partition_the_robots(tiny_tables):
         assert all(t == pytest.approx(1.0, abs=1e-3) for t in total.values())
 
 
-def test_reproduce_is_deterministic(tiny_tables, tmp_path):
-    out = ["--n-episodes", "2", "--out", str(tmp_path), "--tables", "table_6_3"]
+def test_reproduce_is_deterministic_in_one_process_or_several(tiny_tables, tmp_path):
+    """The tiny tables ran with a process per CPU; again in one process, the same bytes
+    (seed003_coverage samples its PPO actions)."""
+    tables = ["table_6_3", "seed003_coverage"]
+    out = ["--n-episodes", "2", "--out", str(tmp_path), "--tables", *tables, "-j", "1"]
     assert reproduce.main(out) == 0
-    for suffix in (".csv", ".md"):
-        a = (tiny_tables / "tables" / f"table_6_3{suffix}").read_bytes()
-        assert a == (tmp_path / "tables" / f"table_6_3{suffix}").read_bytes()
+    for table in tables:
+        for suffix in (".csv", ".md"):
+            a = (tiny_tables / "tables" / f"{table}{suffix}").read_bytes()
+            assert a == (tmp_path / "tables" / f"{table}{suffix}").read_bytes()
 
 
 def test_unknown_table_is_an_error(tmp_path, capsys):
