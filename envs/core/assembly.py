@@ -178,40 +178,50 @@ def drive_impulses(
     c, s = math.cos(angle), math.sin(angle)
     vx, vy, w = velocity[0], velocity[1], omega
     n_w, n_r = wheel_offsets.shape[0], robot_offsets.shape[0]
+    # each constraint's direction n, lever r x n and effective mass: fixed during the sweeps
+    wheel = np.empty((n_w, 4))  # nx, ny, rn, m_eff
+    for k in range(n_w):  # traction: speed along the heading -> the wheel's speed
+        rx = c * wheel_offsets[k, 0] - s * wheel_offsets[k, 1]
+        ry = s * wheel_offsets[k, 0] + c * wheel_offsets[k, 1]
+        h = angle + wheel_headings[k]
+        nx, ny = math.cos(h), math.sin(h)
+        rn = rx * ny - ry * nx
+        wheel[k, 0], wheel[k, 1], wheel[k, 2] = nx, ny, rn
+        wheel[k, 3] = 1.0 / (1.0 / mass + rn * rn / moment)
+    gamma = 1.0 / (lateral_damping * dt)  # softness of the viscous sideways constraint
+    side = np.empty((n_r, 4))  # nx, ny, rn, 1 / (k_inv + gamma)
+    for i in range(n_r):  # sideways scrub: viscous against the robot's sideways speed
+        rx = c * robot_offsets[i, 0] - s * robot_offsets[i, 1]
+        ry = s * robot_offsets[i, 0] + c * robot_offsets[i, 1]
+        h = angle + robot_headings[i]
+        nx, ny = -math.sin(h), math.cos(h)
+        rn = rx * ny - ry * nx
+        side[i, 0], side[i, 1], side[i, 2] = nx, ny, rn
+        side[i, 3] = 1.0 / (1.0 / mass + rn * rn / moment + gamma)
+    inv_mass, inv_moment = 1.0 / mass, 1.0 / moment
     wheel_acc = np.zeros(n_w)
     lateral_acc = np.zeros(n_r)
     ground_x, ground_y, ground_w = 0.0, 0.0, 0.0
     wheel_limit = wheel_force * dt
-    gamma = 1.0 / (lateral_damping * dt)  # softness of the viscous sideways constraint
     for _ in range(iterations):
-        for k in range(n_w):  # traction: speed along the heading -> the wheel's speed
-            rx = c * wheel_offsets[k, 0] - s * wheel_offsets[k, 1]
-            ry = s * wheel_offsets[k, 0] + c * wheel_offsets[k, 1]
-            h = angle + wheel_headings[k]
-            nx, ny = math.cos(h), math.sin(h)
-            rn = rx * ny - ry * nx
-            m_eff = 1.0 / (1.0 / mass + rn * rn / moment)
+        for k in range(n_w):
+            nx, ny, rn = wheel[k, 0], wheel[k, 1], wheel[k, 2]
             jv = nx * vx + ny * vy + rn * w
             old = wheel_acc[k]
-            new = min(max(old + m_eff * (wheel_speeds[k] - jv), -wheel_limit), wheel_limit)
+            new = min(max(old + wheel[k, 3] * (wheel_speeds[k] - jv), -wheel_limit), wheel_limit)
             d = new - old
             wheel_acc[k] = new
-            vx += d * nx / mass
-            vy += d * ny / mass
-            w += d * rn / moment
-        for i in range(n_r):  # sideways scrub: viscous against the robot's sideways speed
-            rx = c * robot_offsets[i, 0] - s * robot_offsets[i, 1]
-            ry = s * robot_offsets[i, 0] + c * robot_offsets[i, 1]
-            h = angle + robot_headings[i]
-            nx, ny = -math.sin(h), math.cos(h)
-            rn = rx * ny - ry * nx
-            k_inv = 1.0 / mass + rn * rn / moment
+            vx += d * nx * inv_mass
+            vy += d * ny * inv_mass
+            w += d * rn * inv_moment
+        for i in range(n_r):
+            nx, ny, rn = side[i, 0], side[i, 1], side[i, 2]
             jv = nx * vx + ny * vy + rn * w
-            d = -(jv + gamma * lateral_acc[i]) / (k_inv + gamma)
+            d = -(jv + gamma * lateral_acc[i]) * side[i, 3]
             lateral_acc[i] += d
-            vx += d * nx / mass
-            vy += d * ny / mass
-            w += d * rn / moment
+            vx += d * nx * inv_mass
+            vy += d * ny * inv_mass
+            w += d * rn * inv_moment
         # ground friction of the object: Coulomb, at the centre of mass, and against turning
         gx, gy = ground_x - mass * vx, ground_y - mass * vy
         norm = math.hypot(gx, gy)
