@@ -51,6 +51,16 @@ nav_car2_random:                  # Table 6.4: two car-like robots, random maps 
   env_kwargs: {map_name: car2_random, distance_reward: progress}
   batch_size: 640
 
+# Table 6.4, our best try: the cars see each other (make visibility) yet collide, the
+# penalty of Table 6.1 (1.5) being small beside the progress reward; resumed from the
+# 6M agent nav_car2_random_2 with a robot-robot penalty of 10 for 3M agent-steps more:
+#   make train EXP=nav_car2_random_penalty ARGS="-i results/trained_agents/ppo/nav_car2_random_2/nav_car2_random.zip"
+nav_car2_random_penalty:
+  <<: *thesis_ppo
+  env_kwargs: {map_name: car2_random, distance_reward: progress, c_agent: 10.0}
+  n_timesteps: !!float 3e6
+  batch_size: 640
+
 nav_circle3_fig6_1_printed:       # Table 6.2 with eq. 4.5 as printed
   <<: *thesis_ppo
   env_kwargs: {map_name: fig6_1, distance_reward: per_step}
