@@ -18,6 +18,7 @@ from pathlib import Path
 
 import torch
 from stable_baselines3.common.callbacks import CheckpointCallback, EvalCallback
+from stable_baselines3.common.logger import configure
 from stable_baselines3.common.vec_env import VecNormalize
 
 from experiments import cli
@@ -142,6 +143,8 @@ def train(args: argparse.Namespace) -> Path:
             device="cpu",
             **exp.algo_kwargs,
         )
+    if not tb_log:  # SB3's own CSV logger: <run>/progress.csv, every value the algorithm logs
+        model.set_logger(configure(str(run_dir), ["csv", *(["stdout"] if args.verbose else [])]))
     start, stopped_by = time.time(), "an interruption"
     try:
         model.learn(

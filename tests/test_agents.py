@@ -22,6 +22,7 @@ def test_rl_zoo_layout(run_dir):
         "nav_circle1_empty/config.yml",
         "nav_circle1_empty/args.yml",
         "monitor.csv",
+        "progress.csv",
         "train_info.yml",
     ):
         assert (run_dir / name).is_file(), name
@@ -150,3 +151,16 @@ def test_sampled_actions_are_reproducible_for_a_seed():
     a, b, c = run(7), run(7), run(8)
     key = lambda eps: [ep["robots"]["robot_0"]["episode_reward"] for ep in eps]  # noqa: E731
     assert key(a) == key(b) and key(a) != key(c)
+
+
+def test_masked_ppo_writes_its_padding_share_to_progress_csv(tmp_path):
+    import csv
+
+    args = ["--algo", "masked_ppo", "--env", "nav_circle3_fig6_1_masked", "--no-progress",
+            "-v", "0", "--eval-freq", "-1", "--save-freq", "-1", "-n", "2000", "-f", str(tmp_path),
+            "-params", "n_envs:2", "n_steps:200", "batch_size:200", "n_epochs:1"]  # fmt: skip
+    assert train.main(args) == 0
+    run = tmp_path / "masked_ppo" / "nav_circle3_fig6_1_masked_1"
+    rows = list(csv.DictReader((run / "progress.csv").open()))
+    shares = [float(r["rollout/padding_share"]) for r in rows if r.get("rollout/padding_share")]
+    assert shares and all(0.0 < s < 1.0 for s in shares)  # 200 steps outlast some robots
