@@ -29,6 +29,11 @@ oa_ddpg_random:                    # a start and a goal drawn anywhere free, eve
   <<: *oa_ddpg
   env_kwargs: {pairs: random}
 
+oa_ddpg_fixed_slow:                # beyond the paper: DDPG's own actor rate (Lillicrap et
+  <<: *oa_ddpg                     # al.: 1e-4) for actor and critic, 50% more steps; the
+  learning_rate: !!float 1e-4      # 1e-3 run parks near the goal in half its episodes
+  n_timesteps: !!float 3e5
+
 swarmzoo/ObstacleAvoidance-v0:     # the RL Zoo's own key: the same as oa_ddpg_fixed
   n_timesteps: !!float 2e5
   policy: MlpPolicy
