@@ -39,3 +39,27 @@ rows:
   experiment: oa_pf_fixed
   algo: potential_field
   agent: results/trained_agents/potential_field/oa_pf_fixed_1/oa_pf_fixed.zip
+- row: DDPG, random pairs
+  experiment: oa_ddpg_random
+  algo: ddpg
+  agent: results/trained_agents/ddpg/oa_ddpg_random_1/oa_ddpg_random.zip
+- row: TD3, random pairs
+  experiment: oa_td3_random
+  algo: td3
+  agent: results/trained_agents/td3/oa_td3_random_1/oa_td3_random.zip
+- row: DDPG + HER (goal variant), random pairs
+  experiment: oa_ddpg_her_random
+  algo: ddpg
+  agent: results/trained_agents/ddpg/oa_ddpg_her_random_1/oa_ddpg_her_random.zip
+- row: TD3 + HER (goal variant), random pairs
+  experiment: oa_td3_her_random
+  algo: td3
+  agent: results/trained_agents/td3/oa_td3_her_random_1/oa_td3_her_random.zip
+- row: PPO (continuous), random pairs
+  experiment: oa_ppo_random
+  algo: ppo
+  agent: results/trained_agents/ppo/oa_ppo_random_1/oa_ppo_random.zip
+- row: potential field (scripted, no learning), random pairs
+  experiment: oa_pf_random
+  algo: potential_field
+  agent: results/trained_agents/potential_field/oa_pf_random_1/oa_pf_random.zip

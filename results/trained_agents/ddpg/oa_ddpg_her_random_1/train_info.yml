@@ -1,0 +1,9 @@
+algo: ddpg
+cpu: x86_64
+env: swarmzoo/ObstacleAvoidanceGoal-v0
+experiment: oa_ddpg_her_random
+n_timesteps: 200000
+resumed_from: null
+seed: 0
+torch_threads: 1
+wall_time_s: 1099.0

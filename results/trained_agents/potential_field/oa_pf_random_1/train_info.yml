@@ -1,0 +1,9 @@
+algo: potential_field
+cpu: x86_64
+env: swarmzoo/ObstacleAvoidance-v0
+experiment: oa_pf_random
+n_timesteps: 1
+resumed_from: null
+seed: 0
+torch_threads: 1
+wall_time_s: 0.0

@@ -1,0 +1,9 @@
+algo: ppo
+cpu: x86_64
+env: swarmzoo/ObstacleAvoidance-v0
+experiment: oa_ppo_random
+n_timesteps: 1003520
+resumed_from: null
+seed: 0
+torch_threads: 1
+wall_time_s: 294.6
