@@ -105,6 +105,17 @@ def training_log(run_dir: Path):
     return frame.sort_values("t", kind="stable").reset_index(drop=True)
 
 
+def training_spread(run_dir: Path) -> float:
+    """The std of the episode reward over the second half of a run's training episodes
+    (one row per robot-episode in the monitor), NaN without a log: how steady learning is."""
+    try:
+        log = training_log(run_dir)
+    except Exception:  # noqa: BLE001 - SB3 raises LoadMonitorResultsError or pandas errors
+        return float("nan")
+    rewards = log["r"].to_numpy(dtype=float)
+    return float(np.std(rewards[len(rewards) // 2 :])) if len(rewards) > 1 else float("nan")
+
+
 def plot_training_curves(
     runs: list[tuple[str, Path]],
     metric: Metric | None,

@@ -35,9 +35,10 @@ import yaml
 import envs
 from experiments import cli
 from experiments.agents import load_agent
+from experiments.claims import check_claim, evaluate_claim
 from experiments.config import ConfigError, Experiment, get_experiment
 from experiments.evaluate import TEST_SEED, run_episodes
-from experiments.figures import plot_training_curves, plot_trajectories
+from experiments.figures import plot_training_curves, plot_trajectories, training_spread
 from experiments.metrics import lookup, summarize
 from experiments.paths import ROOT, TABLE_DIR
 
@@ -98,6 +99,12 @@ def check_spec(spec: dict) -> None:
         if unknown:
             raise ValueError(f"{spec['table']}: row {row['row']!r} has paper values for {unknown}")
     names = [row["row"] for row in spec["rows"]]
+    for claim in spec.get("claims", []):
+        check_claim(claim, names)
+        if claim.get("metric") not in spec["metrics"]:
+            raise ValueError(
+                f"claim {claim.get('claim')!r}: metric {claim.get('metric')!r} is not in the table"
+            )
     for k, row in enumerate(spec["rows"]):
         missing = [n for n in row.get("pool", []) if n not in names[:k]]
         if missing:
@@ -240,6 +247,34 @@ def _parameters(results: list[RowResult]) -> list[str]:
     return lines
 
 
+def _claims(spec: dict, results: list[RowResult]) -> list[str]:
+    """The paper's claims of the spec, each checked on our rows (``experiments.claims``)."""
+    if not spec.get("claims"):
+        return []
+    by_row = {res.spec["row"]: res for res in results}
+    lines = ["", "## The paper's claims on our numbers", ""]
+    lines += ["| claim | a | b | test | ours | holds here |", "|---|---|---|---|---|---|"]
+    for claim in spec["claims"]:
+        a = by_row[claim["a"]]
+        stat = claim.get("stat", "value")
+        summaries = {name: dict(res.summaries[claim["metric"]]) for name, res in by_row.items()}
+        if stat == "training_std":
+            for key in ("a", "b"):
+                if key in claim:
+                    run = (ROOT / by_row[claim[key]].spec["agent"]).parent
+                    summaries[claim[key]]["training_std"] = training_spread(run)
+        words, holds = evaluate_claim(claim, summaries, a.exp.env_id)
+        test = claim["holds_if"] + {
+            "value": "", "std": " (std over test episodes)",
+            "training_std": " (std of the training episode reward, second half of training)",
+        }[stat]  # fmt: skip
+        lines.append(
+            f"| {claim['claim']} | {claim['a']} | {claim.get('b', '')} | "
+            f"{claim['metric']}: {test} | {words} | {'yes' if holds else '**no**'} |"
+        )
+    return lines
+
+
 def table_markdown(spec: dict, results: list[RowResult]) -> str:
     lines = [f"# {spec['title']}", "", f"Paper: {spec['source']}.", ""]
     lines.append(
@@ -295,6 +330,7 @@ def table_markdown(spec: dict, results: list[RowResult]) -> str:
                 f"| {name} | {paper_text} | {_show(s['value'], pct, m.unit)} | {interval} | "
                 f"{std} | {s['n']} | {verdict(paper, s, m.higher_is_better)} |"
             )
+    lines += _claims(spec, results)
     lines += _parameters(results)
     if spec.get("notes"):
         lines += ["", "## Notes", "", spec["notes"].strip()]

@@ -107,3 +107,25 @@ def test_a_row_pooling_an_unknown_row_is_refused():
     rows = [{**r, "pool": ["no such row"]} if "pool" in r else r for r in spec["rows"]]
     with pytest.raises(ValueError, match="no such row"):
         reproduce.check_spec({**spec, "rows": rows})
+
+
+def test_claims_are_checked_and_written_under_the_table():
+    exp = row_experiment(
+        next(s for s in load_specs() if s["table"] == "seed004_obstacle_avoidance")["rows"][0]
+    )
+
+    def result(name, value):
+        summary = {"value": value, "ci_low": value - 0.02, "ci_high": value + 0.02, "std": 0.1}
+        return reproduce.RowResult(
+            {"row": name, "agent": "none"}, exp, {"success": summary}, 10, {}, []
+        )
+
+    spec = {"claims": [
+        {"claim": "TD3 beats DDPG", "metric": "success", "a": "td3", "b": "ddpg",
+         "holds_if": "a better than b"},
+        {"claim": "DDPG reaches 50%", "metric": "success", "a": "ddpg", "holds_if": "a >= 0.5"},
+    ]}  # fmt: skip
+    lines = reproduce._claims(spec, [result("td3", 0.95), result("ddpg", 0.45)])
+    text = "\n".join(lines)
+    assert "| TD3 beats DDPG | td3 | ddpg |" in text and text.count("| yes |") == 1
+    assert "| DDPG reaches 50% | ddpg |" in text and "**no**" in text

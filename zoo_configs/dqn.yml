@@ -25,3 +25,7 @@ ct_dqn_baseline: &ct_dqn
   exploration_initial_eps: 1.0
   exploration_final_eps: 0.01
   policy_kwargs: "dict(net_arch=[64, 128], optimizer_class=th.optim.RMSprop)"
+
+ct_dqn_obstacles:                 # the paper's claim that DQN fails to learn here (its rows
+  <<: *ct_dqn                     # drop DQN from then on): checked with the same settings
+  env_kwargs: {layout: obstacles}
