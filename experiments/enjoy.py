@@ -2,6 +2,7 @@
 
 python -m experiments.enjoy --env nav_circle3_fig6_1            # the shipped agent
 python -m experiments.enjoy --algo ddpg --env oa_ddpg_fixed -f logs --exp-id 2
+python -m experiments.enjoy --env cov_fig4 --stochastic         # sample the actions
 python -m experiments.enjoy --env nav_circle3_fig6_1_tuned \
     -conf results/optuna/nav_circle3_fig6_1_rewards_best.yml
 """
@@ -13,6 +14,7 @@ import tempfile
 from pathlib import Path
 
 import imageio.v2 as imageio
+import torch
 from gymnasium import spaces
 
 from experiments import cli
@@ -22,18 +24,25 @@ from experiments.evaluate import make_episode_env, stack, torch_threads
 from experiments.paths import ROOT
 
 
-def record_episode(model, env_id: str, env_kwargs: dict, seed: int, normalizer=None):
-    """Frames of one deterministic episode, each robot's final info and the frame rate."""
+def record_episode(
+    model, env_id: str, env_kwargs: dict, seed: int, normalizer=None, deterministic: bool = True
+):
+    """Frames of one seeded episode, each robot's final info and the frame rate.
+
+    :param deterministic: the policy's deterministic actions; False samples them (torch's
+        generator seeded with ``seed``, so the GIF is reproducible).
+    """
     env = make_episode_env(env_id, {**env_kwargs, "render_mode": "rgb_array"})
     obs, _ = env.reset(seed=seed)
     frames, finals = [env.render()], {}
-    with torch_threads(1):
+    with torch_threads(1), torch.random.fork_rng():
+        torch.manual_seed(seed)
         while env.agents:
             agents = list(obs)
             batch = stack([obs[a] for a in agents])
             if normalizer is not None:
                 batch = normalizer.normalize_obs(batch)
-            actions, _ = model.predict(batch, deterministic=True)
+            actions, _ = model.predict(batch, deterministic=deterministic)
             discrete = isinstance(env.action_space(agents[0]), spaces.Discrete)
             acts = {a: (int(x) if discrete else x) for a, x in zip(agents, actions, strict=True)}
             obs, _, terms, truncs, infos = env.step(acts)
@@ -53,6 +62,9 @@ def main(argv: list[str] | None = None) -> int:
     )
     p.add_argument("--seed", type=int, default=cli.TEST_SEED, help="the episode's seed")
     p.add_argument("-o", "--output", default=None, help="GIF path (default results/figures/)")
+    p.add_argument(
+        "--stochastic", action="store_true", help="sample the policy's actions (RL Zoo's flag)"
+    )
     args = p.parse_args(argv)
     try:
         exp = get_experiment(args.algo, args.exp, args.conf_file)
@@ -63,7 +75,9 @@ def main(argv: list[str] | None = None) -> int:
     except (ConfigError, ValueError, FileNotFoundError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
-    frames, finals, fps = record_episode(model, exp.env_id, exp.env_kwargs, args.seed, normalizer)
+    frames, finals, fps = record_episode(
+        model, exp.env_id, exp.env_kwargs, args.seed, normalizer, not args.stochastic
+    )
     out = Path(args.output or ROOT / "results" / "figures" / f"{args.exp}.gif")
     out.parent.mkdir(parents=True, exist_ok=True)
     with tempfile.NamedTemporaryFile(dir=out.parent, suffix=".gif", delete=False) as f:

@@ -164,3 +164,16 @@ def test_masked_ppo_writes_its_padding_share_to_progress_csv(tmp_path):
     rows = list(csv.DictReader((run / "progress.csv").open()))
     shares = [float(r["rollout/padding_share"]) for r in rows if r.get("rollout/padding_share")]
     assert shares and all(0.0 < s < 1.0 for s in shares)  # 200 steps outlast some robots
+
+
+def test_a_stochastic_gif_episode_is_reproducible(run_dir):
+    from experiments.enjoy import record_episode
+
+    model = load_model("ppo", run_dir / "nav_circle1_empty.zip")
+    runs = [
+        record_episode(model, "multi_robot_navigation_v0", {"map_name": "empty"}, 5, None, False)
+        for _ in range(2)
+    ]
+    (frames_a, finals_a, _), (frames_b, finals_b, _) = runs
+    assert len(frames_a) == len(frames_b) and finals_a == finals_b
+    np.testing.assert_array_equal(frames_a[-1], frames_b[-1])
