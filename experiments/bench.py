@@ -187,7 +187,9 @@ def rllib_sampling_env_steps_per_s(exp, steps: int = 2000) -> float:
     return steps / elapsed
 
 
-def bench_env(entry: dict, seconds: float, rounds: int, rollouts: int) -> dict:
+def bench_env(
+    entry: dict, seconds: float, rounds: int, rollouts: int, train_rounds: int = 3
+) -> dict:
     env_id, kwargs = entry["env"], entry.get("env_kwargs", {})
     multi = envs.is_multi_agent(env_id)
     env = envs.make(env_id, **kwargs)
@@ -216,13 +218,19 @@ def bench_env(entry: dict, seconds: float, rounds: int, rollouts: int) -> dict:
     }
     for job in entry.get("train", []):
         exp = get_experiment(job["algo"], job["exp"])
-        venv = make_vec_env(exp.env_id, exp.env_kwargs, exp.n_envs, seed=0)
-        row["train"][job["algo"]] = round(train_agent_steps_per_s(exp, venv, rollouts))
-        venv.close()
-        if job.get("ceiling"):
-            row["train"][f"{job['algo']}_zero_cost_env"] = round(
-                train_agent_steps_per_s(exp, ceiling_venv(exp), rollouts)
-            )
+        real, zero = [], []
+        for _ in range(train_rounds if job.get("ceiling") else 1):  # interleaved, as above
+            venv = make_vec_env(exp.env_id, exp.env_kwargs, exp.n_envs, seed=0)
+            real.append(train_agent_steps_per_s(exp, venv, rollouts))
+            venv.close()
+            if job.get("ceiling"):
+                zero.append(train_agent_steps_per_s(exp, ceiling_venv(exp), rollouts))
+        row["train"][job["algo"]] = round(statistics.median(real))
+        if zero:
+            row["train"][f"{job['algo']}_zero_cost_env"] = round(statistics.median(zero))
+            shares = [a / b for a, b in zip(real, zero, strict=True)]
+            row["train_share_of_ceiling"] = round(statistics.median(shares), 2)
+            row["train_share_of_ceiling_range"] = [round(min(shares), 2), round(max(shares), 2)]
         if job.get("sampling"):
             row["sampling_env_steps_per_s"] = {"sb3": round(sb3_sampling_env_steps_per_s(exp))}
     if row["train"]:
@@ -258,6 +266,10 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--seconds", type=float, default=1.0, help="time per measurement")
     p.add_argument("--rounds", type=int, default=5, help="interleaved measurements per figure")
     p.add_argument("--train-rollouts", type=int, default=2, help="rollouts (or 1000 steps) timed")
+    p.add_argument(
+        "--train-rounds", type=int, default=3,
+        help="interleaved measurements of training and its ceiling",
+    )  # fmt: skip
     p.add_argument("--envs", nargs="*", default=None, help="only these env ids")
     p.add_argument("--out", default=str(ROOT / "results" / "bench.json"))
     p.add_argument(
@@ -273,7 +285,7 @@ def main(argv: list[str] | None = None) -> int:
     for entry in entries:
         if args.envs and entry["env"] not in args.envs:
             continue
-        row = bench_env(entry, args.seconds, args.rounds, args.train_rollouts)
+        row = bench_env(entry, args.seconds, args.rounds, args.train_rollouts, args.train_rounds)
         rows.append(row)
         print(
             f"{row['env']}: {row['agent_steps_per_s']:,} agent-steps/s = {row['ratio_to_peer']} x "

@@ -36,8 +36,10 @@ from pettingzoo import ParallelEnv
 from stable_baselines3.common.env_util import make_vec_env as sb3_make_vec_env
 from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecEnv, VecMonitor
 from supersuit.multiagent_wrappers.black_death import black_death_par
+from supersuit.vector.concat_vec_env import ConcatVecEnv
 from supersuit.vector.markov_vector_wrapper import MarkovVectorEnv
 from supersuit.vector.sb3_vector_wrapper import SB3VecEnvWrapper
+from supersuit.vector.vector_constructors import vec_env_args
 
 import envs
 
@@ -80,21 +82,78 @@ class PerAgentBlackDeath(black_death_par):
 
 
 class BoxMarkovVectorEnv(MarkovVectorEnv):
-    """SuperSuit's MarkovVectorEnv with a direct path for Box observations: gymnasium's
-    ``concatenate`` dispatches and allocates an empty batch on every step, the largest
-    share of the wrapper's cost per step (``make bench`` measures it as the ceiling)."""
+    """SuperSuit's MarkovVectorEnv with a direct path for Box observations and array actions.
+
+    gymnasium's ``iterate`` / ``concatenate`` dispatch and allocate an empty batch on every
+    step, and the step's dict handling is generic: for Box observations this class stacks
+    the robots' arrays and builds the flags in one pass, with SuperSuit's semantics (the
+    padding of black death, ``terminal_observation``, the reset when every slot is done).
+    ``make bench`` measures what is left against a zero-cost env (the PPO ceiling).
+    """
 
     def __init__(self, par_env, black_death: bool = False) -> None:
         super().__init__(par_env, black_death)
         self._box = isinstance(self.observation_space, gymnasium.spaces.Box)
+        self._agents = list(par_env.possible_agents)
 
     def concat_obs(self, obs_dict):
         if not self._box:
             return super().concat_obs(obs_dict)
         try:
-            return np.stack([obs_dict[a] for a in self.par_env.possible_agents])
+            return np.stack([obs_dict[a] for a in self._agents])
         except KeyError:
             return super().concat_obs(obs_dict)  # SuperSuit's own error message
+
+    def step(self, actions):
+        if not self._box:
+            return super().step(actions)
+        agents, live = self._agents, self.par_env.agents
+        if len(live) == len(agents):
+            act_dict = dict(zip(agents, actions, strict=True))
+        else:
+            alive = set(live)
+            act_dict = {a: actions[i] for i, a in enumerate(agents) if a in alive}
+        observations, rewards, terms, truncs, infos = self.par_env.step(act_dict)
+        env_done = all(t or tr for t, tr in zip(terms.values(), truncs.values(), strict=True))
+        if env_done:
+            for agent, obs in observations.items():
+                infos[agent]["terminal_observation"] = obs
+        n = len(agents)
+        rews = np.fromiter((rewards.get(a, 0) for a in agents), dtype=np.float32, count=n)
+        tms = np.fromiter((terms.get(a, False) for a in agents), dtype=np.uint8, count=n)
+        tcs = np.fromiter((truncs.get(a, False) for a in agents), dtype=np.uint8, count=n)
+        infs = [infos.get(a, {}) for a in agents]
+        if env_done:
+            observations, reset_infs = self.reset()
+            infs = [{**inf, **more} for inf, more in zip(infs, reset_infs, strict=True)]
+        else:
+            observations = self.concat_obs(observations)
+        return observations, rews, tms, tcs, infs
+
+
+class BoxConcatVecEnv(ConcatVecEnv):
+    """SuperSuit's ConcatVecEnv (one process) slicing and concatenating plain arrays when
+    every part is a :class:`BoxMarkovVectorEnv` of Box observations; otherwise SuperSuit's."""
+
+    def __init__(self, vec_env_fns, obs_space=None, act_space=None) -> None:
+        super().__init__(vec_env_fns, obs_space, act_space)
+        self._fast = all(isinstance(v, BoxMarkovVectorEnv) and v._box for v in self.vec_envs)
+
+    def concat_obs(self, observations):
+        return np.concatenate(observations) if self._fast else super().concat_obs(observations)
+
+    def step(self, actions):
+        if not self._fast:
+            return super().step(actions)
+        actions, parts, start = np.asarray(actions), [], 0
+        for venv in self.vec_envs:
+            parts.append(venv.step(actions[start : start + venv.num_envs]))
+            start += venv.num_envs
+        observations, rewards, terms, truncs, infos = zip(*parts, strict=True)
+        return (
+            np.concatenate(observations), np.concatenate(rewards), np.concatenate(terms),
+            np.concatenate(truncs), [info for part in infos for info in part],
+        )  # fmt: skip
 
 
 class SeededSB3VecEnv(SB3VecEnvWrapper):
@@ -233,7 +292,10 @@ def share_parameters(
     :param info_keywords: final-``info`` keys the monitor records.
     """
     markov = BoxMarkovVectorEnv(PerAgentBlackDeath(env), black_death=True)
-    concat = ss.concat_vec_envs_v1(markov, n_envs, num_cpus=num_cpus, base_class="gymnasium")
+    if num_cpus <= 1:
+        concat = BoxConcatVecEnv(*vec_env_args(markov, n_envs))
+    else:
+        concat = ss.concat_vec_envs_v1(markov, n_envs, num_cpus=num_cpus, base_class="gymnasium")
     monitor_file = None if monitor_dir is None else str(Path(monitor_dir) / "monitor.csv")
     venv = AgentVecMonitor(
         SeededSB3VecEnv(concat), filename=monitor_file, info_keywords=info_keywords

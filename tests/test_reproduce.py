@@ -129,3 +129,30 @@ def test_claims_are_checked_and_written_under_the_table():
     text = "\n".join(lines)
     assert "| TD3 beats DDPG | td3 | ddpg |" in text and text.count("| yes |") == 1
     assert "| DDPG reaches 50% | ddpg |" in text and "**no**" in text
+
+
+def test_the_readme_sections_are_written_from_the_tables(tiny_tables, tmp_path):
+    import json
+
+    from experiments import summary
+
+    text = summary.results_section(tiny_tables)
+    assert "not yet reproduced" not in text
+    for spec in load_specs():
+        assert f"### {spec['title']}" in text
+    bench = tmp_path / "bench.json"
+    row = {"env": "e()", "agents": 3, "agent_steps_per_s": 10, "raw_agent_steps_per_s": 20,
+           "peer": "p", "peer_agent_steps_per_s": 5, "ratio_to_peer": 2.0,
+           "ratio_to_peer_range": [1.9, 2.1], "step_split": {"x._scan": 0.5},
+           "train": {"ppo": 8, "ppo_zero_cost_env": 10}, "train_share_of_ceiling": 0.8,
+           "train_share_of_ceiling_range": [0.7, 0.9]}  # fmt: skip
+    bench.write_text(json.dumps([row]))
+    table = summary.bench_section(bench)
+    assert "| `e()` | 10 | 20 | p: 5 | 2.0 (1.9-2.1) |" in table and "0.8 x the ceiling" in table
+    readme = tmp_path / "README.md"
+    readme.write_text("a\n<!-- results:begin -->\nold\n<!-- results:end -->\nb\n")
+    assert summary.splice(readme.read_text(), "results", "new\n") == (
+        "a\n<!-- results:begin -->\nnew\n<!-- results:end -->\nb\n"
+    )
+    with pytest.raises(ValueError, match="bench:begin"):
+        summary.splice(readme.read_text(), "bench", "x\n")

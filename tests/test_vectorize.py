@@ -1,7 +1,9 @@
 import numpy as np
 import pytest
 from stable_baselines3 import PPO
+from supersuit.vector.vector_constructors import vec_env_args
 
+import envs
 from experiments.vectorize import PADDING, make_vec_env
 
 ENV = "multi_robot_navigation_v0"
@@ -167,3 +169,38 @@ def test_masked_ppo_leaves_padding_out_of_its_batches():
     padded_obs = buffer.observations[~flat]
     assert (padded_obs == 0).all()  # what was left out is exactly the zero padding
     venv.close()
+
+
+@pytest.mark.parametrize(
+    ("env_id", "kwargs"),
+    [
+        ("multi_robot_navigation_v0", {"map_name": "fig6_1", "max_steps": 40}),
+        ("collective_transport_v0", {"comm": "undirected", "max_steps": 30}),
+        ("swarm_coverage_v0", {"max_steps": 30}),
+        ("idrl_navigation_v0", {"max_time": 3.0}),
+    ],
+)
+def test_the_fast_array_path_steps_as_supersuit_does(env_id, kwargs):
+    """BoxMarkovVectorEnv + BoxConcatVecEnv against SuperSuit's own MarkovVectorEnv +
+    ConcatVecEnv on the same seeds and actions, across several episode ends."""
+    import supersuit as ss
+    from supersuit.vector.markov_vector_wrapper import MarkovVectorEnv
+
+    from experiments.vectorize import BoxConcatVecEnv, BoxMarkovVectorEnv, PerAgentBlackDeath
+
+    env = envs.make(env_id, **kwargs)
+    fast = BoxConcatVecEnv(*vec_env_args(BoxMarkovVectorEnv(PerAgentBlackDeath(env), True), 3))
+    slow = ss.concat_vec_envs_v1(MarkovVectorEnv(PerAgentBlackDeath(env), True), 3)
+    assert fast._fast
+    a, _ = fast.reset(seed=4)
+    b, _ = slow.reset(seed=4)
+    np.testing.assert_array_equal(a, b)
+    space = fast.action_space
+    space.seed(0)
+    for _ in range(100):
+        actions = np.stack([space.sample() for _ in range(fast.num_envs)])
+        for x, y in zip(fast.step(actions), slow.step(actions), strict=True):
+            if isinstance(x, list):
+                assert [sorted(i) for i in x] == [sorted(i) for i in y]
+            else:
+                np.testing.assert_array_equal(x, y)
