@@ -168,15 +168,111 @@ rows:
   agent: results/trained_agents/ppo/cov_fig4_1/cov_fig4.zip
   n_episodes: 100
   deterministic: false
-- row: 'all 9 test maps (100 episodes each): PPO trained on a new random map every episode (beyond the paper)'
+- row: 'test map 1: PPO trained on a new random map every episode (beyond the paper)'
   experiment: cov_random
   algo: ppo
   agent: results/trained_agents/ppo/cov_random_1/cov_random.zip
   env_kwargs:
-    map_name: test
-  n_episodes: 900
+    map_name: test1
+  n_episodes: 100
   curve_label: PPO, random maps (shared)
   deterministic: false
+  trajectories: 3
+- row: 'test map 2: PPO trained on a new random map every episode (beyond the paper)'
+  experiment: cov_random
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_random_1/cov_random.zip
+  env_kwargs:
+    map_name: test2
+  n_episodes: 100
+  curve_label: PPO, random maps (shared)
+  deterministic: false
+  trajectories: 0
+- row: 'test map 3: PPO trained on a new random map every episode (beyond the paper)'
+  experiment: cov_random
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_random_1/cov_random.zip
+  env_kwargs:
+    map_name: test3
+  n_episodes: 100
+  curve_label: PPO, random maps (shared)
+  deterministic: false
+  trajectories: 3
+- row: 'test map 4: PPO trained on a new random map every episode (beyond the paper)'
+  experiment: cov_random
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_random_1/cov_random.zip
+  env_kwargs:
+    map_name: test4
+  n_episodes: 100
+  curve_label: PPO, random maps (shared)
+  deterministic: false
+  trajectories: 0
+- row: 'test map 5: PPO trained on a new random map every episode (beyond the paper)'
+  experiment: cov_random
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_random_1/cov_random.zip
+  env_kwargs:
+    map_name: test5
+  n_episodes: 100
+  curve_label: PPO, random maps (shared)
+  deterministic: false
+  trajectories: 0
+- row: 'test map 6: PPO trained on a new random map every episode (beyond the paper)'
+  experiment: cov_random
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_random_1/cov_random.zip
+  env_kwargs:
+    map_name: test6
+  n_episodes: 100
+  curve_label: PPO, random maps (shared)
+  deterministic: false
+  trajectories: 3
+- row: 'test map 7: PPO trained on a new random map every episode (beyond the paper)'
+  experiment: cov_random
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_random_1/cov_random.zip
+  env_kwargs:
+    map_name: test7
+  n_episodes: 100
+  curve_label: PPO, random maps (shared)
+  deterministic: false
+  trajectories: 0
+- row: 'test map 8: PPO trained on a new random map every episode (beyond the paper)'
+  experiment: cov_random
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_random_1/cov_random.zip
+  env_kwargs:
+    map_name: test8
+  n_episodes: 100
+  curve_label: PPO, random maps (shared)
+  deterministic: false
+  trajectories: 0
+- row: 'test map 9: PPO trained on a new random map every episode (beyond the paper)'
+  experiment: cov_random
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_random_1/cov_random.zip
+  env_kwargs:
+    map_name: test9
+  n_episodes: 100
+  curve_label: PPO, random maps (shared)
+  deterministic: false
+  trajectories: 0
+- row: 'all 9 test maps (the 100 episodes of each above): PPO trained on random maps (beyond the paper)'
+  experiment: cov_random
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_random_1/cov_random.zip
+  pool:
+  - 'test map 1: PPO trained on a new random map every episode (beyond the paper)'
+  - 'test map 2: PPO trained on a new random map every episode (beyond the paper)'
+  - 'test map 3: PPO trained on a new random map every episode (beyond the paper)'
+  - 'test map 4: PPO trained on a new random map every episode (beyond the paper)'
+  - 'test map 5: PPO trained on a new random map every episode (beyond the paper)'
+  - 'test map 6: PPO trained on a new random map every episode (beyond the paper)'
+  - 'test map 7: PPO trained on a new random map every episode (beyond the paper)'
+  - 'test map 8: PPO trained on a new random map every episode (beyond the paper)'
+  - 'test map 9: PPO trained on a new random map every episode (beyond the paper)'
+  trajectories: 0
 - row: 'all 9 test maps (100 episodes each): frontier greedy, scripted, no learning'
   experiment: cov_frontier
   algo: frontier_greedy
