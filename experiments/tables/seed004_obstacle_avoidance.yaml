@@ -63,6 +63,10 @@ rows:
   experiment: oa_pf_random
   algo: potential_field
   agent: results/trained_agents/potential_field/oa_pf_random_1/oa_pf_random.zip
+- row: 'beyond: DDPG with learning rate 1e-4 (DDPG''s paper) and 3e5 steps, the 15 fixed pairs'
+  experiment: oa_ddpg_fixed_slow
+  algo: ddpg
+  agent: results/trained_agents/ddpg/oa_ddpg_fixed_slow_1/oa_ddpg_fixed_slow.zip
 notes: 'Success@100 is success over the first 100 test episodes, as the seed counts it (its
   Figs. 8-9: above 50% for DDPG). Every learning row trains 2e5 steps (PPO 1e6) with seed
   0; the goal variant (HER rows) pays the sparse reward 0 at the goal and -1 a step, and a

@@ -1,0 +1,38 @@
+table: seed000_idrl
+title: 'Seed 000: cooperative navigation to scattered targets, arrival rate and maximum navigation time'
+source: 'seed 000 (Jin et al., ICASSP 2019), slides'' table: 1000 test episodes, mean arrival rate and mean maximum
+  navigation time'
+metrics:
+- arrival
+- max_time
+- collision
+- complete
+- max_time_complete
+trajectories: 3
+curves:
+- y: reward
+  x: steps
+  window: 50
+  name: convergence_small
+  rows:
+  - idrl_small
+  - idrl_ddpg_small
+  - maddpg_small
+  title: 'Seed 000 convergence curves, U(1, 2) m: episode reward of a robot (mean of 50)'
+rows:
+- row: 'U(1, 2) m: IDRL'
+  experiment: idrl_small
+  algo: idrl
+  agent: results/trained_agents/idrl/idrl_small_1/idrl_small.zip
+  paper:
+    arrival: 0.98
+    max_time: 41.34
+notes: 'max_time is the time the last target was reached, and the 60 s limit in episodes
+
+  that did not reach every target (as the slides'' mean maximum navigation time must have counted
+
+  them; max_time_complete averages only the completed episodes). Every constant of the env is
+
+  ours (the slides publish none): a 30 x 30 m arena, 3 robots at 1 m/s, 10 obstacles; see the
+
+  parameters below. Our times are therefore not on the slides'' scale: compare the rows'' ratios.'

@@ -1,0 +1,10 @@
+algo: ddpg
+completed: true
+cpu: x86_64
+env: swarmzoo/ObstacleAvoidance-v0
+experiment: oa_ddpg_fixed_slow
+n_timesteps: 300000
+resumed_from: null
+seed: 0
+torch_threads: 1
+wall_time_s: 1454.9
