@@ -51,6 +51,9 @@ def _draw_scene(ax, scene: dict) -> None:
         ax.add_patch(Polygon(poly, closed=True, color="0.25"))
     for x, y, r in scene.get("circles", np.zeros((0, 3))):
         ax.add_patch(Circle((x, y), r, color="0.25"))
+    for k, (x, y) in enumerate(np.asarray(scene.get("targets", np.zeros((0, 2))))[:, :2]):
+        ax.plot(x, y, "*", color="gold", mec="black", ms=11, zorder=3)
+        ax.annotate(f"T{k}", (x, y), xytext=(4, 4), textcoords="offset points", fontsize=7)
     if "goal_zone" in scene:
         gx, gy, r = scene["goal_zone"]
         ax.add_patch(Circle((gx, gy), r, fill=False, ls=":", color="black"))

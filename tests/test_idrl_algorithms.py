@@ -138,3 +138,12 @@ def test_idrl_explores_with_action_noise_on_several_envs():
     assert np.all(np.abs(stored[:, :, 1]) <= 1.0)
     assert set(np.unique(stored[:, :, 0])) <= {0.0, 1.0, 2.0}
     venv.close()
+
+
+def test_held_switches_are_changes_that_last():
+    from experiments.idrl_switching import switch_steps, switches
+
+    pick = np.array([0, 0, 1, 0, 0, 0, 2, 2, 2, 2])
+    np.testing.assert_array_equal(switch_steps(pick), [2, 3, 6])
+    np.testing.assert_array_equal(switch_steps(pick, held=3), [3, 6])
+    assert switches({"a": pick.tolist(), "b": [1, 1]}, held=4) == 1

@@ -1,0 +1,131 @@
+"""IDRL and DDPG on the same seeded episode: IDRL's robots switching targets (seed 000).
+
+    python -m experiments.idrl_switching     # writes results/figures/seed000_idrl_switching.png
+
+The shipped IDRL agent plays the first test episode (seeds from ``TEST_SEED`` on) in which
+one of its robots changes its chosen target and keeps the new one for 10 steps or more;
+the target-selection network's choice is read at every step (``IDRLPolicy.act``), each
+robot's path is drawn in the colour of the target it was heading for, a ring where a
+held switch happened (the choice also flickers between near-equal targets; the title
+counts every change). The DDPG
+agent, whose targets are assigned at random in advance, plays the same seed beside it.
+"""
+
+import argparse
+import sys
+from pathlib import Path
+
+import matplotlib.pyplot as plt
+import numpy as np
+import torch as th
+
+import envs
+from experiments.agents import load_agent
+from experiments.config import get_experiment
+from experiments.evaluate import TEST_SEED, torch_threads
+from experiments.figures import _draw_scene, save_figure_atomic
+from experiments.paths import ROOT
+
+IDRL_AGENT = "results/trained_agents/idrl/idrl_small_1/idrl_small.zip"
+DDPG_AGENT = "results/trained_agents/ddpg/idrl_ddpg_small_1/idrl_ddpg_small.zip"
+TARGET_COLOURS = ["tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple"]
+
+
+def play(model, env_kwargs: dict, seed: int, choices: bool) -> tuple[dict, dict, dict]:
+    """One episode: each robot's path, its chosen target per step (IDRL) and the scene."""
+    env = envs.make("idrl_navigation_v0", **env_kwargs, record_trajectories=True)
+    obs, _ = env.reset(seed=seed)
+    chosen: dict[str, list[int]] = {a: [] for a in env.possible_agents}
+    finals: dict[str, dict] = {}
+    with torch_threads(1):
+        while env.agents:
+            agents = list(env.agents)
+            batch = np.stack([obs[a] for a in agents])
+            if choices:
+                target, _, _ = model.policy.act(th.as_tensor(batch, dtype=th.float32))
+                for a, t in zip(agents, target.tolist(), strict=True):
+                    chosen[a].append(int(t))
+            actions, _ = model.predict(batch, deterministic=True)
+            obs, _, terms, truncs, infos = env.step(dict(zip(agents, actions, strict=True)))
+            finals.update({a: infos[a] for a in agents if terms[a] or truncs[a]})
+    scene = next(iter(finals.values()))["scene"]
+    return finals, chosen, scene
+
+
+HELD = 10
+"""A switch is *held* when the new choice lasts at least this many steps."""
+
+
+def switch_steps(pick: np.ndarray, held: int = 1) -> np.ndarray:
+    """Steps where the choice changes and then stays for ``held`` steps or more."""
+    steps = np.flatnonzero(np.diff(pick)) + 1
+    ends = np.append(steps[1:], len(pick))
+    return steps[ends - steps >= held]
+
+
+def switches(chosen: dict[str, list[int]], held: int = 1) -> int:
+    return sum(len(switch_steps(np.asarray(c), held)) for c in chosen.values())
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    p.add_argument("--search", type=int, default=50, help="test seeds searched for a switch")
+    p.add_argument("--out", default=str(ROOT / "results"), help="results folder")
+    p.add_argument("--ddpg", default=DDPG_AGENT, help="the DDPG agent beside IDRL")
+    args = p.parse_args(argv)
+    exp = get_experiment("idrl", "idrl_small")
+    try:
+        idrl, _ = load_agent("idrl", ROOT / IDRL_AGENT, False, exp.env_id, exp.env_kwargs)
+        ddpg_exp = get_experiment("ddpg", "idrl_ddpg_small")
+        ddpg, _ = load_agent("ddpg", ROOT / args.ddpg, False, exp.env_id, ddpg_exp.env_kwargs)
+    except (ValueError, FileNotFoundError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    for seed in range(TEST_SEED, TEST_SEED + args.search):
+        finals, chosen, scene = play(idrl, exp.env_kwargs, seed, True)
+        if switches(chosen, HELD):
+            break
+    other, _, other_scene = play(ddpg, ddpg_exp.env_kwargs, seed, False)
+    fig, axes = plt.subplots(1, 2, figsize=(10, 5))
+    panels = ((axes[0], "IDRL", finals, chosen, scene), (axes[1], "DDPG", other, None, other_scene))
+    for ax, name, robots, picks, arena in panels:
+        _draw_scene(ax, arena)
+        for agent, info in sorted(robots.items()):
+            xy = info["trajectory"]
+            if picks is None:
+                ax.plot(xy[:, 0], xy[:, 1], "-", color="0.4", lw=1.5)
+            else:
+                pick = np.asarray(picks[agent])
+                for k in range(len(pick)):
+                    colour = TARGET_COLOURS[pick[k] % len(TARGET_COLOURS)]
+                    ax.plot(xy[k : k + 2, 0], xy[k : k + 2, 1], "-", color=colour, lw=1.8)
+                for k in switch_steps(pick, HELD):
+                    ax.plot(*xy[k], "o", mfc="none", mec="black", ms=8, mew=1.5)
+            ax.plot(*xy[0], "s", color="black", ms=4)
+        info = next(iter(robots.values()))
+        ax.set_title(
+            f"{name}: arrival {info['arrival_rate']:.2f}, "
+            f"last target at {info['max_navigation_time']:.1f} s", fontsize=9,
+        )  # fmt: skip
+        ax.set_aspect("equal")
+    fig.suptitle(
+        f"Seed {seed}: IDRL's paths coloured by the target chosen at each step; rings: the "
+        f"{switches(chosen, HELD)} switches held {HELD}+ steps\n(of {switches(chosen)} changes "
+        "in all). DDPG (grey): targets assigned at random in advance",
+        fontsize=9,
+    )
+    n_targets = len(scene["targets"])
+    handles = [plt.Line2D([], [], color=TARGET_COLOURS[k], label=f"heading for T{k}")
+               for k in range(n_targets)]  # fmt: skip
+    fig.legend(handles=handles, loc="lower center", ncol=n_targets, fontsize=8)
+    path = Path(args.out) / "figures" / "seed000_idrl_switching.png"
+    save_figure_atomic(fig, path)
+    print(
+        f"wrote {path}: seed {seed}, {switches(chosen)} target switches, "
+        f"{switches(chosen, HELD)} held {HELD}+ steps"
+    )
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
