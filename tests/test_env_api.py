@@ -159,13 +159,36 @@ def _module_for(env_id: str, kwargs: dict):
 
 @pytest.mark.parametrize("item", MULTI_AGENT, ids=variant_id)
 def test_pettingzoo_render_and_max_cycles_tests(item, monkeypatch):
+    from types import SimpleNamespace
+
     from pettingzoo.test import max_cycles_test, render_test
 
     monkeypatch.setenv("SDL_VIDEODRIVER", "dummy")
     env_id, kwargs = item
     mod = _module_for(env_id, kwargs)
     render_test(lambda render_mode=None: mod.env(render_mode=render_mode))
-    max_cycles_test(mod)
+    # max_cycles_test resets and samples unseeded and assumes most robots survive four random
+    # steps; fig6_1's robots start close enough to collide in 3 % of such runs, so seed both.
+    max_cycles_test(SimpleNamespace(env=_seeded(mod.env), parallel_env=_seeded(mod.parallel_env)))
+
+
+def _seeded(make):
+    """``make`` whose envs reset with seed 0 when given none and sample seeded actions."""
+
+    def build(**kwargs):
+        env = make(**kwargs)
+        unseeded_reset = env.reset
+
+        def reset(seed=None, options=None):
+            result = unseeded_reset(seed=0 if seed is None else seed, options=options)
+            for agent in env.possible_agents:
+                env.action_space(agent).seed(0)
+            return result
+
+        env.reset = reset
+        return env
+
+    return build
 
 
 @pytest.mark.parametrize("item", MULTI_AGENT, ids=variant_id)
