@@ -120,8 +120,10 @@ def train_chain(agent: Path) -> dict:
     total, seen, parent = info.get("wall_time_s", 0.0), {info_path}, info.get("resumed_from")
     while parent:
         earlier = (ROOT / parent).parent / "train_info.yml"
-        if not earlier.is_file() or earlier in seen:
+        if earlier in seen:
             break
+        if not earlier.is_file():  # e.g. a run killed before it wrote its record
+            return {**info, "total_wall_time_s": total, "unrecorded_parent": parent}
         seen.add(earlier)
         step = yaml.safe_load(earlier.read_text())
         total += step.get("wall_time_s", 0.0)
@@ -226,8 +228,12 @@ def _training_line(res: RowResult) -> str:
         return ""
     minutes = ti.get("total_wall_time_s", ti.get("wall_time_s", 0.0)) / 60
     resumed = f", resumed from `{ti['resumed_from']}`" if ti.get("resumed_from") else ""
+    if ti.get("unrecorded_parent"):
+        timed = f"in {minutes:.1f} min plus the unrecorded time of `{ti['unrecorded_parent']}`"
+    else:
+        timed = f"in {minutes:.1f} min in all"
     return (
-        f"Trained {ti.get('n_timesteps')} agent-steps in {minutes:.1f} min in all on this "
+        f"Trained {ti.get('n_timesteps')} agent-steps {timed} on this "
         f"2-core machine ({ti.get('torch_threads')} torch thread), seed {ti.get('seed')}{resumed}."
     )
 

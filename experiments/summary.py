@@ -47,7 +47,8 @@ def _training(agent: Path) -> str:
         return "scripted" if info else ""
     steps = info["n_timesteps"]
     steps_text = f"{steps / 1e6:.1f}M" if steps >= 1e6 else f"{steps / 1e3:.0f}k"
-    return f"{steps_text}, {info['total_wall_time_s'] / 60:.0f} min"
+    more = " + unrecorded" if info.get("unrecorded_parent") else ""
+    return f"{steps_text}, {info['total_wall_time_s'] / 60:.0f} min{more}"
 
 
 def table_section(spec: dict, folder: Path) -> list[str]:

@@ -156,3 +156,18 @@ def test_the_readme_sections_are_written_from_the_tables(tiny_tables, tmp_path):
     )
     with pytest.raises(ValueError, match="bench:begin"):
         summary.splice(readme.read_text(), "bench", "x\n")
+
+
+def test_train_chain_sums_wall_time_and_names_an_unrecorded_parent(tmp_path):
+    first, second, third = (tmp_path / n for n in ("a_1", "a_2", "a_3"))
+    for d in (first, second, third):
+        d.mkdir()
+    (first / "train_info.yml").write_text("wall_time_s: 60.0\n")
+    (second / "train_info.yml").write_text(f"wall_time_s: 30.0\nresumed_from: {first / 'm.zip'}\n")
+    (third / "train_info.yml").write_text(f"wall_time_s: 10.0\nresumed_from: {second / 'm.zip'}\n")
+    info = reproduce.train_chain(third / "a.zip")
+    assert info["total_wall_time_s"] == 100.0 and "unrecorded_parent" not in info
+    (first / "train_info.yml").unlink()
+    info = reproduce.train_chain(third / "a.zip")
+    assert info["total_wall_time_s"] == 40.0
+    assert info["unrecorded_parent"] == str(first / "m.zip")

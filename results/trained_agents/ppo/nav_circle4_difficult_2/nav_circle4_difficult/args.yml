@@ -1,0 +1,17 @@
+algo: ppo
+conf_file: null
+env_kwargs: null
+eval_episodes: 20
+eval_freq: 100000
+exp: nav_circle4_difficult
+folder: /work/main/logs
+hyperparams: null
+n_timesteps: 1000000
+no_progress: true
+num_threads: 1
+save_freq: 200000
+seed: 0
+tensorboard_log: ''
+trained_agent: /work/main/logs/ppo/nav_circle4_difficult_1/rl_model_4000000_steps.zip
+vec_env_cpus: 0
+verbose: 1

@@ -1,0 +1,10 @@
+algo: ppo
+completed: true
+cpu: x86_64
+env: multi_robot_navigation_v0
+experiment: nav_circle4_difficult
+n_timesteps: 5003520
+resumed_from: /work/main/logs/ppo/nav_circle4_difficult_1/rl_model_4000000_steps.zip
+seed: 0
+torch_threads: 1
+wall_time_s: 189.1
