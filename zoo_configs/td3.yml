@@ -65,7 +65,7 @@ oa_td3_her_random:
 idrl_td3_small:
   env: idrl_navigation_v0
   env_kwargs: {obstacle_size: "1-2", target_assignment: random}
-  n_timesteps: !!float 1.5e6
+  n_timesteps: !!float 5e5        # a third of the core rows' budget, to fit the session
   policy: MlpPolicy
   n_envs: 4
   learning_rate: !!float 1e-3
