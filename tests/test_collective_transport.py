@@ -199,3 +199,30 @@ def test_message_ddqn_saves_and_loads_with_the_same_actions(tmp_path):
     assert a.shape == (16, 2) and (a[:, 1] < 4).all()
     np.testing.assert_array_equal(a, b)
     venv.close()
+
+
+@pytest.mark.parametrize("algo", ["ddqn", "message_ddqn"])
+def test_held_exploration_repeats_each_random_action_for_its_draw(algo):
+    from experiments.algos import ALGO_CLASSES
+    from experiments.vectorize import make_vec_env
+
+    comm = "directed" if algo == "message_ddqn" else "none"
+    venv = make_vec_env("collective_transport_v0", {"comm": comm, "max_steps": 50}, 1, 0)
+    model = ALGO_CLASSES[algo]("MlpPolicy", venv, exploration_hold=8, seed=0, device="cpu")
+    model.exploration_rate = 1.0
+    obs = np.zeros((4, venv.observation_space.shape[0]), dtype=np.float32)
+    actions = np.stack([model.predict(obs)[0] for _ in range(400)])  # (time, slot[, part])
+    flat = actions.reshape(400, 4, -1)
+    changes = (flat[1:] != flat[:-1]).any(axis=2)
+    runs = [np.diff(np.flatnonzero(np.r_[True, changes[:, k], True])) for k in range(4)]
+    lengths = np.concatenate(runs)
+    # holds of 1..8 steps (mean 4.5), a little longer where equal draws follow each other;
+    # plain epsilon-greedy at rate 1 would change the action 8 times in 9 (runs of ~1.1)
+    assert 3.5 < lengths.mean() < 7.0
+    model.exploration_rate = 0.0
+    greedy = model.predict(obs, deterministic=True)[0]
+    model._hold_left[:] = 0
+    np.testing.assert_array_equal(model.predict(obs)[0], greedy)
+    with pytest.raises(ValueError, match="exploration_hold=0"):
+        ALGO_CLASSES[algo]("MlpPolicy", venv, exploration_hold=0, device="cpu")
+    venv.close()

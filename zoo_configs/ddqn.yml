@@ -5,7 +5,7 @@
 ct_ddqn_baseline: &ct_ddqn
   env: collective_transport_v0
   env_kwargs: {layout: baseline}
-  n_timesteps: !!float 1.5e6
+  n_timesteps: !!float 5e5
   policy: MlpPolicy
   n_envs: 1
   learning_rate: !!float 1e-4
@@ -36,7 +36,6 @@ ct_ddqn_horizon_obstacles:
 
 ct_ddqn_nstep_obstacles:          # beyond the paper: SB3's n-step returns (5 ticks)
   <<: *ct_ddqn
-  n_timesteps: !!float 5e5        # a third of the core rows' budget, to fit the session
   env_kwargs: {layout: obstacles}
   n_steps: 5
 
@@ -50,10 +49,8 @@ ct_ddqn_horizon_nonconvex:
 
 ct_ddqn_nonconvex_random:         # the seed's proposal: the V on the start-goal line
   <<: *ct_ddqn
-  n_timesteps: !!float 5e5        # a third of the core rows' budget, to fit the session
   env_kwargs: {layout: nonconvex_random}
 
 ct_ddqn_nonconvex_narrow:         # the seed's other proposal: an arena 5 m wide
   <<: *ct_ddqn
-  n_timesteps: !!float 5e5        # a third of the core rows' budget, to fit the session
   env_kwargs: {layout: nonconvex_narrow}

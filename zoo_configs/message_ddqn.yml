@@ -6,7 +6,7 @@
 ct_msg_directed_obstacles: &ct_msg
   env: collective_transport_v0
   env_kwargs: {layout: obstacles, comm: directed}
-  n_timesteps: !!float 1.5e6
+  n_timesteps: !!float 5e5
   policy: MlpPolicy
   n_envs: 1
   learning_rate: !!float 1e-4

@@ -125,7 +125,7 @@ cov_random:                       # beyond the paper: a new random map every epi
 ct_ppo_nonconvex:
   env: collective_transport_v0
   env_kwargs: {layout: nonconvex}
-  n_timesteps: !!float 1.5e6
+  n_timesteps: !!float 5e5        # the DQN rows' budget (zoo_configs/dqn.yml)
   policy: MlpPolicy
   n_envs: 4
   n_steps: 512

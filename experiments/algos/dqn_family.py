@@ -37,17 +37,58 @@ def double_q_target(
     return rewards + (1 - dones) * discounts * th.gather(q_target_next, 1, best)
 
 
-class DoubleDQN(DQN):
+class HeldExploration:
+    """Temporally extended epsilon-greedy (after Dabney et al. 2021), for DQN classes.
+
+    An env slot that explores draws a random action and holds it for ``n`` steps, ``n``
+    uniform in 1..``exploration_hold``; a slot not holding acts greedily, or starts a new
+    hold with the probability of SB3's epsilon schedule. ``exploration_hold=1`` is SB3's own
+    epsilon-greedy, unchanged. Held actions matter where one action changes little, as
+    seed 002's wheel-speed increments (0.001 m/s a tick).
+
+    :param exploration_hold: the longest hold [steps] (1: plain epsilon-greedy).
+    """
+
+    def _init_hold(self, exploration_hold: int) -> None:
+        if int(exploration_hold) != exploration_hold or exploration_hold < 1:
+            raise ValueError(f"exploration_hold={exploration_hold} must be an integer >= 1")
+        self.exploration_hold = int(exploration_hold)
+        self._hold_left = self._held = None
+
+    def predict(self, observation, state=None, episode_start=None, deterministic=False):
+        if (
+            deterministic
+            or self.exploration_hold == 1
+            or not self.policy.is_vectorized_observation(observation)
+        ):
+            return super().predict(observation, state, episode_start, deterministic)
+        greedy, state = self.policy.predict(observation, state, episode_start, True)
+        n = len(greedy)
+        if self._hold_left is None or len(self._hold_left) != n:
+            self._hold_left, self._held = np.zeros(n, dtype=int), np.array(greedy)
+        start = (self._hold_left == 0) & (np.random.rand(n) < self.exploration_rate)
+        for k in np.flatnonzero(start):
+            self._held[k] = self.action_space.sample()
+            self._hold_left[k] = np.random.randint(1, self.exploration_hold + 1)
+        holding = self._hold_left > 0
+        action = np.where(holding.reshape((n,) + (1,) * (greedy.ndim - 1)), self._held, greedy)
+        self._hold_left[holding] -= 1
+        return action, state
+
+
+class DoubleDQN(HeldExploration, DQN):
     """SB3's DQN with the double-Q target (van Hasselt et al. 2016).
 
     :param loss: ``"huber"`` (SB3's DQN) or ``"mse"`` (seed 002's).
+    :param exploration_hold: see :class:`HeldExploration` (1: SB3's epsilon-greedy).
     :param kwargs: SB3 DQN's arguments.
     """
 
-    def __init__(self, *args, loss: str = "huber", **kwargs) -> None:
+    def __init__(self, *args, loss: str = "huber", exploration_hold: int = 1, **kwargs) -> None:
         if loss not in LOSSES:
             raise ValueError(f"loss={loss!r} must be one of {sorted(LOSSES)}")
         self.loss = loss
+        self._init_hold(exploration_hold)
         super().__init__(*args, **kwargs)
 
     def targets(self, replay_data: ReplayBufferSamples) -> th.Tensor:
@@ -165,17 +206,21 @@ class MessageDDQN(DoubleDQN):
     the transitions and the rewards; each learns its own double target, and their losses
     are summed. Exploration draws both parts at random.
 
-    :param kwargs: :class:`DoubleDQN`'s arguments; ``policy`` is always :class:`FactoredDQNPolicy`.
+    :param kwargs: :class:`DoubleDQN`'s arguments (``exploration_hold`` holds both parts);
+        ``policy`` is always :class:`FactoredDQNPolicy`.
     """
 
     supported_action_spaces = (spaces.MultiDiscrete,)
     policy_aliases = {"MlpPolicy": FactoredDQNPolicy}  # noqa: RUF012
 
-    def __init__(self, policy, env, loss: str = "huber", **kwargs: Any) -> None:
+    def __init__(
+        self, policy, env, loss: str = "huber", exploration_hold: int = 1, **kwargs: Any
+    ) -> None:
         # DQN.__init__ insists on a Discrete action space; this is its body for MultiDiscrete.
         if loss not in LOSSES:
             raise ValueError(f"loss={loss!r} must be one of {sorted(LOSSES)}")
         self.loss = loss
+        self._init_hold(exploration_hold)
         setup = kwargs.pop("_init_setup_model", True)
         dqn_only = {
             "exploration_fraction": 0.1, "exploration_initial_eps": 1.0,

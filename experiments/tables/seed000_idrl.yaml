@@ -1,7 +1,7 @@
 table: seed000_idrl
 title: 'Seed 000: cooperative navigation to scattered targets, arrival rate and maximum navigation time'
-source: 'seed 000 (Jin et al., ICASSP 2019), slides'' table: 1000 test episodes, mean arrival rate and mean maximum
-  navigation time'
+source: 'seed 000 (Jin et al., ICASSP 2019), slides'' table: 1000 test episodes, mean arrival rate and
+  mean maximum navigation time'
 metrics:
 - arrival
 - max_time
@@ -16,8 +16,6 @@ curves:
   name: convergence_small
   rows:
   - idrl_small
-  - idrl_ddpg_small
-  - maddpg_small
   title: 'Seed 000 convergence curves, U(1, 2) m: episode reward of a robot (mean of 50)'
 rows:
 - row: 'U(1, 2) m: IDRL'

@@ -1,0 +1,39 @@
+table: seed002_table1
+title: 'Seed 002 Table I: four robots gripping an object, baseline / obstacles / non-convex V'
+source: 'seed 002, Table I (1000 test episodes a row): average team reward, its standard deviation and
+  the share of failed episodes'
+metrics:
+- team_reward
+- failure
+- success
+- ticks
+n_episodes: 200
+trajectories: 3
+rows:
+- row: 'check: baseline, DQN at 1.5M agent-steps (three times the budget)'
+  experiment: ct_dqn_baseline_long
+  algo: dqn
+  agent: results/trained_agents/dqn/ct_dqn_baseline_long_1/ct_dqn_baseline_long.zip
+  paper:
+    team_reward: -1787.7
+    failure: 0.0
+  paper_std:
+    team_reward: 158.1
+  trajectories: 0
+notes: 'Training budget, shortened alike for every learning row: 0.5M agent-steps, i.e. 125,000 ticks
+  of the four-robot team (28 episodes at the 4500-tick limit), against the paper''s 1000 training episodes
+  of up to 4500 ticks. We first gave every row 1.5M agent-steps (an hour''s share of this machine); the
+  first row trained so (the check row at 1.5M) never moved the object under its greedy policy (-2 a tick,
+  -8998 an episode: standing still is a local optimum of -2 + cos when a single action changes a wheel
+  by 0.001 m/s), so the session''s hours went to the other studies and every row here got a third of it.
+  Tried: the 1.5M budget (check row); held random actions (exploration_hold=100, DoubleDQN) for 300k agent-steps:
+  no motion either. Not tried: the paper''s gamma 0.99997 (ours 0.995) and its full 1000 episodes (about
+  12 hours a row here). Evaluation: 200 seeded test episodes a row (the paper: 1000). A failed episode
+  is a timeout (the object not within 2 m of the goal after 4500 ticks). The DQN rows use SB3''s DQN;
+  the DDQN rows its subclass experiments/algos/dqn_family.py (the online network picks the next action,
+  the target network values it); horizon learning samples runs of 10 consecutive transitions from random
+  starts, never across an episode''s end; the message rows add a second Double DQN head choosing the symbol.
+  The mutual-information row (beyond) pays the sender the pointwise mutual information between its symbol
+  and the receiver''s next motion action (weight in zoo_configs/message_ddqn.yml). The scripted potential-field
+  rows show what the physics allows. Where a learner stands still, the claims below are checked on agents
+  that did not learn the task.'
