@@ -80,10 +80,13 @@ enjoy: $(STAMP)
 	$(PY) -m experiments.enjoy --algo $(ALGO) --env $(EXP) $(ARGS)
 
 reproduce-table: $(STAMP)
-	$(PY) -m experiments.reproduce --n-episodes $(EPISODES) $(ARGS)
-	$(PY) -m experiments.maddpg_check
-	$(PY) -m experiments.visibility --n-episodes 100
-	$(PY) -m experiments.summary
+	@start=$$(date +%s); \
+	$(PY) -m experiments.reproduce --n-episodes $(EPISODES) $(ARGS) && \
+	$(PY) -m experiments.maddpg_check && \
+	$(PY) -m experiments.visibility --n-episodes 100 && \
+	$(PY) -m experiments.idrl_switching && \
+	$(PY) -m experiments.summary && \
+	echo "make reproduce-table took $$(( $$(date +%s) - start )) s"
 
 # Do the two cars of Table 6.4 see each other? (results/tables/visibility_nav_car2_random.md)
 visibility: $(STAMP)

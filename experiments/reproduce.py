@@ -24,6 +24,7 @@ import os
 import re
 import sys
 import tempfile
+import time
 from concurrent.futures import ProcessPoolExecutor
 from contextlib import nullcontext
 from dataclasses import dataclass
@@ -390,9 +391,14 @@ def _row_key(row: dict) -> str:
 def _row_job(spec: dict, row: dict, count: int, out: str) -> tuple[RowResult, list[Path]]:
     """One row in a worker process: its evaluation and its trajectory figure. The
     experiment is left out of the result (schedules do not pickle); the caller re-reads it."""
+    start = time.perf_counter()
     res, model, normalizer = evaluate_row(row, spec["metrics"], count)
     figures = row_trajectories(spec, res, model, normalizer, Path(out))
     res.exp = None
+    print(
+        f"{spec['table']}: {row['row']}: {count} episodes in {time.perf_counter() - start:.0f} s",
+        file=sys.stderr, flush=True,
+    )  # fmt: skip
     return res, figures
 
 

@@ -8,6 +8,7 @@ metrics:
 - collision
 - complete
 - max_time_complete
+n_episodes: 500
 trajectories: 3
 curves:
 - y: reward
@@ -16,7 +17,19 @@ curves:
   name: convergence_small
   rows:
   - idrl_small
+  - idrl_ddpg_small
   title: 'Seed 000 convergence curves, U(1, 2) m: episode reward of a robot (mean of 50)'
+claims:
+- claim: IDRL's arrival rate is at least 16% above DDPG's, U(1, 2) m
+  metric: arrival
+  a: 'U(1, 2) m: IDRL'
+  b: 'U(1, 2) m: DDPG, targets assigned at random'
+  holds_if: a >= 1.16 * b
+- claim: IDRL's maximum navigation time is at least 15% below DDPG's, U(1, 2) m
+  metric: max_time
+  a: 'U(1, 2) m: IDRL'
+  b: 'U(1, 2) m: DDPG, targets assigned at random'
+  holds_if: a <= 0.85 * b
 rows:
 - row: 'U(1, 2) m: IDRL'
   experiment: idrl_small
@@ -25,6 +38,13 @@ rows:
   paper:
     arrival: 0.98
     max_time: 41.34
+- row: 'U(1, 2) m: DDPG, targets assigned at random'
+  experiment: idrl_ddpg_small
+  algo: ddpg
+  agent: results/trained_agents/ddpg/idrl_ddpg_small_1/idrl_ddpg_small.zip
+  paper:
+    arrival: 0.82
+    max_time: 48.62
 notes: 'max_time is the time the last target was reached, and the 60 s limit in episodes
 
   that did not reach every target (as the slides'' mean maximum navigation time must have counted

@@ -8,6 +8,7 @@ metrics:
 - timeout
 - time_to_goal
 - success@100
+n_episodes: 500
 curves:
 - y: success
   window: 100
