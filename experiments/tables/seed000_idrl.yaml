@@ -53,4 +53,6 @@ notes: 'max_time is the time the last target was reached, and the 60 s limit in 
 
   ours (the slides publish none): a 30 x 30 m arena, 3 robots at 1 m/s, 10 obstacles; see the
 
-  parameters below. Our times are therefore not on the slides'' scale: compare the rows'' ratios.'
+  parameters below. Our times are therefore not on the slides'' scale: compare the rows'' ratios. Test
+  episodes: 500 a row (the slides: 1000) so that all tables of make reproduce-table fit in 15 minutes
+  on 2 cores.'

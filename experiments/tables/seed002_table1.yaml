@@ -11,6 +11,7 @@ n_episodes: 200
 trajectories: 3
 rows:
 - row: 'check: baseline, DQN at 1.5M agent-steps (three times the budget)'
+  n_episodes: 100
   experiment: ct_dqn_baseline_long
   algo: dqn
   agent: results/trained_agents/dqn/ct_dqn_baseline_long_1/ct_dqn_baseline_long.zip
@@ -28,12 +29,14 @@ notes: 'Training budget, shortened alike for every learning row: 0.5M agent-step
   by 0.001 m/s), so the session''s hours went to the other studies and every row here got a third of it.
   Tried: the 1.5M budget (check row); held random actions (exploration_hold=100, DoubleDQN) for 300k agent-steps:
   no motion either. Not tried: the paper''s gamma 0.99997 (ours 0.995) and its full 1000 episodes (about
-  12 hours a row here). Evaluation: 200 seeded test episodes a row (the paper: 1000). A failed episode
-  is a timeout (the object not within 2 m of the goal after 4500 ticks). The DQN rows use SB3''s DQN;
-  the DDQN rows its subclass experiments/algos/dqn_family.py (the online network picks the next action,
-  the target network values it); horizon learning samples runs of 10 consecutive transitions from random
-  starts, never across an episode''s end; the message rows add a second Double DQN head choosing the symbol.
-  The mutual-information row (beyond) pays the sender the pointwise mutual information between its symbol
-  and the receiver''s next motion action (weight in zoo_configs/message_ddqn.yml). The scripted potential-field
-  rows show what the physics allows. Where a learner stands still, the claims below are checked on agents
-  that did not learn the task.'
+  12 hours a row here). Evaluation: 200 seeded test episodes for each of the paper''s 11 rows and the
+  scripted rows, 100 for the check and beyond rows (the paper: 1000); an agent that never arrives plays
+  every episode to 4500 ticks, and 200 a row for all 20 rows would take more than half of the 15 minutes
+  make reproduce-table may use. A failed episode is a timeout (the object not within 2 m of the goal after
+  4500 ticks). The DQN rows use SB3''s DQN; the DDQN rows its subclass experiments/algos/dqn_family.py
+  (the online network picks the next action, the target network values it); horizon learning samples runs
+  of 10 consecutive transitions from random starts, never across an episode''s end; the message rows add
+  a second Double DQN head choosing the symbol. The mutual-information row (beyond) pays the sender the
+  pointwise mutual information between its symbol and the receiver''s next motion action (weight in zoo_configs/message_ddqn.yml).
+  The scripted potential-field rows show what the physics allows. Where a learner stands still, the claims
+  below are checked on agents that did not learn the task.'
