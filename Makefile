@@ -101,11 +101,14 @@ tune: $(STAMP)
 	$(PY) -m experiments.tune --exp $(EXP) --n-trials $(TRIALS) $(ARGS)
 
 SHIPPED := ppo:nav_circle3_fig6_1 ppo:nav_circle1_empty ppo:nav_car1_corridor ppo:nav_car2_random \
-	ppo:nav_circle4_difficult td3:oa_td3_random ddqn:ct_ddqn_nonconvex idrl:idrl_small
+	ppo:nav_circle4_difficult td3:oa_td3_random idrl:idrl_small
 SAMPLED := ppo:cov_fig4 ppo:cov_random
+# seed 002's episodes run to 4500 ticks: every 10th frame
+LONG := transport_field:ct_field_nonconvex ddqn:ct_ddqn_nonconvex
 gifs: $(STAMP)
 	for e in $(SHIPPED); do $(PY) -m experiments.enjoy --algo $${e%%:*} --env $${e#*:} || exit 1; done
 	for e in $(SAMPLED); do $(PY) -m experiments.enjoy --algo $${e%%:*} --env $${e#*:} --stochastic || exit 1; done
+	for e in $(LONG); do $(PY) -m experiments.enjoy --algo $${e%%:*} --env $${e#*:} --every 10 || exit 1; done
 
 bench: $(STAMP)
 	$(PY) -m experiments.bench $(ARGS)

@@ -65,7 +65,12 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument(
         "--stochastic", action="store_true", help="sample the policy's actions (RL Zoo's flag)"
     )
+    p.add_argument(
+        "--every", type=int, default=1,
+        help="keep every Nth frame, played N times faster (long episodes stay small)",
+    )  # fmt: skip
     args = p.parse_args(argv)
+    cli.check_positive(p, args, "every")
     try:
         exp = get_experiment(args.algo, args.exp, args.conf_file)
         exp = with_overrides(exp, None, args.env_kwargs)
@@ -81,11 +86,12 @@ def main(argv: list[str] | None = None) -> int:
     out = Path(args.output or ROOT / "results" / "figures" / f"{args.exp}.gif")
     out.parent.mkdir(parents=True, exist_ok=True)
     with tempfile.NamedTemporaryFile(dir=out.parent, suffix=".gif", delete=False) as f:
-        imageio.mimsave(f.name, frames, format="GIF", duration=1000 / fps, loop=0)
+        kept = frames[:: args.every] + ([frames[-1]] if (len(frames) - 1) % args.every else [])
+        imageio.mimsave(f.name, kept, format="GIF", duration=1000 * args.every / fps, loop=0)
     os.chmod(f.name, 0o644)
     os.replace(f.name, out)
     print(
-        f"wrote {out} ({len(frames)} frames); outcomes: "
+        f"wrote {out} ({len(kept)} of {len(frames)} frames); outcomes: "
         + ", ".join(f"{a}: {i['outcome']}" for a, i in sorted(finals.items()))
     )
     return 0

@@ -124,6 +124,10 @@ def test_evaluate_and_enjoy_read_the_normalizer(normalized_run, tmp_path, capsys
     assert "success" in capsys.readouterr().out
     gif = tmp_path / "episode.gif"
     assert enjoy.main([*common, "-o", str(gif)]) == 0 and gif.stat().st_size > 0
+    total = int(capsys.readouterr().out.split(" of ")[1].split()[0])  # "(n of N frames)"
+    assert enjoy.main([*common, "-o", str(gif), "--every", "4"]) == 0
+    kept = int(capsys.readouterr().out.split("(")[1].split()[0])
+    assert kept == len(range(0, total, 4)) + ((total - 1) % 4 != 0)
 
 
 def test_scripted_controller_saves_and_loads(tmp_path):
