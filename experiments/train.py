@@ -143,7 +143,7 @@ def train(args: argparse.Namespace) -> Path:
             device="cpu",
             **exp.algo_kwargs,
         )
-    if not tb_log:  # SB3's own CSV logger: <run>/progress.csv, every value the algorithm logs
+    if not tb_log and hasattr(model, "set_logger"):  # SB3 CSV logger: <run>/progress.csv
         model.set_logger(configure(str(run_dir), ["csv", *(["stdout"] if args.verbose else [])]))
     start, stopped_by = time.time(), "an interruption"
     try:
