@@ -18,7 +18,15 @@ curves:
   rows:
   - idrl_small
   - idrl_ddpg_small
+  - maddpg_small
   title: 'Seed 000 convergence curves, U(1, 2) m: episode reward of a robot (mean of 50)'
+- y: reward
+  x: steps
+  window: 50
+  name: convergence_large
+  rows:
+  - maddpg_large
+  title: 'Seed 000 convergence curves, U(3, 4) m: episode reward of a robot (mean of 50)'
 claims:
 - claim: IDRL's arrival rate is at least 16% above DDPG's, U(1, 2) m
   metric: arrival
@@ -45,6 +53,27 @@ rows:
   paper:
     arrival: 0.82
     max_time: 48.62
+- row: 'U(1, 2) m: MADDPG, steering only'
+  experiment: maddpg_small
+  algo: maddpg
+  agent: results/trained_agents/maddpg/maddpg_small_1/maddpg_small.zip
+  paper:
+    arrival: 0.56
+    max_time: 50.72
+  trajectories: 0
+- row: 'U(1, 2) m: greedy nearest free target, scripted (no learning)'
+  experiment: greedy_small
+  algo: greedy_targets
+  agent: results/trained_agents/greedy_targets/greedy_small_1/greedy_small.zip
+  trajectories: 0
+- row: 'U(3, 4) m: MADDPG, steering only'
+  experiment: maddpg_large
+  algo: maddpg
+  agent: results/trained_agents/maddpg/maddpg_large_1/maddpg_large.zip
+  paper:
+    arrival: 0.49
+    max_time: 50.99
+  trajectories: 0
 notes: 'max_time is the time the last target was reached, and the 60 s limit in episodes
 
   that did not reach every target (as the slides'' mean maximum navigation time must have counted
@@ -55,4 +84,11 @@ notes: 'max_time is the time the last target was reached, and the 60 s limit in 
 
   parameters below. Our times are therefore not on the slides'' scale: compare the rows'' ratios. Test
   episodes: 500 a row (the slides: 1000) so that all tables of make reproduce-table fit in 15 minutes
-  on 2 cores.'
+  on 2 cores. DDPG (targets assigned at random in advance) and MADDPG learn steering from the slides''
+  reward alone: -1 a step, the team''s C1 only once every target is reached, no term for approaching a
+  target; IDRL''s switch heads straight for the chosen target when its direction is clear, a prior the
+  flat learners lack, which is our reading of why ours trail the slides'' DDPG and MADDPG far more than
+  the slides'' table does. MADDPG''s implementation is checked on MPE simple_spread_v3 (results/tables/maddpg_check.md,
+  made by make reproduce-table) against the published figure for MADDPG on that task: about -416 after
+  60,000 episodes with the original openai/maddpg code, as run in github.com/marwanihab/RL_Testing_Noise_ASRN
+  (README).'

@@ -9,7 +9,76 @@ metrics:
 - ticks
 n_episodes: 200
 trajectories: 3
+curves:
+- y: reward
+  x: steps
+  window: 20
+  name: reward_dqn_ddqn_baseline
+  rows:
+  - ct_dqn_baseline
+  - ct_ddqn_baseline
+  title: 'Seed 002 Figs. 4-6: team reward per episode during training, baseline (mean of 20)'
+- y: reward
+  x: steps
+  window: 20
+  name: reward_nonconvex
+  rows:
+  - ct_msg_undirected_nonconvex
+  title: Team reward per training episode on the non-convex layout (mean of 20)
+claims:
+- claim: DDQN learns more stably than DQN (Figs. 4-5)
+  metric: team_reward
+  a: 2. baseline, DDQN
+  b: 1. baseline, DQN
+  holds_if: a <= b
+  stat: training_std
+- claim: at test, DQN's team reward varies less than DDQN's on the baseline (the paper's surprise)
+  metric: team_reward
+  a: 1. baseline, DQN
+  b: 2. baseline, DDQN
+  holds_if: a <= b
+  stat: std
 rows:
+- row: 1. baseline, DQN
+  experiment: ct_dqn_baseline
+  algo: dqn
+  agent: results/trained_agents/dqn/ct_dqn_baseline_1/ct_dqn_baseline.zip
+  paper:
+    team_reward: -1787.7
+    failure: 0.0
+  paper_std:
+    team_reward: 158.1
+  trajectories: 0
+- row: 2. baseline, DDQN
+  experiment: ct_ddqn_baseline
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_baseline_1/ct_ddqn_baseline.zip
+  paper:
+    team_reward: -2219
+    failure: 0.0
+  paper_std:
+    team_reward: 404.0
+  trajectories: 0
+- row: 6. 2 obstacles, DDQN + horizon, directed (right) messages
+  experiment: ct_msg_directed_obstacles
+  algo: message_ddqn
+  agent: results/trained_agents/message_ddqn/ct_msg_directed_obstacles_1/ct_msg_directed_obstacles.zip
+  paper:
+    team_reward: -2496.3
+    failure: 0.033
+  paper_std:
+    team_reward: 2665.9
+  trajectories: 0
+- row: 11. non-convex, DDQN + horizon, undirected messages
+  experiment: ct_msg_undirected_nonconvex
+  algo: message_ddqn
+  agent: results/trained_agents/message_ddqn/ct_msg_undirected_nonconvex_1/ct_msg_undirected_nonconvex.zip
+  paper:
+    team_reward: -8856.2
+    failure: 0.74
+  paper_std:
+    team_reward: 3795.6
+  trajectories: 0
 - row: 'check: baseline, DQN at 1.5M agent-steps (three times the budget)'
   n_episodes: 100
   experiment: ct_dqn_baseline_long
@@ -21,6 +90,15 @@ rows:
   paper_std:
     team_reward: 158.1
   trajectories: 0
+- row: 'beyond: 2 obstacles, scripted potential field (no learning)'
+  experiment: ct_field_obstacles
+  algo: transport_field
+  agent: results/trained_agents/transport_field/ct_field_obstacles_1/ct_field_obstacles.zip
+  trajectories: 0
+- row: 'beyond: non-convex, scripted potential field (no learning)'
+  experiment: ct_field_nonconvex
+  algo: transport_field
+  agent: results/trained_agents/transport_field/ct_field_nonconvex_1/ct_field_nonconvex.zip
 notes: 'Training budget, shortened alike for every learning row: 0.5M agent-steps, i.e. 125,000 ticks
   of the four-robot team (28 episodes at the 4500-tick limit), against the paper''s 1000 training episodes
   of up to 4500 ticks. We first gave every row 1.5M agent-steps (an hour''s share of this machine); the

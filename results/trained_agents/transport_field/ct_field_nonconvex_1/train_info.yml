@@ -1,0 +1,10 @@
+algo: transport_field
+completed: true
+cpu: x86_64
+env: collective_transport_v0
+experiment: ct_field_nonconvex
+n_timesteps: 1
+resumed_from: null
+seed: 0
+torch_threads: 1
+wall_time_s: 0.0
