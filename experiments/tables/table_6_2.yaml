@@ -47,6 +47,16 @@ rows:
     collision_world: 0.0066
     collision_agent: 0.04
     timeout: 0.1733
+- row: 3 circle robots, Fig. 6.1 map, Table 6.1 weights, 3M agent-steps (PPO, the masked row's peer)
+  experiment: nav_circle3_fig6_1
+  algo: ppo
+  agent: results/trained_agents/ppo/nav_circle3_fig6_1_1/nav_circle3_fig6_1.zip
+  paper: *id001
+- row: 3 circle robots, Fig. 6.1 map, Table 6.1 weights, 3M agent-steps, finished robots' padding left out of PPO's update
+  experiment: nav_circle3_fig6_1_masked
+  algo: masked_ppo
+  agent: results/trained_agents/masked_ppo/nav_circle3_fig6_1_masked_2/nav_circle3_fig6_1_masked.zip
+  paper: *id001
 notes: 'Map: the thesis''s Fig. 6.1 is not published in enough detail; ours is a corridor 300 px wide
   (the thin part) opening into a room (the thick part), robots 90 px apart, goals in random order. With
   eq. 4.5 as printed the robots learn to hover near the goal (last row). The first row trains with eq.
@@ -56,4 +66,8 @@ notes: 'Map: the thesis''s Fig. 6.1 is not published in enough detail; ours is a
   What we tried: an earlier corridor 220 px wide (robots collided at the start; widened); wrapping eq.
   3.7''s heading to [-pi, pi) instead of [0, 2 pi) (41% success after 1.1M steps either way, so not kept);
   longer training; Optuna over Table 6.1''s weights. Most failures left are timeouts where two robots''
-  paths cross near their goals.'
+  paths cross near their goals. Black-death padding: the zero observations and rewards of finished robots
+  took 43-49% of PPO''s batches in the first rollouts, 26% on average over the first 0.8M agent-steps
+  and 9% over the remaining 2.2M (rollout/padding_share in the masked runs'' progress.csv). The last row
+  drops them from PPO''s update (experiments/algos/masked_ppo.py), same seed and budget as the row before
+  it; it was resumed at 0.8M from its checkpoint after a machine restart.'

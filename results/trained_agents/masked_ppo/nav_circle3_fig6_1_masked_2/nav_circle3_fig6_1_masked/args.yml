@@ -1,0 +1,17 @@
+algo: masked_ppo
+conf_file: null
+env_kwargs: null
+eval_episodes: 20
+eval_freq: 100000
+exp: nav_circle3_fig6_1_masked
+folder: /work/main/logs
+hyperparams: null
+n_timesteps: 2200080
+no_progress: true
+num_threads: 1
+save_freq: 200000
+seed: 0
+tensorboard_log: ''
+trained_agent: /work/main/logs/masked_ppo/nav_circle3_fig6_1_masked_1/rl_model_799920_steps.zip
+vec_env_cpus: 0
+verbose: 1
