@@ -17,13 +17,17 @@ curves:
   rows:
   - ct_dqn_baseline
   - ct_ddqn_baseline
+  - ct_ddqn_horizon_baseline
   title: 'Seed 002 Figs. 4-6: team reward per episode during training, baseline (mean of 20)'
 - y: reward
   x: steps
   window: 20
   name: reward_nonconvex
   rows:
+  - ct_ddqn_nonconvex
   - ct_msg_undirected_nonconvex
+  - ct_msg_bonus_nonconvex
+  - ct_ppo_nonconvex
   title: Team reward per training episode on the non-convex layout (mean of 20)
 claims:
 - claim: DDQN learns more stably than DQN (Figs. 4-5)
@@ -38,6 +42,30 @@ claims:
   b: 2. baseline, DDQN
   holds_if: a <= b
   stat: std
+- claim: DQN fails to learn with 2 obstacles (half of its test episodes or more fail)
+  metric: failure
+  a: 'check: 2 obstacles, DQN (the paper: DQN fails to learn here)'
+  holds_if: a >= 0.5
+- claim: DDQN fails less than DQN with 2 obstacles
+  metric: failure
+  a: 4. 2 obstacles, DDQN
+  b: 'check: 2 obstacles, DQN (the paper: DQN fails to learn here)'
+  holds_if: a better than b
+- claim: directed messages do not help (2 obstacles)
+  metric: failure
+  a: 6. 2 obstacles, DDQN + horizon, directed (right) messages
+  b: 5. 2 obstacles, DDQN + horizon
+  holds_if: a not better than b
+- claim: undirected messages do not help (2 obstacles)
+  metric: failure
+  a: 7. 2 obstacles, DDQN + horizon, undirected (neighbour) messages
+  b: 5. 2 obstacles, DDQN + horizon
+  holds_if: a not better than b
+- claim: 'beyond (the seed''s future work): a mutual-information message reward makes messages help (non-convex)'
+  metric: failure
+  a: 'beyond: non-convex, undirected messages + mutual-information message reward'
+  b: 11. non-convex, DDQN + horizon, undirected messages
+  holds_if: a better than b
 rows:
 - row: 1. baseline, DQN
   experiment: ct_dqn_baseline
@@ -59,6 +87,36 @@ rows:
   paper_std:
     team_reward: 404.0
   trajectories: 0
+- row: 3. baseline, DDQN + horizon
+  experiment: ct_ddqn_horizon_baseline
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_horizon_baseline_1/ct_ddqn_horizon_baseline.zip
+  paper:
+    team_reward: -2162
+    failure: 0.0
+  paper_std:
+    team_reward: 163.9
+  trajectories: 0
+- row: 4. 2 obstacles, DDQN
+  experiment: ct_ddqn_obstacles
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_obstacles_1/ct_ddqn_obstacles.zip
+  paper:
+    team_reward: -2187.8
+    failure: 0.032
+  paper_std:
+    team_reward: 1522.3
+  trajectories: 0
+- row: 5. 2 obstacles, DDQN + horizon
+  experiment: ct_ddqn_horizon_obstacles
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_horizon_obstacles_1/ct_ddqn_horizon_obstacles.zip
+  paper:
+    team_reward: -2563.1
+    failure: 0.045
+  paper_std:
+    team_reward: 1890.9
+  trajectories: 0
 - row: 6. 2 obstacles, DDQN + horizon, directed (right) messages
   experiment: ct_msg_directed_obstacles
   algo: message_ddqn
@@ -69,6 +127,25 @@ rows:
   paper_std:
     team_reward: 2665.9
   trajectories: 0
+- row: 7. 2 obstacles, DDQN + horizon, undirected (neighbour) messages
+  experiment: ct_msg_undirected_obstacles
+  algo: message_ddqn
+  agent: results/trained_agents/message_ddqn/ct_msg_undirected_obstacles_1/ct_msg_undirected_obstacles.zip
+  paper:
+    team_reward: -3786.1
+    failure: 0.054
+  paper_std:
+    team_reward: 1842.5
+  trajectories: 0
+- row: 8. non-convex, DDQN
+  experiment: ct_ddqn_nonconvex
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_nonconvex_1/ct_ddqn_nonconvex.zip
+  paper:
+    team_reward: -4472.8
+    failure: 0.027
+  paper_std:
+    team_reward: 1180.0
 - row: 11. non-convex, DDQN + horizon, undirected messages
   experiment: ct_msg_undirected_nonconvex
   algo: message_ddqn
@@ -90,6 +167,28 @@ rows:
   paper_std:
     team_reward: 158.1
   trajectories: 0
+- row: 'check: 2 obstacles, DQN (the paper: DQN fails to learn here)'
+  n_episodes: 100
+  experiment: ct_dqn_obstacles
+  algo: dqn
+  agent: results/trained_agents/dqn/ct_dqn_obstacles_1/ct_dqn_obstacles.zip
+- row: 'beyond: 2 obstacles, DDQN with SB3''s 5-step returns'
+  n_episodes: 100
+  experiment: ct_ddqn_nstep_obstacles
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_nstep_obstacles_1/ct_ddqn_nstep_obstacles.zip
+  trajectories: 0
+- row: 'beyond: non-convex, undirected messages + mutual-information message reward'
+  n_episodes: 100
+  experiment: ct_msg_bonus_nonconvex
+  algo: message_ddqn
+  agent: results/trained_agents/message_ddqn/ct_msg_bonus_nonconvex_1/ct_msg_bonus_nonconvex.zip
+  trajectories: 0
+- row: 'beyond: non-convex, PPO'
+  n_episodes: 100
+  experiment: ct_ppo_nonconvex
+  algo: ppo
+  agent: results/trained_agents/ppo/ct_ppo_nonconvex_1/ct_ppo_nonconvex.zip
 - row: 'beyond: 2 obstacles, scripted potential field (no learning)'
   experiment: ct_field_obstacles
   algo: transport_field

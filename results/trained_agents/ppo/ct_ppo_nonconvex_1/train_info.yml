@@ -1,0 +1,10 @@
+algo: ppo
+completed: true
+cpu: x86_64
+env: collective_transport_v0
+experiment: ct_ppo_nonconvex
+n_timesteps: 507904
+resumed_from: null
+seed: 0
+torch_threads: 1
+wall_time_s: 450.5
