@@ -74,6 +74,11 @@ rows:
     arrival: 0.49
     max_time: 50.99
   trajectories: 0
+- row: 'U(1, 2) m, beyond: TD3, targets assigned at random'
+  experiment: idrl_td3_small
+  algo: td3
+  agent: results/trained_agents/td3/idrl_td3_small_1/idrl_td3_small.zip
+  trajectories: 0
 notes: 'max_time is the time the last target was reached, and the 60 s limit in episodes
 
   that did not reach every target (as the slides'' mean maximum navigation time must have counted

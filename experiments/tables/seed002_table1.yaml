@@ -1,7 +1,7 @@
 table: seed002_table1
 title: 'Seed 002 Table I: four robots gripping an object, baseline / obstacles / non-convex V'
-source: 'seed 002, Table I (1000 test episodes a row): average team reward, its standard deviation and
-  the share of failed episodes'
+source: 'seed 002, Table I (1000 test episodes a row): average team reward, its standard deviation and the share
+  of failed episodes'
 metrics:
 - team_reward
 - failure
@@ -25,6 +25,7 @@ curves:
   name: reward_nonconvex
   rows:
   - ct_ddqn_nonconvex
+  - ct_ddqn_horizon_nonconvex
   - ct_msg_undirected_nonconvex
   - ct_msg_bonus_nonconvex
   - ct_ppo_nonconvex
@@ -60,6 +61,16 @@ claims:
   metric: failure
   a: 7. 2 obstacles, DDQN + horizon, undirected (neighbour) messages
   b: 5. 2 obstacles, DDQN + horizon
+  holds_if: a not better than b
+- claim: directed messages do not help (non-convex)
+  metric: failure
+  a: 10. non-convex, DDQN + horizon, directed messages
+  b: 9. non-convex, DDQN + horizon
+  holds_if: a not better than b
+- claim: undirected messages do not help (non-convex)
+  metric: failure
+  a: 11. non-convex, DDQN + horizon, undirected messages
+  b: 9. non-convex, DDQN + horizon
   holds_if: a not better than b
 - claim: 'beyond (the seed''s future work): a mutual-information message reward makes messages help (non-convex)'
   metric: failure
@@ -146,6 +157,26 @@ rows:
     failure: 0.027
   paper_std:
     team_reward: 1180.0
+- row: 9. non-convex, DDQN + horizon
+  experiment: ct_ddqn_horizon_nonconvex
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_horizon_nonconvex_1/ct_ddqn_horizon_nonconvex.zip
+  paper:
+    team_reward: -3995.0
+    failure: 0.559
+  paper_std:
+    team_reward: 2731.0
+  trajectories: 0
+- row: 10. non-convex, DDQN + horizon, directed messages
+  experiment: ct_msg_directed_nonconvex
+  algo: message_ddqn
+  agent: results/trained_agents/message_ddqn/ct_msg_directed_nonconvex_1/ct_msg_directed_nonconvex.zip
+  paper:
+    team_reward: -10233.0
+    failure: 0.956
+  paper_std:
+    team_reward: 1587.7
+  trajectories: 0
 - row: 11. non-convex, DDQN + horizon, undirected messages
   experiment: ct_msg_undirected_nonconvex
   algo: message_ddqn
@@ -189,6 +220,17 @@ rows:
   experiment: ct_ppo_nonconvex
   algo: ppo
   agent: results/trained_agents/ppo/ct_ppo_nonconvex_1/ct_ppo_nonconvex.zip
+- row: 'beyond: V moved onto the start-goal line each episode, DDQN'
+  n_episodes: 100
+  experiment: ct_ddqn_nonconvex_random
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_nonconvex_random_1/ct_ddqn_nonconvex_random.zip
+- row: 'beyond: non-convex in a narrow arena (5 m), DDQN'
+  n_episodes: 100
+  experiment: ct_ddqn_nonconvex_narrow
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_nonconvex_narrow_1/ct_ddqn_nonconvex_narrow.zip
+  trajectories: 0
 - row: 'beyond: 2 obstacles, scripted potential field (no learning)'
   experiment: ct_field_obstacles
   algo: transport_field
@@ -198,22 +240,27 @@ rows:
   experiment: ct_field_nonconvex
   algo: transport_field
   agent: results/trained_agents/transport_field/ct_field_nonconvex_1/ct_field_nonconvex.zip
-notes: 'Training budget, shortened alike for every learning row: 0.5M agent-steps, i.e. 125,000 ticks
-  of the four-robot team (28 episodes at the 4500-tick limit), against the paper''s 1000 training episodes
-  of up to 4500 ticks. We first gave every row 1.5M agent-steps (an hour''s share of this machine); the
-  first row trained so (the check row at 1.5M) never moved the object under its greedy policy (-2 a tick,
-  -8998 an episode: standing still is a local optimum of -2 + cos when a single action changes a wheel
-  by 0.001 m/s), so the session''s hours went to the other studies and every row here got a third of it.
-  Tried: the 1.5M budget (check row); held random actions (exploration_hold=100, DoubleDQN) for 300k agent-steps:
-  no motion either. Not tried: the paper''s gamma 0.99997 (ours 0.995) and its full 1000 episodes (about
-  12 hours a row here). Evaluation: 200 seeded test episodes for each of the paper''s 11 rows and the
-  scripted rows, 100 for the check and beyond rows (the paper: 1000); an agent that never arrives plays
-  every episode to 4500 ticks, and 200 a row for all 20 rows would take more than half of the 15 minutes
-  make reproduce-table may use. A failed episode is a timeout (the object not within 2 m of the goal after
-  4500 ticks). The DQN rows use SB3''s DQN; the DDQN rows its subclass experiments/algos/dqn_family.py
-  (the online network picks the next action, the target network values it); horizon learning samples runs
-  of 10 consecutive transitions from random starts, never across an episode''s end; the message rows add
-  a second Double DQN head choosing the symbol. The mutual-information row (beyond) pays the sender the
-  pointwise mutual information between its symbol and the receiver''s next motion action (weight in zoo_configs/message_ddqn.yml).
-  The scripted potential-field rows show what the physics allows. Where a learner stands still, the claims
-  below are checked on agents that did not learn the task.'
+notes: >-
+  Training budget, shortened alike for every learning row: 0.5M agent-steps, i.e. 125,000
+  ticks of the four-robot team (28 episodes at the 4500-tick limit), against the paper's
+  1000 training episodes of up to 4500 ticks. We first gave every row 1.5M agent-steps
+  (an hour's share of this machine); the first row trained so (the check row at 1.5M)
+  never moved the object under its greedy policy (-2 a tick, -8998 an episode: standing
+  still is a local optimum of -2 + cos when a single action changes a wheel by 0.001 m/s),
+  so the session's hours went to the other studies and every row here got a third of it.
+  Tried: the 1.5M budget (check row); held random actions (exploration_hold=100,
+  DoubleDQN) for 300k agent-steps: no motion either. Not tried: the paper's gamma 0.99997
+  (ours 0.995) and its full 1000 episodes (about 12 hours a row here). Evaluation: 200
+  seeded test episodes for each of the paper's 11 rows and the scripted rows, 100 for the
+  check and beyond rows (the paper: 1000); an agent that never arrives plays every
+  episode to 4500 ticks, and 200 a row for all 20 rows would take more than half of the
+  15 minutes make reproduce-table may use. A failed episode is a timeout (the object
+  not within 2 m of the goal after 4500 ticks). The DQN rows use SB3's DQN; the DDQN rows
+  its subclass experiments/algos/dqn_family.py (the online network picks the next action,
+  the target network values it); horizon learning samples runs of 10 consecutive
+  transitions from random starts, never across an episode's end; the message rows add a
+  second Double DQN head choosing the symbol. The mutual-information row (beyond) pays the
+  sender the pointwise mutual information between its symbol and the receiver's next
+  motion action (weight in zoo_configs/message_ddqn.yml). The scripted potential-field
+  rows show what the physics allows. Where a learner stands still, the claims below are
+  checked on agents that did not learn the task.

@@ -1,0 +1,10 @@
+algo: td3
+completed: true
+cpu: x86_64
+env: idrl_navigation_v0
+experiment: idrl_td3_small
+n_timesteps: 500004
+resumed_from: null
+seed: 0
+torch_threads: 1
+wall_time_s: 1033.1
