@@ -79,6 +79,11 @@ rows:
   algo: td3
   agent: results/trained_agents/td3/idrl_td3_small_1/idrl_td3_small.zip
   trajectories: 0
+- row: 'U(1, 2) m, beyond: PPO, targets assigned at random'
+  experiment: idrl_ppo_small
+  algo: ppo
+  agent: results/trained_agents/ppo/idrl_ppo_small_1/idrl_ppo_small.zip
+  trajectories: 0
 notes: 'max_time is the time the last target was reached, and the 60 s limit in episodes
 
   that did not reach every target (as the slides'' mean maximum navigation time must have counted
@@ -96,4 +101,7 @@ notes: 'max_time is the time the last target was reached, and the 60 s limit in 
   the slides'' table does. MADDPG''s implementation is checked on MPE simple_spread_v3 (results/tables/maddpg_check.md,
   made by make reproduce-table) against the published figure for MADDPG on that task: about -416 after
   60,000 episodes with the original openai/maddpg code, as run in github.com/marwanihab/RL_Testing_Noise_ASRN
-  (README).'
+  (README). The slides'' two future-work rows (5 robots and 5 targets, retrained; robots announcing their
+  targets) are configured (zoo_configs/idrl.yml: idrl_small_5, idrl_small_shared) and their env options
+  are tested, but they were not trained in this session, so they have no agent and no row here. The TD3
+  row trained 0.5M agent-steps, a third of the others'' budget, for the same reason.'

@@ -1,0 +1,10 @@
+algo: ppo
+completed: true
+cpu: x86_64
+env: idrl_navigation_v0
+experiment: idrl_ppo_small
+n_timesteps: 1505280
+resumed_from: null
+seed: 0
+torch_threads: 1
+wall_time_s: 554.0
