@@ -25,6 +25,8 @@ curves:
   window: 50
   name: convergence_large
   rows:
+  - idrl_large
+  - idrl_ddpg_large
   - maddpg_large
   title: 'Seed 000 convergence curves, U(3, 4) m: episode reward of a robot (mean of 50)'
 claims:
@@ -33,10 +35,20 @@ claims:
   a: 'U(1, 2) m: IDRL'
   b: 'U(1, 2) m: DDPG, targets assigned at random'
   holds_if: a >= 1.16 * b
+- claim: IDRL's arrival rate is at least 16% above DDPG's, U(3, 4) m
+  metric: arrival
+  a: 'U(3, 4) m: IDRL'
+  b: 'U(3, 4) m: DDPG, targets assigned at random'
+  holds_if: a >= 1.16 * b
 - claim: IDRL's maximum navigation time is at least 15% below DDPG's, U(1, 2) m
   metric: max_time
   a: 'U(1, 2) m: IDRL'
   b: 'U(1, 2) m: DDPG, targets assigned at random'
+  holds_if: a <= 0.85 * b
+- claim: IDRL's maximum navigation time is at least 15% below DDPG's, U(3, 4) m
+  metric: max_time
+  a: 'U(3, 4) m: IDRL'
+  b: 'U(3, 4) m: DDPG, targets assigned at random'
   holds_if: a <= 0.85 * b
 rows:
 - row: 'U(1, 2) m: IDRL'
@@ -66,6 +78,20 @@ rows:
   algo: greedy_targets
   agent: results/trained_agents/greedy_targets/greedy_small_1/greedy_small.zip
   trajectories: 0
+- row: 'U(3, 4) m: IDRL'
+  experiment: idrl_large
+  algo: idrl
+  agent: results/trained_agents/idrl/idrl_large_1/idrl_large.zip
+  paper:
+    arrival: 0.95
+    max_time: 41.86
+- row: 'U(3, 4) m: DDPG, targets assigned at random'
+  experiment: idrl_ddpg_large
+  algo: ddpg
+  agent: results/trained_agents/ddpg/idrl_ddpg_large_1/idrl_ddpg_large.zip
+  paper:
+    arrival: 0.76
+    max_time: 49.05
 - row: 'U(3, 4) m: MADDPG, steering only'
   experiment: maddpg_large
   algo: maddpg
@@ -73,6 +99,11 @@ rows:
   paper:
     arrival: 0.49
     max_time: 50.99
+  trajectories: 0
+- row: 'U(3, 4) m: greedy nearest free target, scripted (no learning)'
+  experiment: greedy_large
+  algo: greedy_targets
+  agent: results/trained_agents/greedy_targets/greedy_large_1/greedy_large.zip
   trajectories: 0
 - row: 'U(1, 2) m, beyond: TD3, targets assigned at random'
   experiment: idrl_td3_small
