@@ -396,7 +396,8 @@ def _row_job(spec: dict, row: dict, count: int, out: str) -> tuple[RowResult, li
     figures = row_trajectories(spec, res, model, normalizer, Path(out))
     res.exp = None
     print(
-        f"{spec['table']}: {row['row']}: {count} episodes in {time.perf_counter() - start:.0f} s",
+        f"{spec['table']}: {row['row']}: {res.n_episodes} episodes in "
+        f"{time.perf_counter() - start:.0f} s",
         file=sys.stderr, flush=True,
     )  # fmt: skip
     return res, figures
