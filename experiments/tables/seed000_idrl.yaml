@@ -129,7 +129,7 @@ notes: 'max_time is the time the last target was reached, and the 60 s limit in 
   reward alone: -1 a step, the team''s C1 only once every target is reached, no term for approaching a
   target; IDRL''s switch heads straight for the chosen target when its direction is clear, a prior the
   flat learners lack, which is our reading of why ours trail the slides'' DDPG and MADDPG far more than
-  the slides'' table does. MADDPG''s implementation is checked on MPE simple_spread_v3 (results/tables/maddpg_check.md,
+  the slides'' table does. MADDPG''s implementation is checked on MPE simple_spread_v3 (results/tables/maddpg_simple_spread.md,
   made by make reproduce-table) against the published figure for MADDPG on that task: about -416 after
   60,000 episodes with the original openai/maddpg code, as run in github.com/marwanihab/RL_Testing_Noise_ASRN
   (README). The slides'' two future-work rows (5 robots and 5 targets, retrained; robots announcing their
