@@ -55,6 +55,10 @@ class HeldExploration:
         self.exploration_hold = int(exploration_hold)
         self._hold_left = self._held = None
 
+    def _excluded_save_params(self) -> list[str]:
+        # the holds in progress belong to the run that drew them, not to the saved agent
+        return [*super()._excluded_save_params(), "_hold_left", "_held"]
+
     def predict(self, observation, state=None, episode_start=None, deterministic=False):
         if (
             deterministic
