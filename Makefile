@@ -11,7 +11,7 @@ TRIALS ?= 40
 FOLDER ?= logs
 ARGS ?=
 
-.PHONY: help venv test test-all test-rllib maddpg-check lint format train train-table ship enjoy reproduce-table visibility gifs bench tune clean
+.PHONY: help venv test test-all test-rllib maddpg-check lint format train train-table ship enjoy reproduce-table visibility time-loss gifs bench tune clean
 
 help:
 	@echo "make test              run the test suite (fast; slow training checks: make test-all)"
@@ -23,6 +23,7 @@ help:
 	@echo "make gifs              a GIF of every shipped agent (results/figures/<exp>.gif)"
 	@echo "make bench             env and training speed, written to results/bench.json"
 	@echo "make visibility        do the two cars see each other? (beam hits, by distance)"
+	@echo "make time-loss         where the best three-circle agent's robots lose their time"
 	@echo "make tune EXP=... TRIALS=N   Optuna study of the experiment's reward weights"
 
 $(STAMP): pyproject.toml
@@ -84,6 +85,7 @@ reproduce-table: $(STAMP)
 	$(PY) -m experiments.reproduce --n-episodes $(EPISODES) $(ARGS) && \
 	$(PY) -m experiments.maddpg_check && \
 	$(PY) -m experiments.visibility --n-episodes 100 && \
+	$(MAKE) -s time-loss ARGS= && \
 	$(PY) -m experiments.idrl_switching && \
 	$(PY) -m experiments.summary && \
 	echo "make reproduce-table took $$(( $$(date +%s) - start )) s"
@@ -91,6 +93,13 @@ reproduce-table: $(STAMP)
 # Do the two cars of Table 6.4 see each other? (results/tables/visibility_nav_car2_random.md)
 visibility: $(STAMP)
 	$(PY) -m experiments.visibility $(ARGS)
+
+# Where the best three-circle agent's robots lose their time (speed, detours, who yields):
+# results/tables/time_loss_nav_circle3_fig6_1_tuned.md
+time-loss: $(STAMP)
+	$(PY) -m experiments.time_loss --env nav_circle3_fig6_1_tuned \
+	  -conf results/optuna/nav_circle3_fig6_1_rewards_best.yml \
+	  --model results/trained_agents/ppo/nav_circle3_fig6_1_tuned_2/nav_circle3_fig6_1_tuned.zip $(ARGS)
 
 # MADDPG on MPE simple_spread against a published figure (seed 000's sanity check):
 # trains into $(FOLDER)/maddpg/simple_spread_<N>; ship it with make ship.

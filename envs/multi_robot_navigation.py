@@ -345,8 +345,9 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
             for i in live:
                 self.paths[i].append(self.pose[i, :2].copy())
 
-        hit_world, hit_agent = self._contacts(idx, live)
-        lasers = self._scan(idx, live)
+        scene = self.world.sensing_scene(self.pose)
+        hit_world, hit_agent = self._contacts(idx, live, scene)
+        lasers = self._scan(idx, live, scene)
         reward, d, outcome = self._reward(idx, lasers, hit_world, hit_agent)
         self.d_prev[idx] = d
         obs = self._observe(idx, lasers)
@@ -372,10 +373,10 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
             infos,
         )
 
-    def _contacts(self, idx, live: list[int]) -> tuple[np.ndarray, np.ndarray]:
+    def _contacts(self, idx, live: list[int], scene: tuple) -> tuple[np.ndarray, np.ndarray]:
         """Which live robots touch the world and which touch another robot: pymunk's exact
-        shape queries, asked only of robots within reach of something (a cheap bound)."""
-        scene = self.world.sensing_scene(self.pose)
+        shape queries, asked only of robots within reach of something (a cheap bound on
+        ``scene``, the world's ``sensing_scene`` at the robots' poses)."""
         near = clearance(self.pose[idx, :2], *scene, self._live_array) < self.robot.bounding_radius
         hit_world, hit_agent = np.zeros(len(live), bool), np.zeros(len(live), bool)
         for k in np.flatnonzero(near):
@@ -415,9 +416,10 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
         )  # fmt: skip
 
     # --- observation: eqs. 3.4-3.7 -----------------------------------------------------------
-    def _scan(self, idx, live: list[int]) -> np.ndarray:
-        """Laser distances [m] of robots ``live`` (indexed by ``idx``), seeing everything."""
-        scene = self.world.sensing_scene(self.pose)
+    def _scan(self, idx, live: list[int], scene: tuple | None = None) -> np.ndarray:
+        """Laser distances [m] of robots ``live`` (indexed by ``idx``), seeing everything
+        (``scene``: the world's ``sensing_scene`` at the robots' poses, if already built)."""
+        scene = scene or self.world.sensing_scene(self.pose)
         return self.scanner.scan(self.pose[idx], *scene, self._live_array)
 
     def _observe(self, idx, lasers: np.ndarray | None = None) -> np.ndarray:

@@ -1,0 +1,182 @@
+"""Where do a navigation agent's robots lose their time? Speed, detours and who yields, measured.
+
+    python -m experiments.time_loss --env nav_circle3_fig6_1_tuned \\
+        -conf results/optuna/nav_circle3_fig6_1_rewards_best.yml \\
+        --model results/trained_agents/ppo/nav_circle3_fig6_1_tuned_2/nav_circle3_fig6_1_tuned.zip
+
+Issue 11: the best three-circle agent fails by timeouts only, and the budget is thin
+(126 steps of at most v_max). The agent plays seeded test episodes (the tables' seeds)
+with every robot's path recorded. Per outcome: the straight start-goal distance, the
+path driven, their ratio (the detour), the speed as a share of v_max and the share of
+steps standing still. For the robots that time out: the rank of their start-goal
+distance in their episode (1: the farthest), their goal distance every 10 steps, and
+their *slow* steps, in which the goal distance shrank by less than half of v_max's step,
+with the distance to the nearest other robot in slow and in other steps (a robot that
+yields where paths cross is slow near another robot). Written to
+``results/tables/time_loss_<experiment>.md``.
+"""
+
+import argparse
+import sys
+from pathlib import Path
+
+import numpy as np
+
+import envs
+from envs.core.units import DT
+from experiments import cli
+from experiments.agents import load_agent
+from experiments.config import ConfigError, get_experiment, with_overrides
+from experiments.evaluate import run_episodes
+from experiments.paths import ROOT
+from experiments.reproduce import write_atomic
+
+PROFILE_EVERY = 10
+"""Steps between the points of the goal-distance profile."""
+SLOW = 0.5
+"""A step is slow when the goal distance shrinks by less than this share of v_max's step."""
+
+
+def robot_stats(trajectory: np.ndarray, goal: np.ndarray, v_step: float) -> dict:
+    """One robot's episode from its path.
+
+    :param trajectory: positions (t + 1, 2) [m], the start first.
+    :param goal: its goal (2,) [m].
+    :param v_step: the longest step, v_max times the step time [m].
+    """
+    steps = np.linalg.norm(np.diff(trajectory, axis=0), axis=1)
+    to_goal = np.linalg.norm(trajectory - goal, axis=1)
+    return {
+        "straight": float(to_goal[0]),
+        "path": float(steps.sum()),
+        "detour": float(steps.sum() / to_goal[0]) if to_goal[0] > 0 else 1.0,
+        "speed": float(steps.mean() / v_step) if len(steps) else 0.0,
+        "stopped": float((steps < 0.1 * v_step).mean()) if len(steps) else 0.0,
+        "slow": -np.diff(to_goal) < SLOW * v_step,
+        "to_goal": to_goal,
+    }
+
+
+def nearest_other(trajectories: list[np.ndarray], i: int) -> np.ndarray:
+    """Robot ``i``'s distance to the nearest other robot at each of its positions [m].
+
+    A robot that finished stays where it stopped (the env keeps it as an obstacle), so a
+    shorter path is held at its last position.
+    """
+    own = trajectories[i]
+    nearest = np.full(len(own), np.inf)
+    for j, other in enumerate(trajectories):
+        if j != i:
+            held = other[np.minimum(np.arange(len(own)), len(other) - 1)]
+            nearest = np.minimum(nearest, np.linalg.norm(own - held, axis=1))
+    return nearest
+
+
+def measure(episodes: list[dict], v_step: float) -> dict:
+    """Per-outcome statistics and the timed-out robots' profile over played episodes."""
+    by_outcome: dict[str, list[dict]] = {}
+    ranks, profiles, near_slow, near_other = [], [], [], []
+    for episode in episodes:
+        infos = list(episode["robots"].values())
+        trajectories = [info["trajectory"] for info in infos]
+        stats = [robot_stats(info["trajectory"], info["goal"], v_step) for info in infos]
+        order = np.argsort([-s["straight"] for s in stats])
+        for i, (info, s) in enumerate(zip(infos, stats, strict=True)):
+            by_outcome.setdefault(info["outcome"], []).append(s)
+            if info["outcome"] != "timeout":
+                continue
+            ranks.append(int(np.flatnonzero(order == i)[0]) + 1)
+            profiles.append(s["to_goal"][::PROFILE_EVERY])
+            nearest = nearest_other(trajectories, i)[1:]
+            near_slow += nearest[s["slow"]].tolist()
+            near_other += nearest[~s["slow"]].tolist()
+    length = min((len(p) for p in profiles), default=0)
+    return {
+        "by_outcome": by_outcome,
+        "ranks": np.bincount(ranks, minlength=len(episodes[0]["robots"]) + 1)[1:]
+        if ranks
+        else np.zeros(0, int),
+        "profile": np.mean([p[:length] for p in profiles], axis=0) if profiles else None,
+        "slow_share": len(near_slow) / max(1, len(near_slow) + len(near_other)),
+        "nearest_slow": float(np.median(near_slow)) if near_slow else float("nan"),
+        "nearest_other": float(np.median(near_other)) if near_other else float("nan"),
+    }
+
+
+def report(result: dict, exp_name: str, agent: Path, n_episodes: int, v_step: float) -> str:
+    shown = agent.relative_to(ROOT) if agent.is_relative_to(ROOT) else agent
+    lines = [
+        f"# Where the robots lose their time: `{exp_name}`",
+        "",
+        f"Written by `make time-loss` (`python -m experiments.time_loss`): agent `{shown}`, "
+        f"{n_episodes} test episodes (seeds {cli.TEST_SEED}...), v_max's step {v_step:.3f} m.",
+        "",
+        "| outcome | robots | straight start-goal [m] | path driven [m] | path / straight "
+        "| speed / v_max | steps standing |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for outcome, rows in sorted(result["by_outcome"].items()):
+        mean = {
+            k: float(np.mean([r[k] for r in rows])) for k in rows[0] if k not in ("slow", "to_goal")
+        }
+        lines.append(
+            f"| {outcome} | {len(rows)} | {mean['straight']:.2f} | {mean['path']:.2f} | "
+            f"{mean['detour']:.2f} | {mean['speed']:.3f} | {mean['stopped']:.1%} |"
+        )
+    ranks = result["ranks"]
+    if len(ranks):
+        lines += [
+            "",
+            "Robots that time out, by the rank of their start-goal distance in their episode "
+            "(1: the farthest): "
+            + ", ".join(f"rank {k + 1}: {n}" for k, n in enumerate(ranks))
+            + ".",
+            "",
+            f"Their mean goal distance every {PROFILE_EVERY} steps [m]: "
+            + " ".join(f"{d:.2f}" for d in result["profile"])
+            + ".",
+            "",
+            f"Slow steps (goal distance shrinking by less than {SLOW:g} of v_max's step): "
+            f"{result['slow_share']:.1%} of their steps; median distance to the nearest other "
+            f"robot {result['nearest_slow']:.2f} m in slow steps, "
+            f"{result['nearest_other']:.2f} m in the others.",
+        ]
+    return "\n".join(lines) + "\n"
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawTextHelpFormatter,
+        parents=[cli.experiment_parent(), cli.agent_parent(), cli.episodes_parent(200)],
+    )  # fmt: skip
+    p.add_argument("--out", default=str(ROOT / "results"), help="results folder")
+    args = p.parse_args(argv)
+    cli.check_positive(p, args, "n_episodes")
+    try:
+        exp = with_overrides(
+            get_experiment(args.algo, args.exp, args.conf_file), None, args.env_kwargs
+        )
+        if exp.env_id != "multi_robot_navigation_v0":
+            raise ConfigError(
+                f"{exp.name} is on {exp.env_id}; time_loss reads the navigation env's robots"
+            )
+        agent = cli.agent_path(args)
+        model, normalizer = load_agent(
+            args.algo, agent, exp.normalize is not None, exp.env_id, exp.env_kwargs
+        )
+    except (ConfigError, ValueError, FileNotFoundError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    v_step = envs.make(exp.env_id, **exp.env_kwargs).robot.v_max * DT
+    episodes = run_episodes(
+        model, exp.env_id, exp.env_kwargs, args.n_episodes, args.seed,
+        normalizer=normalizer, record_trajectories=True,
+    )  # fmt: skip
+    text = report(measure(episodes, v_step), exp.name, agent, args.n_episodes, v_step)
+    write_atomic(Path(args.out) / "tables" / f"time_loss_{exp.name}.md", text)
+    print(text)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
