@@ -56,6 +56,10 @@ class PerAgentBlackDeath(black_death_par):
     reward, not done, until the whole episode ends, when it is terminated.
     """
 
+    def __init__(self, env) -> None:
+        super().__init__(env)
+        self._zeros = {a: np.zeros_like(env.observation_space(a).low) for a in env.possible_agents}
+
     def step(self, actions: dict):
         live = self.env.agents[:]
         obss, rews, terms, truncs, infos = self.env.step({a: actions[a] for a in live})
@@ -75,7 +79,7 @@ class PerAgentBlackDeath(black_death_par):
                 rew_out[agent], info_out[agent] = rews[agent], info
                 term_out[agent], trunc_out[agent] = terms[agent], truncs[agent]
             else:
-                obs_out[agent] = np.zeros_like(self.observation_space(agent).low)
+                obs_out[agent] = self._zeros[agent].copy()
                 rew_out[agent], info_out[agent] = 0.0, {PADDING: True}
                 term_out[agent], trunc_out[agent] = episode_over, False
         return obs_out, rew_out, term_out, trunc_out, info_out
@@ -99,8 +103,8 @@ class BoxMarkovVectorEnv(MarkovVectorEnv):
     def concat_obs(self, obs_dict):
         if not self._box:
             return super().concat_obs(obs_dict)
-        try:
-            return np.stack([obs_dict[a] for a in self._agents])
+        try:  # np.array: a quarter of np.stack's time on a few small arrays of one shape
+            return np.array([obs_dict[a] for a in self._agents])
         except KeyError:
             return super().concat_obs(obs_dict)  # SuperSuit's own error message
 

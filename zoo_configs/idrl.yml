@@ -32,11 +32,9 @@ idrl_large:                       # obstacles U(3, 4) m
 
 idrl_small_5:                     # the slides' future work: 5 robots, 5 targets (retrained)
   <<: *idrl
-  n_timesteps: !!float 5e5        # a third of the core rows' budget, to fit the session
   env_kwargs: {obstacle_size: "1-2", n_robots: 5, n_targets: 5}
   policy_kwargs: "dict(n_targets=5, n_beams=7, switch_distance=0.4)"
 
 idrl_small_shared:                # the slides' future work: robots announce their targets
   <<: *idrl
-  n_timesteps: !!float 5e5        # a third of the core rows' budget, to fit the session
   env_kwargs: {obstacle_size: "1-2", share_choices: true}
