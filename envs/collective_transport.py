@@ -354,7 +354,7 @@ class CollectiveTransportEnv(ParallelEnv, EzPickle):
         obs = self._observe()
         if self.render_mode == "human":
             self.render()
-        rewards = (reward + np.zeros(len(names)) + bonus).tolist()
+        rewards = (reward + bonus).tolist() if self.n_heard else [float(reward)] * len(names)
         return (
             dict(zip(names, obs, strict=True)),
             dict(zip(names, rewards, strict=True)),

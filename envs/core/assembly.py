@@ -131,8 +131,9 @@ class GrippedAssembly:
         :param iterations: Gauss-Seidel sweeps.
         """
         p, b = self.params, self.body
+        velocity = b.velocity
         v, w = drive_impulses(
-            np.array(b.velocity), b.angular_velocity, b.angle, b.mass, b.moment,
+            (velocity.x, velocity.y), b.angular_velocity, b.angle, b.mass, b.moment,
             self.wheel_offsets, self.wheel_headings, np.ravel(wheel_speeds),
             self.robot_offsets, self.robot_headings, p.wheel_force, p.lateral_damping,
             p.ground_force, p.ground_torque, dt, iterations,
