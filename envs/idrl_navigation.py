@@ -46,7 +46,7 @@ from pettingzoo import ParallelEnv
 from envs.core.metrics import Metric
 from envs.core.render import COLOURS, Canvas, HumanWindow
 from envs.core.robots import CircleRobot
-from envs.core.sensors import RayScanner
+from envs.core.sensors import RayScanner, clearance
 from envs.core.units import DT
 from envs.core.world import World
 
@@ -375,7 +375,11 @@ class IDRLNavigationEnv(ParallelEnv, EzPickle):
         x, y, phi = self.robot.move(old[:, 0], old[:, 1], old[:, 2], np.ones(n), steer)
         self.pose[:, 0], self.pose[:, 1], self.pose[:, 2] = x, y, phi
         self.world.move(list(range(n)), self.pose.tolist())
-        blocked = np.array([self._overlaps(i) for i in range(n)])
+        # pymunk's exact shape queries, asked only of robots within reach of something
+        reach = clearance(self.pose[:, :2], *self.world.sensing_scene(self.pose), self._owner)
+        blocked = np.zeros(n, dtype=bool)
+        for i in np.flatnonzero(reach < self.robot.bounding_radius):
+            blocked[i] = self._overlaps(i)
         if blocked.any():  # refused moves: back to where they were (heading kept)
             self.pose[blocked, :2] = old[blocked, :2]
             for i in np.flatnonzero(blocked):
