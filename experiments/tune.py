@@ -298,7 +298,10 @@ def write_report(study: optuna.Study, exp: Experiment, out: Path, storage_url: s
     entry["env_kwargs"] = env_kwargs
     entry["n_timesteps"] = exp.n_timesteps  # the experiment's full budget, not the tuning one
     path = out / f"{study.study_name}_best.yml"
-    write_yaml_atomic(path, {f"{exp.name}_tuned": entry})
+    mode = study.user_attrs.get("tune", "rewards")  # a reward study's entry keeps the old name
+    write_yaml_atomic(
+        path, {exp.name + ("_tuned" if mode == "rewards" else f"_{mode}_tuned"): entry}
+    )
     if len(study.directions) == 2:
         print("Pareto front (" + ", ".join(objectives) + "):")
         for t in sorted(study.best_trials, key=lambda t: t.values):

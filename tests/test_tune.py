@@ -243,3 +243,13 @@ def test_objective_direction_comes_from_the_env(tmp_path, capsys):
     assert tune.main(["--exp", "idrl_small", "--algo", "idrl", "--objective", "speed",
                       "--out", str(tmp_path)]) == 2  # fmt: skip
     assert "declares no metric 'speed'" in capsys.readouterr().err
+
+
+def test_both_study_names_its_best_entry_and_sets_algorithm_arguments(tmp_path):
+    args = [*FAST, "--n-trials", "2", "--out", str(tmp_path), "--tune", "both"]
+    assert tune.main(args) == 0
+    best = yaml.safe_load((tmp_path / "nav_circle1_empty_both_best.yml").read_text())
+    assert list(best) == ["nav_circle1_empty_both_tuned"]  # not the reward study's name
+    entry = best["nav_circle1_empty_both_tuned"]
+    assert {"learning_rate", "gamma", "clip_range"} <= set(entry)
+    assert {"r_goal", "c_world"} <= set(entry["env_kwargs"])
