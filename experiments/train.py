@@ -31,6 +31,7 @@ from experiments.agents import (
     write_yaml_atomic,
 )
 from experiments.config import ConfigError, get_experiment, with_overrides
+from experiments.paths import ROOT
 from experiments.registry import get_algo
 from experiments.vectorize import make_vec_env
 
@@ -173,7 +174,7 @@ def train(args: argparse.Namespace) -> Path:
                 "wall_time_s": round(time.time() - start, 1),
                 "torch_threads": args.num_threads,
                 "cpu": platform.processor() or platform.machine(),
-                "resumed_from": args.trained_agent or None,
+                "resumed_from": repo_relative(args.trained_agent),
                 "completed": stopped_by is None,
                 **({"stopped_by": stopped_by} if stopped_by else {}),
             },
@@ -181,6 +182,15 @@ def train(args: argparse.Namespace) -> Path:
         venv.close()
         eval_env.close()
     return run_dir
+
+
+def repo_relative(path: str | None) -> str | None:
+    """``path`` relative to the checkout when inside it, so a shipped run's record of what it
+    resumed from holds in any clone (reproduce follows it to sum the training time)."""
+    if not path:
+        return None
+    resolved = Path(path).resolve()
+    return str(resolved.relative_to(ROOT)) if resolved.is_relative_to(ROOT) else path
 
 
 def main(argv: list[str] | None = None) -> int:

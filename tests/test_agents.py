@@ -5,6 +5,7 @@ import yaml
 import envs
 from experiments import train
 from experiments.agents import load_model, next_run_dir
+from experiments.paths import ROOT
 
 EXP = ["--env", "nav_circle1_empty", "--no-progress", "-v", "0", "--eval-freq", "-1"]
 
@@ -181,3 +182,10 @@ def test_a_stochastic_gif_episode_is_reproducible(run_dir):
     (frames_a, finals_a, _), (frames_b, finals_b, _) = runs
     assert len(frames_a) == len(frames_b) and finals_a == finals_b
     np.testing.assert_array_equal(frames_a[-1], frames_b[-1])
+
+
+def test_resumed_from_is_recorded_relative_to_the_checkout(tmp_path):
+    inside = ROOT / "results" / "trained_agents" / "ppo" / "x_1" / "x.zip"
+    assert train.repo_relative(str(inside)) == "results/trained_agents/ppo/x_1/x.zip"
+    assert train.repo_relative(str(tmp_path / "x.zip")) == str(tmp_path / "x.zip")
+    assert train.repo_relative(None) is None

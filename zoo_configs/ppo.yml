@@ -61,6 +61,16 @@ nav_car2_random_penalty:
   n_timesteps: !!float 3e6
   batch_size: 640
 
+# Table 6.4, the next try: with the robot-robot penalty at 10 the cars stopped hitting
+# each other (2.7%) but hit walls (26%); the wall penalty raised to 10 as well, resumed
+# from nav_car2_random_penalty_1 (9M agent-steps in all) for 3M more:
+#   make train EXP=nav_car2_random_penalties ARGS="-i results/trained_agents/ppo/nav_car2_random_penalty_1/nav_car2_random_penalty.zip"
+nav_car2_random_penalties:
+  <<: *thesis_ppo
+  env_kwargs: {map_name: car2_random, distance_reward: progress, c_agent: 10.0, c_world: 10.0}
+  n_timesteps: !!float 3e6
+  batch_size: 640
+
 nav_circle3_fig6_1_printed:       # Table 6.2 with eq. 4.5 as printed
   <<: *thesis_ppo
   env_kwargs: {map_name: fig6_1, distance_reward: per_step}
