@@ -81,6 +81,15 @@ def test_moves_into_obstacles_are_refused_and_counted():
     assert env.pose[0, 0] >= before[0]
 
 
+def test_moves_into_another_robot_are_refused_for_both():
+    env = hand_made([[5, 5, 0], [5.8, 5, np.pi], [5, 15, 0]])  # 0.8 m apart, facing
+    for _ in range(4):
+        env.step({a: np.zeros(1) for a in env.agents})
+    gap = env.pose[1, 0] - env.pose[0, 0]
+    assert gap >= 2 * env.robot.radius - 1e-9 and env.collisions >= 2
+    assert env.pose[2, 0] == pytest.approx(5.4)  # the third robot drove on, 0.1 m a step
+
+
 def test_timeout_reports_the_limit_as_maximum_navigation_time():
     env = hand_made([[5, 5, 0], [5, 10, 0], [5, 15, 0]], max_time=0.3)
     for _ in range(3):

@@ -115,6 +115,11 @@ rows:
   algo: ppo
   agent: results/trained_agents/ppo/idrl_ppo_small_1/idrl_ppo_small.zip
   trajectories: 0
+- row: 'U(1, 2) m, future work: IDRL with 5 robots and 5 targets (retrained)'
+  experiment: idrl_small_5
+  algo: idrl
+  agent: results/trained_agents/idrl/idrl_small_5_2/idrl_small_5.zip
+  trajectories: 0
 notes: 'max_time is the time the last target was reached, and the 60 s limit in episodes
 
   that did not reach every target (as the slides'' mean maximum navigation time must have counted
@@ -132,7 +137,10 @@ notes: 'max_time is the time the last target was reached, and the 60 s limit in 
   the slides'' table does. MADDPG''s implementation is checked on MPE simple_spread_v3 (results/tables/maddpg_simple_spread.md,
   made by make reproduce-table) against the published figure for MADDPG on that task: about -416 after
   60,000 episodes with the original openai/maddpg code, as run in github.com/marwanihab/RL_Testing_Noise_ASRN
-  (README). The slides'' two future-work rows (5 robots and 5 targets, retrained; robots announcing their
-  targets) are configured (zoo_configs/idrl.yml: idrl_small_5, idrl_small_shared) and their env options
-  are tested, but they were not trained in this session, so they have no agent and no row here. The TD3
-  row trained 0.5M agent-steps, a third of the others'' budget, for the same reason.'
+  (README). The slides'' two future-work rows train like the core IDRL rows (1.5M agent-steps, zoo_configs/idrl.yml):
+  5 robots and 5 targets (idrl_small_5; the target-selection network has one output per target, so the
+  3-target policy cannot be reused and this one is retrained), and robots announcing their chosen target
+  (idrl_small_shared: the action gets a second part, the announced target, and every robot''s state holds
+  the others'' last announcements; IDRL announces the target its Q network picked). Compare the 5-robot
+  row with the 3-robot IDRL row for scale only: its episodes have more targets to reach in the same 60
+  s. The TD3 row trained 0.5M agent-steps, a third of the others'' budget, to fit an earlier session.'
