@@ -84,7 +84,7 @@ reproduce-table: $(STAMP)
 	@start=$$(date +%s); \
 	$(PY) -m experiments.reproduce --n-episodes $(EPISODES) $(ARGS) && \
 	$(PY) -m experiments.maddpg_check && \
-	$(PY) -m experiments.visibility --n-episodes 100 && \
+	$(MAKE) -s visibility ARGS="--n-episodes 100" && \
 	$(MAKE) -s time-loss ARGS= && \
 	$(PY) -m experiments.idrl_switching && \
 	$(PY) -m experiments.summary && \
@@ -92,7 +92,8 @@ reproduce-table: $(STAMP)
 
 # Do the two cars of Table 6.4 see each other? (results/tables/visibility_nav_car2_random.md)
 visibility: $(STAMP)
-	$(PY) -m experiments.visibility $(ARGS)
+	$(PY) -m experiments.visibility --env nav_car2_random \
+	  --model results/trained_agents/ppo/nav_car2_random_2/nav_car2_random.zip $(ARGS)
 
 # Where the best three-circle agent's robots lose their time (speed, detours, who yields):
 # results/tables/time_loss_nav_circle3_fig6_1_tuned.md

@@ -1,7 +1,7 @@
 """Can the robots of a navigation agent see each other? Beam hits on the other robots, measured.
 
-    python -m experiments.visibility                      # the shipped two-car agent
-    python -m experiments.visibility --agent results/.../nav_circle3_fig6_1.zip --exp ...
+    python -m experiments.visibility --env nav_car2_random \
+        --model results/trained_agents/ppo/nav_car2_random_2/nav_car2_random.zip
 
 Issue 11 asks it of the two cars of Table 6.4, most of whose failures are the cars
 colliding. The shipped agent plays seeded test episodes (the table's seeds); at every
@@ -22,7 +22,7 @@ import numpy as np
 import envs
 from experiments import cli
 from experiments.agents import load_agent
-from experiments.config import ConfigError, get_experiment
+from experiments.config import ConfigError, get_experiment, with_overrides
 from experiments.evaluate import TEST_SEED, torch_threads
 from experiments.paths import ROOT
 from experiments.reproduce import write_atomic
@@ -51,14 +51,14 @@ def seen_matrix(env) -> np.ndarray:
     return seen
 
 
-def measure(model, env_id: str, env_kwargs: dict, n_episodes: int) -> dict:
+def measure(model, env_id: str, env_kwargs: dict, n_episodes: int, seed: int = TEST_SEED) -> dict:
     """Seen pair-steps by distance bin and the collisions' look-back, over seeded episodes."""
     env = envs.make(env_id, **env_kwargs)
     counts = np.zeros((len(BINS) - 1, 2), dtype=int)  # per bin: pair-steps, seen
     collisions = seen_before = 0
     with torch_threads(1):
         for k in range(n_episodes):
-            obs, _ = env.reset(seed=TEST_SEED + k)
+            obs, _ = env.reset(seed=seed + k)
             names = list(env.possible_agents)
             history: list[np.ndarray] = []
             while env.agents:
@@ -84,13 +84,13 @@ def measure(model, env_id: str, env_kwargs: dict, n_episodes: int) -> dict:
     return {"bins": counts, "collisions": collisions, "seen_before": seen_before}
 
 
-def report(result: dict, exp_name: str, agent: Path, n_episodes: int) -> str:
+def report(result: dict, exp_name: str, agent: Path, n_episodes: int, seed: int = TEST_SEED) -> str:
     lines = [
         f"# Do the robots see each other? `{exp_name}`",
         "",
         f"Written by `make visibility` (`python -m experiments.visibility`): agent "
         f"`{agent.relative_to(ROOT) if agent.is_relative_to(ROOT) else agent}`, "
-        f"{n_episodes} test episodes (seeds {TEST_SEED}...). A robot sees another when one "
+        f"{n_episodes} test episodes (seeds {seed}...). A robot sees another when one "
         "of its beams ends on the other's outline; its own body never hides a beam.",
         "",
         "| distance between the robots | pair-steps | other robot seen by >= 1 beam |",
@@ -110,25 +110,24 @@ def report(result: dict, exp_name: str, agent: Path, n_episodes: int) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
-    p.add_argument("--algo", default="ppo")
-    p.add_argument("--exp", default="nav_car2_random", help="the agent's experiment")
-    p.add_argument(
-        "--agent", default="results/trained_agents/ppo/nav_car2_random_2/nav_car2_random.zip"
-    )
-    p.add_argument("--n-episodes", type=int, default=200)
+    p = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawTextHelpFormatter,
+        parents=[cli.experiment_parent(), cli.agent_parent(), cli.episodes_parent(200)],
+    )  # fmt: skip
     p.add_argument("--out", default=str(ROOT / "results"), help="results folder")
     args = p.parse_args(argv)
     cli.check_positive(p, args, "n_episodes")
     try:
-        exp = get_experiment(args.algo, args.exp)
-        agent = ROOT / args.agent
+        exp = with_overrides(
+            get_experiment(args.algo, args.exp, args.conf_file), None, args.env_kwargs
+        )
+        agent = cli.agent_path(args)
         model, _ = load_agent(args.algo, agent, False, exp.env_id, exp.env_kwargs)
     except (ConfigError, ValueError, FileNotFoundError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
-    result = measure(model, exp.env_id, exp.env_kwargs, args.n_episodes)
-    text = report(result, exp.name, agent, args.n_episodes)
+    result = measure(model, exp.env_id, exp.env_kwargs, args.n_episodes, args.seed)
+    text = report(result, exp.name, agent, args.n_episodes, args.seed)
     write_atomic(Path(args.out) / "tables" / f"visibility_{exp.name}.md", text)
     print(text)
     return 0
