@@ -52,10 +52,11 @@ rows:
   algo: ppo
   agent: results/trained_agents/ppo/nav_circle3_fig6_1_1/nav_circle3_fig6_1.zip
   paper: *id001
-- row: 3 circle robots, Fig. 6.1 map, Table 6.1 weights, 3M agent-steps, finished robots' padding left out of PPO's update
+- row: 3 circle robots, Fig. 6.1 map, Table 6.1 weights, 3M agent-steps, finished robots' padding left
+    out of PPO's update
   experiment: nav_circle3_fig6_1_masked
   algo: masked_ppo
-  agent: results/trained_agents/masked_ppo/nav_circle3_fig6_1_masked_2/nav_circle3_fig6_1_masked.zip
+  agent: results/trained_agents/masked_ppo/nav_circle3_fig6_1_masked_3/nav_circle3_fig6_1_masked.zip
   paper: *id001
 notes: 'Map: the thesis''s Fig. 6.1 is not published in enough detail; ours is a corridor 300 px wide
   (the thin part) opening into a room (the thick part), robots 90 px apart, goals in random order. With
@@ -68,6 +69,10 @@ notes: 'Map: the thesis''s Fig. 6.1 is not published in enough detail; ours is a
   longer training; Optuna over Table 6.1''s weights. Most failures left are timeouts where two robots''
   paths cross near their goals. Black-death padding: the zero observations and rewards of finished robots
   took 43-49% of PPO''s batches in the first rollouts, 26% on average over the first 0.8M agent-steps
-  and 9% over the remaining 2.2M (rollout/padding_share in the masked runs'' progress.csv). The last row
-  drops them from PPO''s update (experiments/algos/masked_ppo.py), same seed and budget as the row before
-  it; it was resumed at 0.8M from its checkpoint after a machine restart.'
+  and 9% over the remaining 2.2M (rollout/padding_share in the masked run''s progress.csv). The last row
+  drops them from PPO''s update (experiments/algos/masked_ppo.py), trained from scratch with the same
+  seed and budget as the row before it: dropping them changed neither the final success nor the learning
+  speed (mean evaluation reward during training at 0.5M / 1M / 1.5M / 3M agent-steps: 59.7 / 77.5 / 83.1
+  / 87.0 masked against 69.1 / 78.7 / 83.9 / 84.1 unmasked, evaluations.npz of the two runs). An earlier
+  masked run, resumed at 0.8M from its checkpoint after a machine restart, had reached only 30.5%; this
+  clean rerun replaces it.'

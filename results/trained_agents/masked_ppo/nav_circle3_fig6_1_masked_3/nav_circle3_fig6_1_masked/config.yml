@@ -11,7 +11,7 @@ learning_rate: 0.0003
 n_envs: 20
 n_epochs: 10
 n_steps: 128
-n_timesteps: 2200080
+n_timesteps: 3000000
 policy: MlpPolicy
 policy_kwargs: dict(features_extractor_class=LaserCNN, net_arch=[], share_features_extractor=True)
 vf_coef: 0.5

@@ -3,8 +3,8 @@ completed: true
 cpu: x86_64
 env: multi_robot_navigation_v0
 experiment: nav_circle3_fig6_1_masked
-n_timesteps: 3004080
-resumed_from: /work/main/logs/masked_ppo/nav_circle3_fig6_1_masked_1/rl_model_799920_steps.zip
+n_timesteps: 3002880
+resumed_from: null
 seed: 0
 torch_threads: 1
-wall_time_s: 1259.3
+wall_time_s: 626.1
