@@ -66,13 +66,17 @@ notes: 'Map: the thesis''s Fig. 6.1 is not published in enough detail; ours is a
   weights of the best trial of the Optuna study in results/optuna/ (tuned at 200k agent-steps a trial).
   What we tried: an earlier corridor 220 px wide (robots collided at the start; widened); wrapping eq.
   3.7''s heading to [-pi, pi) instead of [0, 2 pi) (41% success after 1.1M steps either way, so not kept);
-  longer training; Optuna over Table 6.1''s weights. Most failures left are timeouts where two robots''
-  paths cross near their goals. Black-death padding: the zero observations and rewards of finished robots
-  took 43-49% of PPO''s batches in the first rollouts, 26% on average over the first 0.8M agent-steps
-  and 9% over the remaining 2.2M (rollout/padding_share in the masked run''s progress.csv). The last row
-  drops them from PPO''s update (experiments/algos/masked_ppo.py), trained from scratch with the same
-  seed and budget as the row before it: dropping them changed neither the final success nor the learning
-  speed (mean evaluation reward during training at 0.5M / 1M / 1.5M / 3M agent-steps: 59.7 / 77.5 / 83.1
-  / 87.0 masked against 69.1 / 78.7 / 83.9 / 84.1 unmasked, evaluations.npz of the two runs). An earlier
-  masked run, resumed at 0.8M from its checkpoint after a machine restart, had reached only 30.5%; this
-  clean rerun replaces it.'
+  longer training; Optuna over Table 6.1''s weights. Where the best row loses its time (make time-loss,
+  results/tables/time_loss_nav_circle3_fig6_1_tuned.md): every failure is a timeout, and the robot that
+  times out is in most episodes the one with the farthest goal; it drives at full speed and almost never
+  stands, but its path is about a quarter longer than the straight line (successful robots'': 5% longer),
+  and its slow steps are not spent closer to the other robots than its other steps, so it loses its time
+  to the shape of its path rather than to yielding where paths cross. Black-death padding: the zero observations
+  and rewards of finished robots took 43-49% of PPO''s batches in the first rollouts, 26% on average over
+  the first 0.8M agent-steps and 9% over the remaining 2.2M (rollout/padding_share in the masked run''s
+  progress.csv). The last row drops them from PPO''s update (experiments/algos/masked_ppo.py), trained
+  from scratch with the same seed and budget as the row before it: dropping them changed neither the final
+  success nor the learning speed (mean evaluation reward during training at 0.5M / 1M / 1.5M / 3M agent-steps:
+  59.7 / 77.5 / 83.1 / 87.0 masked against 69.1 / 78.7 / 83.9 / 84.1 unmasked, evaluations.npz of the
+  two runs). An earlier masked run, resumed at 0.8M from its checkpoint after a machine restart, had reached
+  only 30.5%; this clean rerun replaces it.'
