@@ -120,6 +120,11 @@ rows:
   algo: idrl
   agent: results/trained_agents/idrl/idrl_small_5_2/idrl_small_5.zip
   trajectories: 0
+- row: 'U(1, 2) m, future work: IDRL, robots announcing their targets'
+  experiment: idrl_small_shared
+  algo: idrl
+  agent: results/trained_agents/idrl/idrl_small_shared_2/idrl_small_shared.zip
+  trajectories: 0
 notes: 'max_time is the time the last target was reached, and the 60 s limit in episodes
 
   that did not reach every target (as the slides'' mean maximum navigation time must have counted
