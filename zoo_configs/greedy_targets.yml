@@ -9,3 +9,7 @@ greedy_small: &greedy
 greedy_large:
   <<: *greedy
   env_kwargs: {obstacle_size: "3-4"}
+
+greedy_small_5:                   # beside IDRL's future-work row: 5 robots, 5 targets
+  <<: *greedy
+  env_kwargs: {obstacle_size: "1-2", n_robots: 5, n_targets: 5}

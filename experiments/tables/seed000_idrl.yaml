@@ -120,6 +120,11 @@ rows:
   algo: idrl
   agent: results/trained_agents/idrl/idrl_small_5_2/idrl_small_5.zip
   trajectories: 0
+- row: 'U(1, 2) m, future work: greedy nearest free target, 5 robots and 5 targets, scripted'
+  experiment: greedy_small_5
+  algo: greedy_targets
+  agent: results/trained_agents/greedy_targets/greedy_small_5_1/greedy_small_5.zip
+  trajectories: 0
 - row: 'U(1, 2) m, future work: IDRL, robots announcing their targets'
   experiment: idrl_small_shared
   algo: idrl

@@ -1,0 +1,17 @@
+algo: greedy_targets
+conf_file: null
+env_kwargs: null
+eval_episodes: 20
+eval_freq: 100000
+exp: greedy_small_5
+folder: logs/idrl
+hyperparams: null
+n_timesteps: -1
+no_progress: false
+num_threads: 1
+save_freq: 200000
+seed: 0
+tensorboard_log: ''
+trained_agent: ''
+vec_env_cpus: 0
+verbose: 1

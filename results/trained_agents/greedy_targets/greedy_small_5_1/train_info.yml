@@ -1,0 +1,10 @@
+algo: greedy_targets
+completed: true
+cpu: x86_64
+env: idrl_navigation_v0
+experiment: greedy_small_5
+n_timesteps: 1
+resumed_from: null
+seed: 0
+torch_threads: 1
+wall_time_s: 0.0
