@@ -13,7 +13,8 @@ thing everywhere:
 import argparse
 from pathlib import Path
 
-from experiments.agents import find_agent
+from experiments.agents import find_agent, load_agent
+from experiments.config import Experiment, get_experiment, with_overrides
 from experiments.paths import ROOT
 from experiments.registry import ALGOS
 
@@ -81,3 +82,25 @@ def agent_path(args: argparse.Namespace) -> Path:
     if args.model:
         return Path(args.model)
     return find_agent(Path(args.folder), args.algo, args.exp, args.exp_id)
+
+
+def analysis_parser(description: str, default_episodes: int) -> argparse.ArgumentParser:
+    """The parser of a command that plays one agent's seeded episodes and writes a file."""
+    p = argparse.ArgumentParser(
+        description=description, formatter_class=argparse.RawTextHelpFormatter,
+        parents=[experiment_parent(), agent_parent(), episodes_parent(default_episodes)],
+    )  # fmt: skip
+    p.add_argument("--out", default=str(ROOT / "results"), help="results folder")
+    return p
+
+
+def experiment_and_agent(args: argparse.Namespace) -> tuple[Experiment, Path, object, object]:
+    """The experiment the flags name (env overrides applied) and its agent, with its
+    VecNormalize statistics when it trained with them: ``(exp, path, model, normalizer)``.
+    Raises ``ConfigError``, ``ValueError`` or ``FileNotFoundError`` naming the problem."""
+    exp = with_overrides(get_experiment(args.algo, args.exp, args.conf_file), None, args.env_kwargs)
+    path = agent_path(args)
+    model, normalizer = load_agent(
+        args.algo, path, exp.normalize is not None, exp.env_id, exp.env_kwargs
+    )
+    return exp, path, model, normalizer

@@ -23,8 +23,7 @@ from stable_baselines3.common.vec_env import VecNormalize
 
 import envs
 from experiments import cli
-from experiments.agents import load_agent
-from experiments.config import ConfigError, get_experiment, with_overrides
+from experiments.config import ConfigError
 from experiments.metrics import outcome_shares, summarize
 
 TEST_SEED = cli.TEST_SEED
@@ -168,11 +167,7 @@ def main(argv: list[str] | None = None) -> int:
     args = p.parse_args(argv)
     cli.check_positive(p, args, "n_episodes")
     try:
-        exp = get_experiment(args.algo, args.exp, args.conf_file)
-        exp = with_overrides(exp, None, args.env_kwargs)
-        model, normalizer = load_agent(
-            args.algo, cli.agent_path(args), exp.normalize is not None, exp.env_id, exp.env_kwargs
-        )
+        exp, _, model, normalizer = cli.experiment_and_agent(args)
     except (ConfigError, ValueError, FileNotFoundError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

@@ -16,7 +16,6 @@ yields where paths cross is slow near another robot). Written to
 ``results/tables/time_loss_<experiment>.md``.
 """
 
-import argparse
 import sys
 from pathlib import Path
 
@@ -25,8 +24,7 @@ import numpy as np
 import envs
 from envs.core.units import DT
 from experiments import cli
-from experiments.agents import load_agent
-from experiments.config import ConfigError, get_experiment, with_overrides
+from experiments.config import ConfigError
 from experiments.evaluate import run_episodes
 from experiments.paths import ROOT
 from experiments.reproduce import write_atomic
@@ -145,25 +143,15 @@ def report(result: dict, exp_name: str, agent: Path, n_episodes: int, v_step: fl
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(
-        description=__doc__, formatter_class=argparse.RawTextHelpFormatter,
-        parents=[cli.experiment_parent(), cli.agent_parent(), cli.episodes_parent(200)],
-    )  # fmt: skip
-    p.add_argument("--out", default=str(ROOT / "results"), help="results folder")
+    p = cli.analysis_parser(__doc__, 200)
     args = p.parse_args(argv)
     cli.check_positive(p, args, "n_episodes")
     try:
-        exp = with_overrides(
-            get_experiment(args.algo, args.exp, args.conf_file), None, args.env_kwargs
-        )
+        exp, agent, model, normalizer = cli.experiment_and_agent(args)
         if exp.env_id != "multi_robot_navigation_v0":
             raise ConfigError(
                 f"{exp.name} is on {exp.env_id}; time_loss reads the navigation env's robots"
             )
-        agent = cli.agent_path(args)
-        model, normalizer = load_agent(
-            args.algo, agent, exp.normalize is not None, exp.env_id, exp.env_kwargs
-        )
     except (ConfigError, ValueError, FileNotFoundError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

@@ -13,7 +13,6 @@ beams: the scan skips its owner's outline (``envs/core/sensors.py``). Written to
 and for each robot-robot collision whether the other was seen in the 5 steps before.
 """
 
-import argparse
 import sys
 from pathlib import Path
 
@@ -21,8 +20,7 @@ import numpy as np
 
 import envs
 from experiments import cli
-from experiments.agents import load_agent
-from experiments.config import ConfigError, get_experiment, with_overrides
+from experiments.config import ConfigError
 from experiments.evaluate import TEST_SEED, torch_threads
 from experiments.paths import ROOT
 from experiments.reproduce import write_atomic
@@ -110,19 +108,11 @@ def report(result: dict, exp_name: str, agent: Path, n_episodes: int, seed: int 
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(
-        description=__doc__, formatter_class=argparse.RawTextHelpFormatter,
-        parents=[cli.experiment_parent(), cli.agent_parent(), cli.episodes_parent(200)],
-    )  # fmt: skip
-    p.add_argument("--out", default=str(ROOT / "results"), help="results folder")
+    p = cli.analysis_parser(__doc__, 200)
     args = p.parse_args(argv)
     cli.check_positive(p, args, "n_episodes")
     try:
-        exp = with_overrides(
-            get_experiment(args.algo, args.exp, args.conf_file), None, args.env_kwargs
-        )
-        agent = cli.agent_path(args)
-        model, _ = load_agent(args.algo, agent, False, exp.env_id, exp.env_kwargs)
+        exp, agent, model, _ = cli.experiment_and_agent(args)
     except (ConfigError, ValueError, FileNotFoundError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
