@@ -38,6 +38,17 @@ rows:
     collision_world: 0.0066
     collision_agent: 0.04
     timeout: 0.1733
+- row: 3 circle robots, Fig. 6.1 map, reward weights and PPO hyperparameters tuned together (--tune both,
+    3M agent-steps)
+  experiment: nav_circle3_fig6_1_both_tuned
+  config: results/optuna/nav_circle3_fig6_1_both_best.yml
+  algo: ppo
+  agent: results/trained_agents/ppo/nav_circle3_fig6_1_both_tuned_1/nav_circle3_fig6_1_both_tuned.zip
+  paper:
+    success: 0.78
+    collision_world: 0.0066
+    collision_agent: 0.04
+    timeout: 0.1733
 - row: 3 circle robots, Fig. 6.1 map, eq. 4.5 as printed (per-step distance reward)
   experiment: nav_circle3_fig6_1_printed
   algo: ppo
@@ -66,17 +77,21 @@ notes: 'Map: the thesis''s Fig. 6.1 is not published in enough detail; ours is a
   weights of the best trial of the Optuna study in results/optuna/ (tuned at 200k agent-steps a trial).
   What we tried: an earlier corridor 220 px wide (robots collided at the start; widened); wrapping eq.
   3.7''s heading to [-pi, pi) instead of [0, 2 pi) (41% success after 1.1M steps either way, so not kept);
-  longer training; Optuna over Table 6.1''s weights. Where the best row loses its time (make time-loss,
-  results/tables/time_loss_nav_circle3_fig6_1_tuned.md): every failure is a timeout, and the robot that
-  times out is in most episodes the one with the farthest goal; it drives at full speed and almost never
-  stands, but its path is about a quarter longer than the straight line (successful robots'': 5% longer),
-  and its slow steps are not spent closer to the other robots than its other steps, so it loses its time
-  to the shape of its path rather than to yielding where paths cross. Black-death padding: the zero observations
-  and rewards of finished robots took 43-49% of PPO''s batches in the first rollouts, 26% on average over
-  the first 0.8M agent-steps and 9% over the remaining 2.2M (rollout/padding_share in the masked run''s
-  progress.csv). The last row drops them from PPO''s update (experiments/algos/masked_ppo.py), trained
-  from scratch with the same seed and budget as the row before it: dropping them changed neither the final
-  success nor the learning speed (mean evaluation reward during training at 0.5M / 1M / 1.5M / 3M agent-steps:
-  59.7 / 77.5 / 83.1 / 87.0 masked against 69.1 / 78.7 / 83.9 / 84.1 unmasked, evaluations.npz of the
-  two runs). An earlier masked run, resumed at 0.8M from its checkpoint after a machine restart, had reached
-  only 30.5%; this clean rerun replaces it.'
+  longer training; Optuna over Table 6.1''s weights. The --tune both study (results/optuna/nav_circle3_fig6_1_both.db:
+  24 trials of 200k agent-steps, reward weights and PPO''s learning rate, entropy, clipping, epochs, GAE
+  lambda, gamma and gradient clipping together) found a trial at 48.7% success against the reward study''s
+  best 30% at the same trial budget; its row trains that trial''s config for 3M agent-steps, beside the
+  reward-tuned row at 3M. Where the best row loses its time (make time-loss, results/tables/time_loss_nav_circle3_fig6_1_tuned.md):
+  every failure is a timeout, and the robot that times out is in most episodes the one with the farthest
+  goal; it drives at full speed and almost never stands, but its path is about a quarter longer than the
+  straight line (successful robots'': 5% longer), and its slow steps are not spent closer to the other
+  robots than its other steps, so it loses its time to the shape of its path rather than to yielding where
+  paths cross. Black-death padding: the zero observations and rewards of finished robots took 43-49% of
+  PPO''s batches in the first rollouts, 26% on average over the first 0.8M agent-steps and 9% over the
+  remaining 2.2M (rollout/padding_share in the masked run''s progress.csv). The last row drops them from
+  PPO''s update (experiments/algos/masked_ppo.py), trained from scratch with the same seed and budget
+  as the row before it: dropping them changed neither the final success nor the learning speed (mean evaluation
+  reward during training at 0.5M / 1M / 1.5M / 3M agent-steps: 59.7 / 77.5 / 83.1 / 87.0 masked against
+  69.1 / 78.7 / 83.9 / 84.1 unmasked, evaluations.npz of the two runs). An earlier masked run, resumed
+  at 0.8M from its checkpoint after a machine restart, had reached only 30.5%; this clean rerun replaces
+  it.'

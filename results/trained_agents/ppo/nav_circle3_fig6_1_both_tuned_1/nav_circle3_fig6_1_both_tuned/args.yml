@@ -1,0 +1,17 @@
+algo: ppo
+conf_file: results/optuna/nav_circle3_fig6_1_both_best.yml
+env_kwargs: null
+eval_episodes: 20
+eval_freq: 100000
+exp: nav_circle3_fig6_1_both_tuned
+folder: logs/nav
+hyperparams: null
+n_timesteps: -1
+no_progress: false
+num_threads: 1
+save_freq: 200000
+seed: 0
+tensorboard_log: ''
+trained_agent: ''
+vec_env_cpus: 0
+verbose: 1
