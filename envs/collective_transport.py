@@ -263,6 +263,10 @@ class CollectiveTransportEnv(ParallelEnv, EzPickle):
         if "start" in options:
             start = np.asarray(options["start"], dtype=float)
         polygons, circles = self._layout(start, options)
+        # a new pymunk space each episode: the old one's state (its trees, caches and the
+        # body's history) would make an episode depend on the one played before it
+        self.world = World(None, 0, DT)
+        self.assembly = GrippedAssembly(self.world.space, self.grip)
         self.world.set_obstacles(self._arena() + polygons, circles)
         # the circles the rays see: obstacles and the object (owner -1), robot i (owner i)
         self._circle_owner = np.concatenate([np.full(len(circles) + 1, -1), self._owner])

@@ -104,7 +104,9 @@ def run_episodes(
     :param env_kwargs: the env's constructor arguments.
     :param n_episodes: episodes to play.
     :param seed: episode k is reset with ``seed + k``.
-    :param n_parallel: env copies stepped together (changes speed, not results).
+    :param n_parallel: env copies stepped together: speed, and the batches the policy sees
+        (a policy whose float arithmetic depends on its batch, as BLAS's may, can act
+        differently in the last bits; scripted controllers here compute row by row).
     :param normalizer: the run's VecNormalize statistics when it trained with them.
     :param record_trajectories: keep every robot's path and the arena in its info.
     :param deterministic: the policy's deterministic actions; False samples them, from

@@ -12,7 +12,8 @@ paper's values (a number, or a bound such as ``"> 0.5"``; ``paper_std`` for the 
 a paper reports). A row may set its own ``n_episodes``, ``trajectories`` and ``env_kwargs``
 (e.g. a test map; shown in the table), or ``pool``: the names of earlier rows whose
 test episodes it summarizes together, evaluating nothing again; a spec its ``n_episodes``
-cap (long episodes) and ``curves``, training curves from the rows' monitor files.
+cap (long episodes), ``n_parallel`` (env copies stepped together: speed; the policy sees
+larger batches) and ``curves``, training curves from the rows' monitor files.
 Everything is seeded: two runs write identical files.
 """
 
@@ -49,6 +50,8 @@ CSV_COLUMNS = [
 ]  # fmt: skip
 COMMAND = "make reproduce-table"
 FIGURE_EPISODES = 6
+N_PARALLEL = 32
+"""Env copies a row's evaluation steps together unless its spec sets ``n_parallel``."""
 BOUND = re.compile(r"^\s*(>=|<=|>|<)\s*([-+0-9.eE]+)\s*$")
 
 
@@ -92,6 +95,9 @@ def row_experiment(row: dict) -> Experiment:
 
 def check_spec(spec: dict) -> None:
     """Every row's experiment parses and every metric is declared by its env."""
+    parallel = spec.get("n_parallel", N_PARALLEL)
+    if not isinstance(parallel, int) or parallel < 1:
+        raise ValueError(f"{spec['table']}: n_parallel={parallel!r} must be a whole number >= 1")
     for row in spec["rows"]:
         exp = row_experiment(row)
         for name in spec["metrics"]:
@@ -133,9 +139,11 @@ def train_chain(agent: Path) -> dict:
 
 
 def evaluate_row(
-    row: dict, metrics: list[str], n_episodes: int
+    row: dict, metrics: list[str], n_episodes: int, n_parallel: int = N_PARALLEL
 ) -> tuple[RowResult, object, object]:
-    """Evaluate one row's shipped agent on its test episodes."""
+    """Evaluate one row's shipped agent on its test episodes (``n_parallel`` env copies
+    stepped together: a spec of long episodes sets more, so that the policy sees fewer,
+    larger batches)."""
     exp = row_experiment(row)
     agent = ROOT / row["agent"]
     model, normalizer = load_agent(
@@ -143,7 +151,7 @@ def evaluate_row(
     )
     n = min(int(row.get("n_episodes", n_episodes)), n_episodes)  # --n-episodes caps every row
     episodes = run_episodes(
-        model, exp.env_id, exp.env_kwargs, n, TEST_SEED, normalizer=normalizer,
+        model, exp.env_id, exp.env_kwargs, n, TEST_SEED, n_parallel, normalizer=normalizer,
         deterministic=row.get("deterministic", True),
     )  # fmt: skip
     summaries = {name: summarize(exp.env_id, name, episodes) for name in metrics}
@@ -392,7 +400,9 @@ def _row_job(spec: dict, row: dict, count: int, out: str) -> tuple[RowResult, li
     """One row in a worker process: its evaluation and its trajectory figure. The
     experiment is left out of the result (schedules do not pickle); the caller re-reads it."""
     start = time.perf_counter()
-    res, model, normalizer = evaluate_row(row, spec["metrics"], count)
+    res, model, normalizer = evaluate_row(
+        row, spec["metrics"], count, spec.get("n_parallel", N_PARALLEL)
+    )
     figures = row_trajectories(spec, res, model, normalizer, Path(out))
     res.exp = None
     print(

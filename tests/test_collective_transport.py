@@ -226,3 +226,27 @@ def test_held_exploration_repeats_each_random_action_for_its_draw(algo):
     with pytest.raises(ValueError, match="exploration_hold=0"):
         ALGO_CLASSES[algo]("MlpPolicy", venv, exploration_hold=0, device="cpu")
     venv.close()
+
+
+def test_an_episode_does_not_depend_on_the_episode_before_it():
+    """pymunk keeps contact caches and tree order in its space; reset starts a new one. The
+    scripted field's test episode 1000002 ends pressed into the V; 1000005 touches it too."""
+    from experiments.agents import load_model
+    from experiments.cli import SHIPPED
+
+    field = load_model(
+        "transport_field", SHIPPED / "transport_field/ct_field_nonconvex_1/ct_field_nonconvex.zip"
+    )
+
+    def episode(env, seed):
+        obs, _ = env.reset(seed=seed)
+        while env.agents:
+            names = list(env.agents)
+            actions, _ = field.predict(np.stack([obs[a] for a in names]))
+            obs, _, _, _, infos = env.step(dict(zip(names, actions, strict=True)))
+        return infos[names[0]]["team_reward"], infos[names[0]]["contact_ticks"]
+
+    used = envs.make("collective_transport_v0", layout="nonconvex")
+    assert episode(used, 1_000_002)[1] > 1000  # it ended touching the V
+    fresh = envs.make("collective_transport_v0", layout="nonconvex")
+    assert episode(used, 1_000_005) == episode(fresh, 1_000_005)

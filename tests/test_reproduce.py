@@ -109,6 +109,13 @@ def test_a_row_pooling_an_unknown_row_is_refused():
         reproduce.check_spec({**spec, "rows": rows})
 
 
+@pytest.mark.parametrize("bad", [0, -3, 2.5, "many"])
+def test_a_bad_n_parallel_is_refused_by_name(bad):
+    spec = load_specs()[0]
+    with pytest.raises(ValueError, match="n_parallel"):
+        reproduce.check_spec({**spec, "n_parallel": bad})
+
+
 def test_claims_are_checked_and_written_under_the_table():
     exp = row_experiment(
         next(s for s in load_specs() if s["table"] == "seed004_obstacle_avoidance")["rows"][0]

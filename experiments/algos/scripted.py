@@ -122,7 +122,7 @@ class PotentialField(ScriptedController):
         force = np.stack([np.cos(bearing), np.sin(bearing)], axis=1)
         push = np.where(ranges < s["influence"], s["k_rep"] * (1 / ranges - 1 / s["influence"]), 0)
         beams = np.stack([np.cos(angles), np.sin(angles)], axis=1)
-        repulsion = -push @ beams
+        repulsion = -(push[:, :, None] * beams).sum(1)  # row by row, as TransportField's
         side = np.where(bearing >= 0, 1.0, -1.0)[:, None]
         swirl = s["swirl"] * side * np.stack([-repulsion[:, 1], repulsion[:, 0]], axis=1)
         total = force + repulsion + swirl
@@ -261,7 +261,9 @@ class TransportField(ScriptedController):
         push = np.where(ranges < s["influence"], s["k_rep"] * (s["influence"] - ranges), 0.0)
         towards_object = np.abs(np.angle(np.exp(1j * (angles[None] - obs[:, 5:6] * np.pi))))
         push[towards_object < np.radians(60)] = 0.0  # these rays see the gripped object
-        field -= push @ np.stack([np.cos(angles), np.sin(angles)], axis=1)
+        # a sum per row, not a matrix product: BLAS would round differently for other batch
+        # sizes, and an episode's actions must not depend on which episodes share its batch
+        field -= (push[:, :, None] * np.stack([np.cos(angles), np.sin(angles)], axis=1)).sum(1)
         target = np.clip(field[:, 0], -1.0, 1.0)  # along the heading, as a share of v_max
         steps = [np.where(w < target - 0.005, 2, np.where(w > target + 0.005, 0, 1))
                  for w in (obs[:, 2], obs[:, 3])]  # fmt: skip

@@ -8,6 +8,7 @@ metrics:
 - success
 - ticks
 n_episodes: 200
+n_parallel: 100
 trajectories: 3
 curves:
 - y: reward
