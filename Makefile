@@ -80,13 +80,17 @@ ship:
 enjoy: $(STAMP)
 	$(PY) -m experiments.enjoy --algo $(ALGO) --env $(EXP) $(ARGS)
 
+# The analyses beside the tables (one process) run alongside the tables' own processes;
+# the README summary is written once both are done.
 reproduce-table: $(STAMP)
 	@start=$$(date +%s); \
-	$(PY) -m experiments.reproduce --n-episodes $(EPISODES) $(ARGS) && \
-	$(PY) -m experiments.maddpg_check && \
-	$(MAKE) -s visibility ARGS="--n-episodes 100" && \
-	$(MAKE) -s time-loss ARGS= && \
-	$(PY) -m experiments.idrl_switching && \
+	( $(PY) -m experiments.maddpg_check && \
+	  $(MAKE) -s visibility ARGS="--n-episodes 100" && \
+	  $(MAKE) -s time-loss ARGS= && \
+	  $(PY) -m experiments.idrl_switching ) > .reproduce-extras.log 2>&1 & extras=$$!; \
+	$(PY) -m experiments.reproduce --n-episodes $(EPISODES) $(ARGS); tables=$$?; \
+	wait $$extras; extra=$$?; cat .reproduce-extras.log; rm -f .reproduce-extras.log; \
+	test $$tables -eq 0 -a $$extra -eq 0 && \
 	$(PY) -m experiments.summary && \
 	echo "make reproduce-table took $$(( $$(date +%s) - start )) s"
 
