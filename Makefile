@@ -83,13 +83,13 @@ enjoy: $(STAMP)
 # The analyses beside the tables (one process) run alongside the tables' own processes;
 # the README summary is written once both are done.
 reproduce-table: $(STAMP)
-	@start=$$(date +%s); \
+	@start=$$(date +%s); log=$$(mktemp); \
 	( $(PY) -m experiments.maddpg_check && \
 	  $(MAKE) -s visibility ARGS="--n-episodes 100" && \
 	  $(MAKE) -s time-loss ARGS= && \
-	  $(PY) -m experiments.idrl_switching ) > .reproduce-extras.log 2>&1 & extras=$$!; \
+	  $(PY) -m experiments.idrl_switching ) > $$log 2>&1 & extras=$$!; \
 	$(PY) -m experiments.reproduce --n-episodes $(EPISODES) $(ARGS); tables=$$?; \
-	wait $$extras; extra=$$?; cat .reproduce-extras.log; rm -f .reproduce-extras.log; \
+	wait $$extras; extra=$$?; cat $$log; rm -f $$log; \
 	test $$tables -eq 0 -a $$extra -eq 0 && \
 	$(PY) -m experiments.summary && \
 	echo "make reproduce-table took $$(( $$(date +%s) - start )) s"
