@@ -22,6 +22,7 @@ import warnings
 from pathlib import Path
 
 import optuna
+import sqlalchemy
 import torch
 from optuna.storages import RDBStorage, RetryHeartbeatStaleTrialCallback
 from optuna.storages.journal import JournalFileBackend, JournalStorage
@@ -101,13 +102,37 @@ def make_storage(
     if url.startswith("sqlite:///"):
         Path(url[len("sqlite:///") :]).parent.mkdir(parents=True, exist_ok=True)
     engine_kwargs = {"connect_args": {"timeout": 60}} if url.startswith("sqlite") else {}
-    return RDBStorage(
+    storage = RDBStorage(
         url,
         engine_kwargs=engine_kwargs,
         heartbeat_interval=heartbeat_interval,
         grace_period=grace_period,
         heartbeat_stale_trial_callback=RetryHeartbeatStaleTrialCallback(max_retry=3),
     )
+    if url.startswith("sqlite"):
+        lock_sqlite_transactions(storage.engine)
+    return storage
+
+
+def lock_sqlite_transactions(engine: sqlalchemy.engine.Engine) -> None:
+    """Start every SQLite transaction with ``BEGIN IMMEDIATE``, so that a read-then-write is atomic.
+
+    SQLite ignores the ``SELECT ... FOR UPDATE`` with which optuna's RDB storage claims a
+    waiting trial, and pysqlite begins transactions lazily: two workers both read an
+    enqueued trial as WAITING and both run it ("Cannot tell a COMPLETE trial"; optuna
+    issue #4002; seen again with optuna 5.0). Taking SQLite's write lock at BEGIN
+    serialises the claims. This is SQLAlchemy's documented pysqlite recipe.
+    """
+
+    @sqlalchemy.event.listens_for(engine, "connect")
+    def _no_pysqlite_begin(dbapi_connection, _record) -> None:
+        dbapi_connection.isolation_level = None  # SQLAlchemy emits BEGIN, not pysqlite
+
+    @sqlalchemy.event.listens_for(engine, "begin")
+    def _begin_immediate(connection) -> None:
+        connection.exec_driver_sql("BEGIN IMMEDIATE")
+
+    engine.dispose()  # connections opened before the listeners are dropped
 
 
 def make_sampler(name: str, seed: int) -> optuna.samplers.BaseSampler:

@@ -1,5 +1,6 @@
 """Optuna tuning: a tiny study, shared workers, a killed worker, bad input, PostgreSQL."""
 
+import multiprocessing
 import os
 import signal
 import subprocess
@@ -76,6 +77,36 @@ def test_two_workers_share_one_study(tmp_path):
     assert sorted(t.number for t in done) == [0, 1, 2, 3]
     assert len({t.user_attrs["worker"] for t in done}) == 2  # both processes worked
     assert len({tuple(sorted(t.params.items())) for t in done}) == 4  # no trial ran twice
+
+
+def claim_waiting_trials(url: str, barrier, claimed) -> None:
+    """A worker claiming enqueued trials the way ``study.optimize`` does, as fast as it can."""
+    study = optuna.load_study(study_name="queue", storage=tune.make_storage(url, 60, 120))
+    barrier.wait()
+    ids = []
+    while (trial_id := study._pop_waiting_trial_id()) is not None:
+        ids.append(trial_id)
+    claimed.put(ids)
+
+
+def test_an_enqueued_trial_is_claimed_by_one_worker_only_on_sqlite(tmp_path):
+    # Without tune.lock_sqlite_transactions, 3 workers claimed 30 enqueued trials 35-40
+    # times (optuna issue #4002): that is how a reference trial ran twice in CI.
+    url = f"sqlite:///{tmp_path}/queue.db"
+    study = optuna.create_study(study_name="queue", storage=tune.make_storage(url, 60, 120))
+    for x in range(30):
+        study.enqueue_trial({"x": x})
+    ctx = multiprocessing.get_context("fork")
+    barrier, claimed = ctx.Barrier(3), ctx.Queue()
+    workers = [
+        ctx.Process(target=claim_waiting_trials, args=(url, barrier, claimed)) for _ in range(3)
+    ]
+    for w in workers:
+        w.start()
+    ids = [trial_id for _ in workers for trial_id in claimed.get(timeout=120)]
+    for w in workers:
+        w.join(timeout=60)
+    assert sorted(ids) == sorted(t._trial_id for t in study.get_trials())
 
 
 def test_killed_worker_loses_nothing_and_its_trial_is_requeued(tmp_path):
