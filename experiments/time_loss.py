@@ -12,8 +12,11 @@ steps standing still. For the robots that time out: the rank of their start-goal
 distance in their episode (1: the farthest), their goal distance every 10 steps, and
 their *slow* steps, in which the goal distance shrank by less than half of v_max's step,
 with the distance to the nearest other robot in slow and in other steps (a robot that
-yields where paths cross is slow near another robot). Written to
-``results/tables/time_loss_<experiment>.md``.
+yields where paths cross is slow near another robot). Per outcome also the number of
+other robots whose straight start-goal segment crosses the robot's own (the crossings a
+goal assignment forces). Written to ``results/tables/time_loss_<experiment>.md``, with
+the first episodes that have a timeout drawn in
+``results/figures/time_loss_<experiment>.png``.
 """
 
 import sys
@@ -26,6 +29,7 @@ from envs.core.units import DT
 from experiments import cli
 from experiments.config import ConfigError
 from experiments.evaluate import run_episodes
+from experiments.figures import plot_trajectories
 from experiments.paths import ROOT
 from experiments.reproduce import write_atomic
 
@@ -33,6 +37,34 @@ PROFILE_EVERY = 10
 """Steps between the points of the goal-distance profile."""
 SLOW = 0.5
 """A step is slow when the goal distance shrinks by less than this share of v_max's step."""
+FIGURE_EPISODES = 6
+"""Episodes with a timeout drawn in the figure."""
+
+
+def segments_cross(a0: np.ndarray, a1: np.ndarray, b0: np.ndarray, b1: np.ndarray) -> bool:
+    """Whether the segments a0-a1 and b0-b1 properly intersect (2D orientation test)."""
+
+    def side(p: np.ndarray, q: np.ndarray, r: np.ndarray) -> float:
+        return float(np.sign((q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0])))
+
+    return side(a0, a1, b0) * side(a0, a1, b1) < 0 and side(b0, b1, a0) * side(b0, b1, a1) < 0
+
+
+def crossings(starts: np.ndarray, goals: np.ndarray) -> np.ndarray:
+    """Per robot, how many other robots' straight start-goal segments cross its own.
+
+    :param starts: start positions (n, 2) [m].
+    :param goals: goal positions (n, 2) [m], robot i's goal in row i.
+    """
+    n = len(starts)
+    return np.array(
+        [
+            sum(
+                segments_cross(starts[i], goals[i], starts[j], goals[j]) for j in range(n) if j != i
+            )
+            for i in range(n)
+        ]
+    )
 
 
 def robot_stats(trajectory: np.ndarray, goal: np.ndarray, v_step: float) -> dict:
@@ -78,6 +110,11 @@ def measure(episodes: list[dict], v_step: float) -> dict:
         infos = list(episode["robots"].values())
         trajectories = [info["trajectory"] for info in infos]
         stats = [robot_stats(info["trajectory"], info["goal"], v_step) for info in infos]
+        crossed = crossings(
+            np.array([t[0] for t in trajectories]), np.array([info["goal"] for info in infos])
+        )
+        for s, c in zip(stats, crossed, strict=True):
+            s["crossings"] = float(c)
         order = np.argsort([-s["straight"] for s in stats])
         for i, (info, s) in enumerate(zip(infos, stats, strict=True)):
             by_outcome.setdefault(info["outcome"], []).append(s)
@@ -89,7 +126,12 @@ def measure(episodes: list[dict], v_step: float) -> dict:
             near_slow += nearest[s["slow"]].tolist()
             near_other += nearest[~s["slow"]].tolist()
     length = min((len(p) for p in profiles), default=0)
+    by_crossings: dict[int, list[bool]] = {}
+    for outcome, rows in by_outcome.items():
+        for r in rows:
+            by_crossings.setdefault(int(r["crossings"]), []).append(outcome == "timeout")
     return {
+        "timeout_by_crossings": {c: (float(np.mean(v)), len(v)) for c, v in by_crossings.items()},
         "by_outcome": by_outcome,
         "ranks": np.bincount(ranks, minlength=len(episodes[0]["robots"]) + 1)[1:]
         if ranks
@@ -110,8 +152,8 @@ def report(result: dict, exp_name: str, agent: Path, n_episodes: int, v_step: fl
         f"{n_episodes} test episodes (seeds {cli.TEST_SEED}...), v_max's step {v_step:.3f} m.",
         "",
         "| outcome | robots | straight start-goal [m] | path driven [m] | path / straight "
-        "| speed / v_max | steps standing |",
-        "|---|---|---|---|---|---|---|",
+        "| speed / v_max | steps standing | crossings |",
+        "|---|---|---|---|---|---|---|---|",
     ]
     for outcome, rows in sorted(result["by_outcome"].items()):
         mean = {
@@ -119,8 +161,19 @@ def report(result: dict, exp_name: str, agent: Path, n_episodes: int, v_step: fl
         }
         lines.append(
             f"| {outcome} | {len(rows)} | {mean['straight']:.2f} | {mean['path']:.2f} | "
-            f"{mean['detour']:.2f} | {mean['speed']:.3f} | {mean['stopped']:.1%} |"
+            f"{mean['detour']:.2f} | {mean['speed']:.3f} | {mean['stopped']:.1%} | "
+            f"{mean['crossings']:.2f} |"
         )
+    lines += [
+        "",
+        "Crossings: the mean number of other robots whose straight start-goal segment crosses "
+        "the robot's own. Share of robots that time out, by their crossings: "
+        + ", ".join(
+            f"{c}: {share:.1%} of {n}"
+            for c, (share, n) in sorted(result["timeout_by_crossings"].items())
+        )
+        + ".",
+    ]
     ranks = result["ranks"]
     if len(ranks):
         lines += [
@@ -162,6 +215,16 @@ def main(argv: list[str] | None = None) -> int:
     )  # fmt: skip
     text = report(measure(episodes, v_step), exp.name, agent, args.n_episodes, v_step)
     write_atomic(Path(args.out) / "tables" / f"time_loss_{exp.name}.md", text)
+    timed_out = [
+        e for e in episodes if any(r["outcome"] == "timeout" for r in e["robots"].values())
+    ]
+    if timed_out:
+        plot_trajectories(
+            timed_out[:FIGURE_EPISODES],
+            envs.env_class(exp.env_id).outcomes,
+            f"{exp.name}: the first test episodes with a timeout",
+            Path(args.out) / "figures" / f"time_loss_{exp.name}.png",
+        )
     print(text)
     return 0
 

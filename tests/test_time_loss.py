@@ -50,6 +50,39 @@ def test_measure_ranks_the_timed_out_robot_by_its_distance():
     assert result["slow_share"] == 0.0
 
 
+def test_crossings_count_the_straight_paths_that_cross():
+    # three lanes; robot 0 (top) goes to the bottom goal and crosses both others, which
+    # drive parallel to each other one lane up
+    starts = np.array([[0.0, 2.0], [0.0, 1.0], [0.0, 0.0]])
+    goals = np.array([[5.0, 0.0], [5.0, 2.0], [5.0, 1.0]])
+    np.testing.assert_array_equal(time_loss.crossings(starts, goals), [2, 1, 1])
+    parallel = np.array([[5.0, 2.0], [5.0, 1.0], [5.0, 0.0]])
+    np.testing.assert_array_equal(time_loss.crossings(starts, parallel), [0, 0, 0])
+    swap_top_two = np.array([[5.0, 1.0], [5.0, 2.0], [5.0, 0.0]])
+    np.testing.assert_array_equal(time_loss.crossings(starts, swap_top_two), [1, 1, 0])
+
+
+def test_measure_splits_timeouts_by_crossings():
+    # robot a crosses b (a timeout), c keeps clear of both (a success)
+    a = {
+        "outcome": "timeout",
+        "trajectory": straight([0, 1], [2, 0.6], 20),
+        "goal": np.array([4.0, 0.0]),
+    }
+    b = {
+        "outcome": "success",
+        "trajectory": straight([0, 0], [4, 1], 40),
+        "goal": np.array([4.0, 1.0]),
+    }
+    c = {
+        "outcome": "success",
+        "trajectory": straight([0, 5], [4, 5], 40),
+        "goal": np.array([4.0, 5.0]),
+    }
+    result = time_loss.measure([{"robots": {"a": a, "b": b, "c": c}}], v_step=0.1)
+    assert result["timeout_by_crossings"] == {0: (0.0, 1), 1: (0.5, 2)}
+
+
 def test_cli_refuses_an_env_it_cannot_read(capsys):
     assert time_loss.main(["--algo", "td3", "--env", "oa_td3_fixed", "--n-episodes", "1"]) == 2
     assert "navigation env" in capsys.readouterr().err
@@ -62,3 +95,4 @@ def test_cli_writes_its_table(tmp_path):
     assert time_loss.main(args) == 0
     text = (tmp_path / "tables" / "time_loss_nav_circle3_fig6_1.md").read_text()
     assert "| outcome | robots |" in text and "2 test episodes" in text
+    assert "| crossings |" in text

@@ -71,6 +71,24 @@ nav_car2_random_penalties:
   n_timesteps: !!float 3e6
   batch_size: 640
 
+# Table 6.2, a try for the 90% target: the Optuna weights (results/optuna/
+# nav_circle3_fig6_1_rewards_best.yml) have a laser penalty l_neg of 1.93, ten times
+# Table 6.1's 0.2; their timeouts are the robot whose straight path crosses the others',
+# driving round the pack (make time-loss). The same weights with l_neg back at Table 6.1's
+# 0.2, resumed from the 9.8M tuned agent for 3M agent-steps:
+#   make train EXP=nav_circle3_fig6_1_tuned_near ARGS="-i results/trained_agents/ppo/nav_circle3_fig6_1_tuned_2/nav_circle3_fig6_1_tuned.zip"
+nav_circle3_fig6_1_tuned_near:
+  <<: *thesis_ppo
+  env_kwargs:
+    map_name: fig6_1
+    distance_reward: progress
+    r_goal: 2.064647181332226        # the Optuna study's best trial, as in its _best.yml
+    c_world: 0.22766130660474146
+    c_agent: 0.1049321626862791
+    r_dir_max: 0.23578241082845536
+    r_dist_max: 0.2773764343841548
+    l_neg: 0.2                       # Table 6.1 (the study's best: 1.9335908272213316)
+
 nav_circle3_fig6_1_printed:       # Table 6.2 with eq. 4.5 as printed
   <<: *thesis_ppo
   env_kwargs: {map_name: fig6_1, distance_reward: per_step}
