@@ -23,7 +23,7 @@ help:
 	@echo "make gifs              a GIF of every shipped agent (results/figures/<exp>.gif)"
 	@echo "make bench             env and training speed, written to results/bench.json"
 	@echo "make visibility        do the two cars see each other? (beam hits, by distance)"
-	@echo "make time-loss         where the best three-circle agent's robots lose their time"
+	@echo "make time-loss         where the navigation robots lose their time (three circles, two cars)"
 	@echo "make tune EXP=... TRIALS=N   Optuna study of the experiment's reward weights"
 
 $(STAMP): pyproject.toml
@@ -99,12 +99,17 @@ visibility: $(STAMP)
 	$(PY) -m experiments.visibility --env nav_car2_random \
 	  --model results/trained_agents/ppo/nav_car2_random_2/nav_car2_random.zip $(ARGS)
 
-# Where the best three-circle agent's robots lose their time (speed, detours, who yields):
-# results/tables/time_loss_nav_circle3_fig6_1_tuned.md
+# Where the robots lose their time (speed, detours, crossings, who yields), for the
+# 9.8M Optuna-weights agent, the best three-circle agent (its laser penalty at Table
+# 6.1's) and the two cars with the robot-robot penalty: results/tables/time_loss_<exp>.md
 time-loss: $(STAMP)
 	$(PY) -m experiments.time_loss --env nav_circle3_fig6_1_tuned \
 	  -conf results/optuna/nav_circle3_fig6_1_rewards_best.yml \
 	  --model results/trained_agents/ppo/nav_circle3_fig6_1_tuned_2/nav_circle3_fig6_1_tuned.zip $(ARGS)
+	$(PY) -m experiments.time_loss --env nav_circle3_fig6_1_tuned_near \
+	  --model results/trained_agents/ppo/nav_circle3_fig6_1_tuned_near_1/nav_circle3_fig6_1_tuned_near.zip $(ARGS)
+	$(PY) -m experiments.time_loss --env nav_car2_random_penalty \
+	  --model results/trained_agents/ppo/nav_car2_random_penalty_1/nav_car2_random_penalty.zip $(ARGS)
 
 # MADDPG on MPE simple_spread against a published figure (seed 000's sanity check):
 # trains into $(FOLDER)/maddpg/simple_spread_<N>; ship it with make ship.

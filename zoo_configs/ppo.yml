@@ -89,6 +89,51 @@ nav_circle3_fig6_1_tuned_near:
     r_dist_max: 0.2773764343841548
     l_neg: 0.2                       # Table 6.1 (the study's best: 1.9335908272213316)
 
+# The next tries, each resumed from nav_circle3_fig6_1_tuned_near_1 (12.8M) for 3M more,
+# beside nav_circle3_fig6_1_tuned_near_2 (the same, l_neg 0.2):
+#   make train EXP=nav_circle3_fig6_1_tuned_<name> ARGS="-i results/trained_agents/ppo/nav_circle3_fig6_1_tuned_near_1/nav_circle3_fig6_1_tuned_near.zip"
+nav_circle3_fig6_1_tuned_nolaser:  # no laser penalty at all
+  <<: *thesis_ppo
+  env_kwargs:
+    map_name: fig6_1
+    distance_reward: progress
+    r_goal: 2.064647181332226
+    c_world: 0.22766130660474146
+    c_agent: 0.1049321626862791
+    r_dir_max: 0.23578241082845536
+    r_dist_max: 0.2773764343841548
+    l_neg: 0.0
+
+nav_circle3_fig6_1_tuned_heading:  # Table 6.1's laser penalty and direction reward (eq. 4.4)
+  <<: *thesis_ppo
+  env_kwargs:
+    map_name: fig6_1
+    distance_reward: progress
+    r_goal: 2.064647181332226
+    c_world: 0.22766130660474146
+    c_agent: 0.1049321626862791
+    r_dir_max: 1.0
+    r_dist_max: 0.2773764343841548
+    l_neg: 0.2
+
+# Table 6.4, two more tries from nav_car2_random_penalty_1 (9M), 3M more each. With the
+# robot-robot penalty at 10, the cars that time out stand still 41% of their steps
+# (make time-loss ARGS=...), and a quarter of the cars hit walls: a larger laser
+# penalty (eq. 4.3) to keep them off walls, or a larger distance reward (eq. 4.5) so that
+# standing forgoes more:
+#   make train EXP=nav_car2_random_<name> ARGS="-i results/trained_agents/ppo/nav_car2_random_penalty_1/nav_car2_random_penalty.zip"
+nav_car2_random_clearance:
+  <<: *thesis_ppo
+  env_kwargs: {map_name: car2_random, distance_reward: progress, c_agent: 10.0, l_neg: 1.0}
+  n_timesteps: !!float 3e6
+  batch_size: 640
+
+nav_car2_random_progress:
+  <<: *thesis_ppo
+  env_kwargs: {map_name: car2_random, distance_reward: progress, c_agent: 10.0, r_dist_max: 2.0}
+  n_timesteps: !!float 3e6
+  batch_size: 640
+
 nav_circle3_fig6_1_printed:       # Table 6.2 with eq. 4.5 as printed
   <<: *thesis_ppo
   env_kwargs: {map_name: fig6_1, distance_reward: per_step}

@@ -23,6 +23,36 @@ rows:
   algo: ppo
   agent: results/trained_agents/ppo/nav_circle3_fig6_1_tuned_2/nav_circle3_fig6_1_tuned.zip
   paper: *id001
+- row: 3 circle robots, Fig. 6.1 map, Optuna-tuned weights resumed to 12.8M agent-steps (the budget's
+    control for the rows below)
+  experiment: nav_circle3_fig6_1_tuned
+  config: results/optuna/nav_circle3_fig6_1_rewards_best.yml
+  algo: ppo
+  agent: results/trained_agents/ppo/nav_circle3_fig6_1_tuned_3/nav_circle3_fig6_1_tuned.zip
+  paper: *id001
+- row: 3 circle robots, Fig. 6.1 map, Optuna-tuned weights with Table 6.1's laser penalty (l_neg 0.2),
+    resumed from the 9.8M tuned agent to 12.8M agent-steps
+  experiment: nav_circle3_fig6_1_tuned_near
+  algo: ppo
+  agent: results/trained_agents/ppo/nav_circle3_fig6_1_tuned_near_1/nav_circle3_fig6_1_tuned_near.zip
+  paper: *id001
+- row: 3 circle robots, Fig. 6.1 map, the same resumed to 15.8M agent-steps
+  experiment: nav_circle3_fig6_1_tuned_near
+  algo: ppo
+  agent: results/trained_agents/ppo/nav_circle3_fig6_1_tuned_near_2/nav_circle3_fig6_1_tuned_near.zip
+  paper: *id001
+- row: 3 circle robots, Fig. 6.1 map, Optuna-tuned weights with no laser penalty (l_neg 0), resumed from
+    the 12.8M row above to 15.8M agent-steps
+  experiment: nav_circle3_fig6_1_tuned_nolaser
+  algo: ppo
+  agent: results/trained_agents/ppo/nav_circle3_fig6_1_tuned_nolaser_1/nav_circle3_fig6_1_tuned_nolaser.zip
+  paper: *id001
+- row: 3 circle robots, Fig. 6.1 map, Optuna-tuned weights with Table 6.1's laser penalty and direction
+    reward (l_neg 0.2, r_dir_max 1), resumed from the 12.8M row above to 15.8M agent-steps
+  experiment: nav_circle3_fig6_1_tuned_heading
+  algo: ppo
+  agent: results/trained_agents/ppo/nav_circle3_fig6_1_tuned_heading_1/nav_circle3_fig6_1_tuned_heading.zip
+  paper: *id001
 - row: 3 circle robots, Fig. 6.1 map (Table 6.1 weights, 6M agent-steps)
   experiment: nav_circle3_fig6_1
   algo: ppo
@@ -94,4 +124,13 @@ notes: 'Map: the thesis''s Fig. 6.1 is not published in enough detail; ours is a
   reward during training at 0.5M / 1M / 1.5M / 3M agent-steps: 59.7 / 77.5 / 83.1 / 87.0 masked against
   69.1 / 78.7 / 83.9 / 84.1 unmasked, evaluations.npz of the two runs). An earlier masked run, resumed
   at 0.8M from its checkpoint after a machine restart, had reached only 30.5%; this clean rerun replaces
-  it.'
+  it. This session''s tries for the 90% target, each a row: the timeouts are the robots whose straight
+  start-goal path crosses the others'' (make time-loss: none of the robots with no crossing times out,
+  48.5% of those crossing both others do, 39.4% in the l_neg 0.2 row at 12.8M), driving round the pack
+  in their lane; the Optuna weights'' laser penalty (l_neg 1.93, ten times Table 6.1''s 0.2) punishes
+  passing close to another robot. Resumed from the 9.8M tuned agent for 3M agent-steps, the same weights
+  with l_neg back at 0.2 moved the number (the l_neg 0.2 row at 12.8M), while the same 3M with the Optuna
+  weights unchanged did not (the 12.8M control row): the laser penalty, not the budget. 3M more with l_neg
+  0.2 (15.8M) gave nothing more; from the 12.8M l_neg 0.2 agent, dropping the laser penalty (l_neg 0)
+  or restoring Table 6.1''s direction reward (r_dir_max 1) traded timeouts for robot-robot collisions
+  and lost success: dead ends. 90% is not reached; the crossing robots still time out.'

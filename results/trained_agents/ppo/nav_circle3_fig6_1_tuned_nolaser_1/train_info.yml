@@ -1,0 +1,10 @@
+algo: ppo
+completed: true
+cpu: x86_64
+env: multi_robot_navigation_v0
+experiment: nav_circle3_fig6_1_tuned_nolaser
+n_timesteps: 15836160
+resumed_from: results/trained_agents/ppo/nav_circle3_fig6_1_tuned_near_1/nav_circle3_fig6_1_tuned_near.zip
+seed: 0
+torch_threads: 1
+wall_time_s: 620.4
