@@ -1,0 +1,17 @@
+algo: ppo
+conf_file: null
+env_kwargs: null
+eval_episodes: 20
+eval_freq: 100000
+exp: nav_car2_random_clearance
+folder: logs
+hyperparams: null
+n_timesteps: -1
+no_progress: true
+num_threads: 1
+save_freq: 200000
+seed: 0
+tensorboard_log: ''
+trained_agent: results/trained_agents/ppo/nav_car2_random_penalty_1/nav_car2_random_penalty.zip
+vec_env_cpus: 0
+verbose: 1

@@ -1,0 +1,10 @@
+algo: ppo
+completed: true
+cpu: x86_64
+env: multi_robot_navigation_v0
+experiment: nav_car2_random_progress
+n_timesteps: 12001280
+resumed_from: results/trained_agents/ppo/nav_car2_random_penalty_1/nav_car2_random_penalty.zip
+seed: 0
+torch_threads: 1
+wall_time_s: 885.2
