@@ -7,7 +7,7 @@ metrics:
 - failure
 - success
 - ticks
-n_episodes: 200
+n_episodes: 100
 n_parallel: 100
 trajectories: 3
 curves:
@@ -236,11 +236,13 @@ rows:
   experiment: ct_field_obstacles
   algo: transport_field
   agent: results/trained_agents/transport_field/ct_field_obstacles_1/ct_field_obstacles.zip
+  n_episodes: 200
   trajectories: 0
 - row: 'beyond: non-convex, scripted potential field (no learning)'
   experiment: ct_field_nonconvex
   algo: transport_field
   agent: results/trained_agents/transport_field/ct_field_nonconvex_1/ct_field_nonconvex.zip
+  n_episodes: 200
 notes: >-
   Training budget, shortened alike for every learning row: 0.5M agent-steps, i.e. 125,000
   ticks of the four-robot team (28 episodes at the 4500-tick limit), against the paper's
@@ -251,11 +253,11 @@ notes: >-
   so the session's hours went to the other studies and every row here got a third of it.
   Tried: the 1.5M budget (check row); held random actions (exploration_hold=100,
   DoubleDQN) for 300k agent-steps: no motion either. Not tried: the paper's gamma 0.99997
-  (ours 0.995) and its full 1000 episodes (about 12 hours a row here). Evaluation: 200
-  seeded test episodes for each of the paper's 11 rows and the scripted rows, 100 for the
-  check and beyond rows (the paper: 1000); an agent that never arrives plays every
-  episode to 4500 ticks, and 200 a row for all 20 rows would take more than half of the
-  15 minutes make reproduce-table may use. A failed episode is a timeout (the object
+  (ours 0.995) and its full 1000 episodes (about 12 hours a row here). Evaluation: 100 seeded test episodes a learned row and 200 a scripted row (the paper:
+  1000); an agent that never arrives plays every episode to 4500 ticks, and the
+  learners' team rewards hardly vary (every episode fails; the standard deviation over
+  episodes is 0 to 63 in about -9000), so the 200 a row of earlier runs bought little:
+  100 keeps make reproduce-table within its 15 minutes. A failed episode is a timeout (the object
   not within 2 m of the goal after 4500 ticks). The DQN rows use SB3's DQN; the DDQN rows
   its subclass experiments/algos/dqn_family.py (the online network picks the next action,
   the target network values it); horizon learning samples runs of 10 consecutive

@@ -114,23 +114,22 @@ notes: 'Map: the thesis''s Fig. 6.1 is not published in enough detail; ours is a
   reward-tuned row at 3M. Where the best row loses its time (make time-loss, results/tables/time_loss_nav_circle3_fig6_1_tuned.md):
   every failure is a timeout, and the robot that times out is in most episodes the one with the farthest
   goal; it drives at full speed and almost never stands, but its path is about a quarter longer than the
-  straight line (successful robots'': 5% longer), and its slow steps are not spent closer to the other
-  robots than its other steps, so it loses its time to the shape of its path rather than to yielding where
-  paths cross. Black-death padding: the zero observations and rewards of finished robots took 43-49% of
-  PPO''s batches in the first rollouts, 26% on average over the first 0.8M agent-steps and 9% over the
-  remaining 2.2M (rollout/padding_share in the masked run''s progress.csv). The last row drops them from
-  PPO''s update (experiments/algos/masked_ppo.py), trained from scratch with the same seed and budget
-  as the row before it: dropping them changed neither the final success nor the learning speed (mean evaluation
-  reward during training at 0.5M / 1M / 1.5M / 3M agent-steps: 59.7 / 77.5 / 83.1 / 87.0 masked against
-  69.1 / 78.7 / 83.9 / 84.1 unmasked, evaluations.npz of the two runs). An earlier masked run, resumed
-  at 0.8M from its checkpoint after a machine restart, had reached only 30.5%; this clean rerun replaces
-  it. This session''s tries for the 90% target, each a row: the timeouts are the robots whose straight
-  start-goal path crosses the others'' (make time-loss: none of the robots with no crossing times out,
-  48.5% of those crossing both others do, 39.4% in the l_neg 0.2 row at 12.8M), driving round the pack
-  in their lane; the Optuna weights'' laser penalty (l_neg 1.93, ten times Table 6.1''s 0.2) punishes
-  passing close to another robot. Resumed from the 9.8M tuned agent for 3M agent-steps, the same weights
-  with l_neg back at 0.2 moved the number (the l_neg 0.2 row at 12.8M), while the same 3M with the Optuna
-  weights unchanged did not (the 12.8M control row): the laser penalty, not the budget. 3M more with l_neg
-  0.2 (15.8M) gave nothing more; from the 12.8M l_neg 0.2 agent, dropping the laser penalty (l_neg 0)
-  or restoring Table 6.1''s direction reward (r_dir_max 1) traded timeouts for robot-robot collisions
-  and lost success: dead ends. 90% is not reached; the crossing robots still time out.'
+  straight line (successful robots'': 5% longer): it does not stop to yield, it drives round the others.
+  Black-death padding: the zero observations and rewards of finished robots took 43-49% of PPO''s batches
+  in the first rollouts, 26% on average over the first 0.8M agent-steps and 9% over the remaining 2.2M
+  (rollout/padding_share in the masked run''s progress.csv). The last row drops them from PPO''s update
+  (experiments/algos/masked_ppo.py), trained from scratch with the same seed and budget as the row before
+  it: dropping them changed neither the final success nor the learning speed (mean evaluation reward during
+  training at 0.5M / 1M / 1.5M / 3M agent-steps: 59.7 / 77.5 / 83.1 / 87.0 masked against 69.1 / 78.7
+  / 83.9 / 84.1 unmasked, evaluations.npz of the two runs). An earlier masked run, resumed at 0.8M from
+  its checkpoint after a machine restart, had reached only 30.5%; this clean rerun replaces it. The tries
+  for the 90% target that followed, each a row: the timeouts are the robots whose straight start-goal
+  path crosses the others'' (make time-loss: none of the robots with no crossing times out, 48.5% of those
+  crossing both others do, 39.4% in the l_neg 0.2 row at 12.8M), driving round the pack in their lane;
+  the Optuna weights'' laser penalty (l_neg 1.93, ten times Table 6.1''s 0.2) punishes passing close to
+  another robot. Resumed from the 9.8M tuned agent for 3M agent-steps, the same weights with l_neg back
+  at 0.2 moved the number (the l_neg 0.2 row at 12.8M), while the same 3M with the Optuna weights unchanged
+  did not (the 12.8M control row): the laser penalty, not the budget. 3M more with l_neg 0.2 (15.8M) gave
+  nothing more; from the 12.8M l_neg 0.2 agent, dropping the laser penalty (l_neg 0) or restoring Table
+  6.1''s direction reward (r_dir_max 1) traded timeouts for robot-robot collisions and lost success: dead
+  ends. 90% is not reached; the crossing robots still time out.'
