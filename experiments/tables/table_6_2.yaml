@@ -42,13 +42,13 @@ rows:
   agent: results/trained_agents/ppo/nav_circle3_fig6_1_tuned_near_2/nav_circle3_fig6_1_tuned_near.zip
   paper: *id001
 - row: 3 circle robots, Fig. 6.1 map, Optuna-tuned weights with no laser penalty (l_neg 0), resumed from
-    the 12.8M row above to 15.8M agent-steps
+    the l_neg 0.2 agent at 12.8M to 15.8M agent-steps
   experiment: nav_circle3_fig6_1_tuned_nolaser
   algo: ppo
   agent: results/trained_agents/ppo/nav_circle3_fig6_1_tuned_nolaser_1/nav_circle3_fig6_1_tuned_nolaser.zip
   paper: *id001
 - row: 3 circle robots, Fig. 6.1 map, Optuna-tuned weights with Table 6.1's laser penalty and direction
-    reward (l_neg 0.2, r_dir_max 1), resumed from the 12.8M row above to 15.8M agent-steps
+    reward (l_neg 0.2, r_dir_max 1), resumed from the l_neg 0.2 agent at 12.8M to 15.8M agent-steps
   experiment: nav_circle3_fig6_1_tuned_heading
   algo: ppo
   agent: results/trained_agents/ppo/nav_circle3_fig6_1_tuned_heading_1/nav_circle3_fig6_1_tuned_heading.zip
