@@ -118,7 +118,7 @@ nav_circle3_fig6_1_tuned_heading:  # Table 6.1's laser penalty and direction rew
 
 # Table 6.4, two more tries from nav_car2_random_penalty_1 (9M), 3M more each. With the
 # robot-robot penalty at 10, the cars that time out stand still 41% of their steps
-# (make time-loss ARGS=...), and a quarter of the cars hit walls: a larger laser
+# (make time-loss), and a quarter of the cars hit walls: a larger laser
 # penalty (eq. 4.3) to keep them off walls, or a larger distance reward (eq. 4.5) so that
 # standing forgoes more:
 #   make train EXP=nav_car2_random_<name> ARGS="-i results/trained_agents/ppo/nav_car2_random_penalty_1/nav_car2_random_penalty.zip"
