@@ -114,7 +114,7 @@ def measure(episodes: list[dict], v_step: float) -> dict:
             np.array([t[0] for t in trajectories]), np.array([info["goal"] for info in infos])
         )
         for s, c in zip(stats, crossed, strict=True):
-            s["crossings"] = float(c)
+            s["crossings"] = int(c)
         order = np.argsort([-s["straight"] for s in stats])
         for i, (info, s) in enumerate(zip(infos, stats, strict=True)):
             by_outcome.setdefault(info["outcome"], []).append(s)
@@ -129,7 +129,7 @@ def measure(episodes: list[dict], v_step: float) -> dict:
     by_crossings: dict[int, list[bool]] = {}
     for outcome, rows in by_outcome.items():
         for r in rows:
-            by_crossings.setdefault(int(r["crossings"]), []).append(outcome == "timeout")
+            by_crossings.setdefault(r["crossings"], []).append(outcome == "timeout")
     return {
         "timeout_by_crossings": {c: (float(np.mean(v)), len(v)) for c, v in by_crossings.items()},
         "by_outcome": by_outcome,

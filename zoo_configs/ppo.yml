@@ -79,7 +79,7 @@ nav_car2_random_penalties:
 #   make train EXP=nav_circle3_fig6_1_tuned_near ARGS="-i results/trained_agents/ppo/nav_circle3_fig6_1_tuned_2/nav_circle3_fig6_1_tuned.zip"
 nav_circle3_fig6_1_tuned_near:
   <<: *thesis_ppo
-  env_kwargs:
+  env_kwargs: &tuned_near_weights
     map_name: fig6_1
     distance_reward: progress
     r_goal: 2.064647181332226        # the Optuna study's best trial, as in its _best.yml
@@ -94,27 +94,11 @@ nav_circle3_fig6_1_tuned_near:
 #   make train EXP=nav_circle3_fig6_1_tuned_<name> ARGS="-i results/trained_agents/ppo/nav_circle3_fig6_1_tuned_near_1/nav_circle3_fig6_1_tuned_near.zip"
 nav_circle3_fig6_1_tuned_nolaser:  # no laser penalty at all
   <<: *thesis_ppo
-  env_kwargs:
-    map_name: fig6_1
-    distance_reward: progress
-    r_goal: 2.064647181332226
-    c_world: 0.22766130660474146
-    c_agent: 0.1049321626862791
-    r_dir_max: 0.23578241082845536
-    r_dist_max: 0.2773764343841548
-    l_neg: 0.0
+  env_kwargs: {<<: *tuned_near_weights, l_neg: 0.0}
 
 nav_circle3_fig6_1_tuned_heading:  # Table 6.1's laser penalty and direction reward (eq. 4.4)
   <<: *thesis_ppo
-  env_kwargs:
-    map_name: fig6_1
-    distance_reward: progress
-    r_goal: 2.064647181332226
-    c_world: 0.22766130660474146
-    c_agent: 0.1049321626862791
-    r_dir_max: 1.0
-    r_dist_max: 0.2773764343841548
-    l_neg: 0.2
+  env_kwargs: {<<: *tuned_near_weights, r_dir_max: 1.0}
 
 # Table 6.4, two more tries from nav_car2_random_penalty_1 (9M), 3M more each. With the
 # robot-robot penalty at 10, the cars that time out stand still 41% of their steps
