@@ -18,8 +18,9 @@ Per robot and tick:
   the first). Distances are divided by the arena's diagonal, angles by pi, speeds by v_max;
 - reward, shared by the team (the authors' code): ``r = -2 + cos(alpha)``, alpha the angle
   between the object's displacement this tick and its direction to the goal (a still
-  object, moving less than 1e-6 m, counts cos = 0), and ``0`` on the tick of success or
-  timeout.
+  object, moving less than 1e-6 m, counts cos = 0), and ``0`` on the tick of success (a
+  timeout's last tick pays the normal reward: it is a truncation, bootstrapped by the
+  learners, so a 0 there would be a spurious +2).
 
 Our choices where seed and code are silent or cannot hold:
 - wheel speeds in [-0.1, 0.1] m/s with increments 0.001 m/s (the summary's "0 to 10" and
@@ -336,11 +337,7 @@ class CollectiveTransportEnv(ParallelEnv, EzPickle):
             self.contact_ticks += 1
         success = np.hypot(*(after - self.goal)) < p.goal_radius
         timeout = not success and self.steps >= self.max_steps
-        reward = (
-            0.0
-            if success or timeout
-            else reward_tick(before, after, self.goal, p.r_tick, p.w_align)
-        )
+        reward = 0.0 if success else reward_tick(before, after, self.goal, p.r_tick, p.w_align)
         self.team_return += reward
         if self.n_heard:
             self.heard[:] = heard_messages(symbols, self.n_heard, N_SYMBOLS)

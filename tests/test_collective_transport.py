@@ -110,6 +110,33 @@ def test_success_pays_zero_and_ends_the_episode():
     assert info["robot_0"]["outcome"] == "success" and info["robot_3"]["team_reward"] == 0.0
 
 
+def test_timeout_tick_pays_the_normal_reward():
+    env = envs.make("collective_transport_v0", max_steps=3)
+    env.reset(seed=0, options={"start": (-7.0, 0.0, 0.0)})
+    for _ in range(3):
+        _, rew, term, trunc, info = env.step(dict.fromkeys(env.agents, STAY))
+    assert all(trunc.values()) and not any(term.values())
+    assert info["robot_0"]["outcome"] == "timeout"
+    assert rew["robot_0"] == -2.0 and info["robot_0"]["team_reward"] == -6.0
+
+
+def test_slowest_agreeing_push_moves_the_object_at_its_speed():
+    """Rear robot +0.001 m/s, front robot -0.001 m/s (one increment each): 4 wheels of 10 N
+    against 25 N of ground friction, so the object moves at 0.001 m/s (no dead zone)."""
+    env = envs.make("collective_transport_v0")
+    env.reset(seed=0, options={"start": (-7.0, 0.0, 0.0)})  # robot_2 behind, robot_0 in front
+    env.step({"robot_0": BACKWARD, "robot_1": STAY, "robot_2": FORWARD, "robot_3": STAY})
+    assert env.wheels[2].tolist() == [0.001, 0.001] and env.wheels[0].tolist() == [-0.001] * 2
+    for _ in range(100):
+        env.step(dict.fromkeys(env.agents, STAY))
+    moved = env.assembly.centre - [-7.0, 0.0]
+    assert moved[0] == pytest.approx(0.001 * 10.1, rel=0.05) and abs(moved[1]) < 1e-4
+    env.reset(seed=0, options={"start": (-7.0, 0.0, 0.0)})  # warm start cleared by reset
+    for _ in range(100):
+        env.step(dict.fromkeys(env.agents, STAY))
+    assert np.hypot(*(env.assembly.centre - [-7.0, 0.0])) < 1e-9
+
+
 @pytest.mark.parametrize(
     "comm, heard",
     [

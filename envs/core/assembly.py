@@ -19,6 +19,12 @@ body and resolves its contacts with walls and obstacles:
 
 So four robots that disagree twist or stall the object, and one robot alone, whose
 traction (2 x 10 N) is below the ground friction (25 N), cannot move it at all.
+
+The sweeps are warm-started with the previous tick's impulses, as pymunk's (Chipmunk's)
+own solver and Box2D do: from rest, 20 cold sweeps raise the wheels' impulses by about
+``m_eff * v_wheel`` each, too little to reach the ground friction's 25 N when the wheels
+ask for 0.001 m/s, so a slow but feasible push never moved the object (a dead zone); with
+the warm start the impulses carry over and grow until the solve converges.
 Why not pymunk's joints for the wheels: a ``PivotJoint`` to a control body constrains
 both axes, and four inward-facing robots then lock the assembly in place; a
 ``GrooveJoint`` (one axis free) solves a 2-D impulse and projects it, which converges to
@@ -96,6 +102,8 @@ class GrippedAssembly:
                   for i, o in enumerate(self.robot_offsets)]  # fmt: skip
         self.wheel_offsets = np.array(wheels).reshape(-1, 2)  # (2n, 2): left, right of each
         self.wheel_headings = np.repeat(self.robot_headings, 2)
+        self.impulses = np.zeros(len(self.wheel_offsets) + p.n_robots + 3)
+        """The last tick's impulses (wheels, sideways scrub, ground x, y, turn): the warm start."""
         self.poses = np.zeros((p.n_robots, 3))
         """Every robot's world pose ``(x, y, heading)`` (n, 3), as of the last :meth:`sync`."""
         self.team_circles = np.zeros((p.n_robots + 1, 3))
@@ -115,6 +123,7 @@ class GrippedAssembly:
         self.body.angle = float(angle)
         self.body.velocity = (0.0, 0.0)
         self.body.angular_velocity = 0.0
+        self.impulses[:] = 0.0
         self.space.reindex_shapes_for_body(self.body)
         self.sync()
 
@@ -136,7 +145,7 @@ class GrippedAssembly:
             (velocity.x, velocity.y), b.angular_velocity, b.angle, b.mass, b.moment,
             self.wheel_offsets, self.wheel_headings, np.ravel(wheel_speeds),
             self.robot_offsets, self.robot_headings, p.wheel_force, p.lateral_damping,
-            p.ground_force, p.ground_torque, dt, iterations,
+            p.ground_force, p.ground_torque, dt, iterations, self.impulses,
         )  # fmt: skip
         b.velocity = (v[0], v[1])
         b.angular_velocity = w
@@ -168,13 +177,14 @@ def place_team(x, y, angle, offsets, headings, object_radius, robot_radius, pose
 def drive_impulses(
     velocity, omega, angle, mass, moment, wheel_offsets, wheel_headings, wheel_speeds,
     robot_offsets, robot_headings, wheel_force, lateral_damping, ground_force, ground_torque,
-    dt, iterations,
+    dt, iterations, impulses,
 ):  # fmt: skip
     """The body's velocity after the tick's drive constraints (projected Gauss-Seidel).
 
     Offsets are in the body frame about its centre of mass; each point constraint has
     Jacobian ``(n, r x n)`` on ``(v, omega)`` and effective mass ``1 / (1/m + (r x n)^2 / I)``.
-    Returns the new ``(velocity (2,), omega)``.
+    ``impulses`` (wheels, scrub, ground x, y, turn) start the sweeps (the warm start) and
+    are overwritten with this tick's. Returns the new ``(velocity (2,), omega)``.
     """
     c, s = math.cos(angle), math.sin(angle)
     vx, vy, w = velocity[0], velocity[1], omega
@@ -200,10 +210,25 @@ def drive_impulses(
         side[i, 0], side[i, 1], side[i, 2] = nx, ny, rn
         side[i, 3] = 1.0 / (1.0 / mass + rn * rn / moment + gamma)
     inv_mass, inv_moment = 1.0 / mass, 1.0 / moment
-    wheel_acc = np.zeros(n_w)
-    lateral_acc = np.zeros(n_r)
-    ground_x, ground_y, ground_w = 0.0, 0.0, 0.0
-    wheel_limit = wheel_force * dt
+    wheel_limit, limit = wheel_force * dt, ground_force * dt
+    wheel_acc = np.minimum(np.maximum(impulses[:n_w], -wheel_limit), wheel_limit)
+    lateral_acc = impulses[n_w : n_w + n_r].copy()
+    ground_x, ground_y = impulses[n_w + n_r], impulses[n_w + n_r + 1]
+    norm = math.hypot(ground_x, ground_y)
+    if norm > limit:
+        ground_x, ground_y = ground_x * limit / norm, ground_y * limit / norm
+    ground_w = min(max(impulses[n_w + n_r + 2], -ground_torque * dt), ground_torque * dt)
+    for k in range(n_w):  # the warm start: last tick's impulses applied before the sweeps
+        vx += wheel_acc[k] * wheel[k, 0] * inv_mass
+        vy += wheel_acc[k] * wheel[k, 1] * inv_mass
+        w += wheel_acc[k] * wheel[k, 2] * inv_moment
+    for i in range(n_r):
+        vx += lateral_acc[i] * side[i, 0] * inv_mass
+        vy += lateral_acc[i] * side[i, 1] * inv_mass
+        w += lateral_acc[i] * side[i, 2] * inv_moment
+    vx += ground_x * inv_mass
+    vy += ground_y * inv_mass
+    w += ground_w * inv_moment
     for _ in range(iterations):
         for k in range(n_w):
             nx, ny, rn = wheel[k, 0], wheel[k, 1], wheel[k, 2]
@@ -226,7 +251,6 @@ def drive_impulses(
         # ground friction of the object: Coulomb, at the centre of mass, and against turning
         gx, gy = ground_x - mass * vx, ground_y - mass * vy
         norm = math.hypot(gx, gy)
-        limit = ground_force * dt
         if norm > limit:
             gx, gy = gx * limit / norm, gy * limit / norm
         vx += (gx - ground_x) / mass
@@ -235,4 +259,11 @@ def drive_impulses(
         gw = min(max(ground_w - moment * w, -ground_torque * dt), ground_torque * dt)
         w += (gw - ground_w) / moment
         ground_w = gw
+    impulses[:n_w] = wheel_acc
+    impulses[n_w : n_w + n_r] = lateral_acc
+    impulses[n_w + n_r], impulses[n_w + n_r + 1], impulses[n_w + n_r + 2] = (
+        ground_x,
+        ground_y,
+        ground_w,
+    )
     return np.array([vx, vy]), w
