@@ -7,7 +7,7 @@ one core with random actions; the same scene's raw cost (the env's ``raw_step``:
 physics plus every sensor ray, no env logic); a peer env measured in the same run;
 where ``step``'s time goes (the share of each function it calls, from cProfile);
 and the training throughput (agent-steps/s including updates) of the listed
-configs, with PPO's ceiling: the same config on a zero-cost env with the same
+configs (``against``: its ratio to another config measured in the same run), with PPO's ceiling: the same config on a zero-cost env with the same
 spaces. Every figure is the median of ``--rounds`` short runs, ours and the
 peer's interleaved, so that load on a shared machine hits both alike.
 """
@@ -225,7 +225,13 @@ def bench_env(
             venv.close()
             if job.get("ceiling"):
                 zero.append(train_agent_steps_per_s(exp, ceiling_venv(exp), rollouts))
-        row["train"][job["algo"]] = round(statistics.median(real))
+        key = job["algo"] if job.get("ceiling") else f"{job['algo']} {job['exp']}"
+        row["train"][key] = round(statistics.median(real))
+        if job.get("against"):  # the same algorithm's other config, measured in this run
+            peer = row["train"][job["against"]]
+            row.setdefault("train_ratio", {})[f"{key} / {job['against']}"] = round(
+                row["train"][key] / peer, 2
+            )
         if zero:
             row["train"][f"{job['algo']}_zero_cost_env"] = round(statistics.median(zero))
             shares = [a / b for a, b in zip(real, zero, strict=True)]

@@ -1,6 +1,6 @@
 # What `make bench` measures: per env, its step beside its raw scene cost and a peer,
 # and the training throughput of these configs (`ceiling`: also on a zero-cost env
-# with the same spaces, the most SB3 could do; `sampling`: env-steps/s of sampling alone,
+# with the same spaces, the most SB3 could do; `against`: the ratio to another config's; `sampling`: env-steps/s of sampling alone,
 # SB3's and, with the rllib extra, RLlib's).
 - env: multi_robot_navigation_v0
   env_kwargs: {map_name: fig6_1}
@@ -17,7 +17,11 @@
   env_kwargs: {layout: nonconvex}
   peer: mpe2 simple_spread_v3 (N=3)
   train:
-    - {algo: dqn, exp: ct_dqn_baseline}
+    - {algo: dqn, exp: ct_dqn_baseline_1env}   # the first config: 1 env copy, batch 100
+    - {algo: dqn, exp: ct_dqn_baseline, against: dqn ct_dqn_baseline_1env}  # 8 copies, batch 256
+    - {algo: ddqn, exp: ct_ddqn_baseline}
+    - {algo: ddqn, exp: ct_ddqn_horizon_baseline}
+    - {algo: message_ddqn, exp: ct_msg_undirected_nonconvex}
 - env: idrl_navigation_v0
   env_kwargs: {obstacle_size: "1-2"}
   peer: mpe2 simple_spread_v3 (N=3)

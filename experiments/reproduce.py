@@ -11,7 +11,8 @@ first N episodes); a row names its experiment, algorithm, shipped agent and the
 paper's values (a number, or a bound such as ``"> 0.5"``; ``paper_std`` for the spread
 a paper reports). A row may set its own ``n_episodes``, ``trajectories`` and ``env_kwargs``
 (e.g. a test map; shown in the table), or ``pool``: the names of earlier rows whose
-test episodes it summarizes together, evaluating nothing again; a spec its ``n_episodes``
+test episodes it summarizes together, evaluating nothing again (with each pooled row's
+value, their mean and range: the spread over training seeds when the rows are seeds); a spec its ``n_episodes``
 cap (long episodes), ``n_parallel`` (env copies stepped together: speed; the policy sees
 larger batches) and ``curves``, training curves from the rows' monitor files.
 Everything is seeded: two runs write identical files.
@@ -65,6 +66,8 @@ class RowResult:
     n_episodes: int
     train_info: dict
     episodes: list
+    parts: list["RowResult"] | None = None
+    """A ``pool`` row's rows (e.g. one per training seed)."""
 
 
 def load_specs(names: list[str] | None = None) -> list[dict]:
@@ -163,7 +166,18 @@ def pooled_row(row: dict, parts: list[RowResult], metrics: list[str]) -> RowResu
     exp = row_experiment(row)
     episodes = [e for part in parts for e in part.episodes]
     summaries = {name: summarize(exp.env_id, name, episodes) for name in metrics}
-    return RowResult(row, exp, summaries, len(episodes), parts[0].train_info, episodes)
+    return RowResult(row, exp, summaries, len(episodes), parts[0].train_info, episodes, parts)
+
+
+def spread_over_parts(res: RowResult, metric: str) -> dict:
+    """A pool row's metric per pooled row (e.g. per training seed): their values, the
+    mean of those values and their range."""
+    values = [part.summaries[metric]["value"] for part in res.parts or []]
+    values = [v for v in values if not math.isnan(v)]
+    if not values:
+        return {"values": [], "mean": math.nan, "low": math.nan, "high": math.nan}
+    return {"values": values, "mean": sum(values) / len(values), "low": min(values),
+            "high": max(values)}  # fmt: skip
 
 
 def write_atomic(path: Path, text: str) -> None:
@@ -320,6 +334,16 @@ def table_markdown(spec: dict, results: list[RowResult]) -> str:
         ]
         if line := _training_line(res):
             lines.append(line)
+        if res.parts:
+            per_part = []
+            for name in spec["metrics"]:
+                m, sp = lookup(res.exp.env_id, name), spread_over_parts(res, name)
+                shown = lambda v, m=m: _show(v, m.shown_as_percent, m.unit)  # noqa: E731
+                per_part.append(
+                    f"{name} {' / '.join(shown(v) for v in sp['values'])} (mean {shown(sp['mean'])}, "
+                    f"range {shown(sp['low'])} to {shown(sp['high'])})"
+                )
+            lines.append("Per pooled row: " + "; ".join(per_part) + ".")
         lines += [
             "",
             "| metric | paper | ours | 95% interval | std | n | ours vs paper |",

@@ -118,6 +118,8 @@ def bench_section(bench_file: Path) -> str:
         if "train_share_of_ceiling" in r:
             low, high = r["train_share_of_ceiling_range"]
             train += f" ({r['train_share_of_ceiling']} x the ceiling, rounds {low}-{high})"
+        for pair, ratio in r.get("train_ratio", {}).items():
+            train += f"; {pair}: {ratio}x"
         if "sampling_env_steps_per_s" in r:
             sampling = ", ".join(f"{k} {v:,}" for k, v in r["sampling_env_steps_per_s"].items())
             train += f"; sampling env-steps/s: {sampling}"

@@ -102,6 +102,16 @@ def test_a_pooled_row_summarizes_its_parts_episodes():
     assert [e["seed"] for e in res.episodes] == [0, 1, 9] and res.n_episodes == 3
 
 
+def test_a_pooled_row_gives_each_parts_value_their_mean_and_range():
+    parts = [
+        reproduce.RowResult({}, None, {"failure": {"value": v}}, 1, {}, []) for v in (0.1, 0.4, 0.7)
+    ]
+    res = reproduce.RowResult({}, None, {}, 3, {}, [], parts)
+    spread = reproduce.spread_over_parts(res, "failure")
+    assert spread["values"] == [0.1, 0.4, 0.7]
+    assert spread["mean"] == pytest.approx(0.4) and (spread["low"], spread["high"]) == (0.1, 0.7)
+
+
 def test_a_row_pooling_an_unknown_row_is_refused():
     spec = next(s for s in load_specs() if any("pool" in r for r in s["rows"]))
     rows = [{**r, "pool": ["no such row"]} if "pool" in r else r for r in spec["rows"]]

@@ -1,30 +1,40 @@
 # DQN for seed 002 (collective transport), off the shelf from SB3, in the RL Zoo format.
 # REFERENCE.md (the authors' code): MLP 64-128, ReLU, RMSprop, lr 1e-4, epsilon 1 -> 0.01,
 # batch 100, buffer 1e5, the target copied every 1000 steps. Ours where it differs:
-# gamma 0.995, not 0.99997 (values of -2 a tick over a 33,000-tick horizon, -66,000,
-# swamp the differences the team must learn; 0.995 looks 200 ticks = 20 s ahead);
-# SB3's Huber loss, not MSE; one gradient step per two ticks (8 transitions of the 4
-# robots). 0.5M agent-steps (125k ticks, about 28 episodes at the 4500-tick limit, of the
-# paper's 1000): at 1.5M (ct_dqn_baseline_long) the greedy team still never moved the
-# object, so the session's hours went to other rows. One env copy, the 4 robots sharing
-# the network. SB3's epsilon-greedy; held random actions (DoubleDQN's exploration_hold=100)
-# were tried on ct_ddqn_baseline for 300k agent-steps: still no motion.
+# - gamma 0.995, not 0.99997 (values of -2 a tick over a 33,000-tick horizon, -66,000,
+#   swamp the differences the team must learn; 0.995 looks 200 ticks = 20 s ahead);
+#   SB3's Huber loss, not MSE;
+# - learning per CPU-second (issue 15): 8 env copies stepped together (32 robot
+#   transitions a step), one gradient step of batch 256 per step; make bench measures
+#   it beside the first config (ct_dqn_baseline_1env);
+# - the target is copied every 32,000 agent-steps, 1000 gradient steps (the authors'
+#   "every 1000 steps", read as their updates; SB3 counts the interval in agent-steps,
+#   32 a step here). Each copy lets the Q-values grow by one factor gamma, as in value
+#   iteration, so they reach their scale slowly (mean Q at the start state -95 after 2M
+#   agent-steps) and the early targets are nearly the immediate reward, the direction
+#   term cos(alpha) the team can learn from. Copied every 4000 agent-steps instead, Q
+#   reached -281 by 1.2M, the greedy robots all chose one action (whose forces cancel)
+#   and 0 of 112 training episodes arrived in 2.0M agent-steps (the 32,000 run: its first
+#   success in episode 40, 0.7M). make transport-diagnosis prints these Q-values;
+# - epsilon from 1 to 0.01 over the first 1.2M agent-steps (15% of 8M);
+# - buffer 1e6 transitions (about 55 episodes of the four robots; 1e5 held 5.5).
+# The shared network sees each robot's own observation (parameter sharing).
 
 ct_dqn_baseline: &ct_dqn
   env: collective_transport_v0
   env_kwargs: {layout: baseline}
-  n_timesteps: !!float 5e5
+  n_timesteps: !!float 8e6
   policy: MlpPolicy
-  n_envs: 1
+  n_envs: 8
   learning_rate: !!float 1e-4
-  buffer_size: 100000
+  buffer_size: 1000000
   learning_starts: 10000
-  batch_size: 100
+  batch_size: 256
   gamma: 0.995
-  train_freq: 2
+  train_freq: 1
   gradient_steps: 1
-  target_update_interval: 1000
-  exploration_fraction: 0.3
+  target_update_interval: 32000
+  exploration_fraction: 0.15
   exploration_initial_eps: 1.0
   exploration_final_eps: 0.01
   policy_kwargs: "dict(net_arch=[64, 128], optimizer_class=th.optim.RMSprop)"
@@ -33,6 +43,10 @@ ct_dqn_obstacles:                 # the paper's claim that DQN fails to learn he
   <<: *ct_dqn                     # drop DQN from then on): checked with the same settings
   env_kwargs: {layout: obstacles}
 
-ct_dqn_baseline_long:             # the first budget, 1.5M agent-steps: a check that more
-  <<: *ct_dqn                     # training alone does not start the object moving
-  n_timesteps: !!float 1.5e6
+ct_dqn_baseline_1env:             # the first config (1 env copy, a gradient step of 100 every
+  <<: *ct_dqn                     # 2 ticks): make bench's peer for the config above
+  n_envs: 1
+  buffer_size: 100000
+  batch_size: 100
+  train_freq: 2
+  target_update_interval: 1000

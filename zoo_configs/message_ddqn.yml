@@ -6,18 +6,18 @@
 ct_msg_directed_obstacles: &ct_msg
   env: collective_transport_v0
   env_kwargs: {layout: obstacles, comm: directed}
-  n_timesteps: !!float 5e5
+  n_timesteps: !!float 8e6
   policy: MlpPolicy
-  n_envs: 1
+  n_envs: 8
   learning_rate: !!float 1e-4
-  buffer_size: 100000
+  buffer_size: 1000000
   learning_starts: 10000
-  batch_size: 100
+  batch_size: 256
   gamma: 0.995
-  train_freq: 2
+  train_freq: 1
   gradient_steps: 1
-  target_update_interval: 1000
-  exploration_fraction: 0.3
+  target_update_interval: 32000
+  exploration_fraction: 0.15
   exploration_initial_eps: 1.0
   exploration_final_eps: 0.01
   replay_buffer_class: HorizonReplayBuffer

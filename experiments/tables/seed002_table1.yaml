@@ -188,17 +188,6 @@ rows:
   paper_std:
     team_reward: 3795.6
   trajectories: 0
-- row: 'check: baseline, DQN at 1.5M agent-steps (three times the budget)'
-  n_episodes: 100
-  experiment: ct_dqn_baseline_long
-  algo: dqn
-  agent: results/trained_agents/dqn/ct_dqn_baseline_long_1/ct_dqn_baseline_long.zip
-  paper:
-    team_reward: -1787.7
-    failure: 0.0
-  paper_std:
-    team_reward: 158.1
-  trajectories: 0
 - row: 'check: 2 obstacles, DQN (the paper: DQN fails to learn here)'
   n_episodes: 100
   experiment: ct_dqn_obstacles

@@ -1,0 +1,202 @@
+"""Why does a transport learner stand still, or move? Numbers for issue 15's diagnosis.
+
+    python -m experiments.analysis.transport --algo dqn --env ct_dqn_baseline \\
+        --model results/trained_agents/dqn/ct_dqn_baseline_1/ct_dqn_baseline.zip \\
+        [--run logs/dqn/ct_dqn_baseline_1]
+
+Four measurements on seed 002's env, written to
+``results/tables/transport_diagnosis_<experiment>.md``:
+
+- *exploration reach*: how far the object moves in an episode, and how much of that
+  towards the goal, under uniform random actions, random actions held 1-100 ticks, and
+  the agent's epsilon-greedy policy at a few epsilons;
+- *held actions*: what the team earns over 100 ticks from rest when every robot holds
+  one of the 9 actions, and when each robot holds the action its role asks for (the
+  wheels towards ``v_max cos(goal angle)``: the rear robot forwards, the front one back);
+- *Q-values at the start state*: per robot, the spread (max - min) of the agent's 9
+  Q-values, their mean, and its greedy action; with ``--run``, at every checkpoint of
+  that training run (``rl_model_<steps>_steps.zip``) as well;
+- *the discount*: per gamma, the horizon ``1 / (1 - gamma)`` and what arriving 100 ticks
+  earlier is worth at the start, for an episode of the scripted team's length.
+"""
+
+import re
+import sys
+from pathlib import Path
+
+import numpy as np
+import torch as th
+
+import envs
+from experiments import cli
+from experiments.agents import load_model
+from experiments.config import ConfigError
+from experiments.reproduce import write_atomic
+
+HOLD_TICKS = 100
+"""Ticks a held action lasts in the held-actions measurement."""
+EPSILONS = (1.0, 0.3, 0.1, 0.01)
+"""Exploration rates of the agent's epsilon-greedy policy in the reach measurement."""
+GAMMAS = (0.995, 0.999, 0.99997)
+"""Ours, the middle way, the paper's."""
+
+
+def role_action(obs: np.ndarray, deadband: float = 0.05) -> np.ndarray:
+    """Per robot, the increments steering both wheels towards ``v_max cos(goal angle)``.
+
+    :param obs: the team's observations (n, d): goal angle / pi in column 1, the wheel
+        speeds / v_max in columns 2-3.
+    :param deadband: no change within this share of v_max of the target speed.
+    """
+    target = np.cos(obs[:, 1] * np.pi)[:, None]
+    step = np.where(obs[:, 2:4] < target - deadband, 2, np.where(obs[:, 2:4] > target + deadband, 0, 1))
+    return 3 * step[:, 0] + step[:, 1]
+
+
+def play(env, choose, seed: int, ticks: int) -> dict:
+    """One episode (at most ``ticks``) under ``choose(obs (n, d), rng) -> actions (n,)``."""
+    obs, _ = env.reset(seed=seed)
+    rng = np.random.default_rng(seed)
+    start, team_return, t = env.assembly.centre, 0.0, 0
+    while env.agents and t < ticks:
+        acts = choose(np.stack([obs[a] for a in env.possible_agents]), rng)
+        obs, rew, *_ = env.step(dict(zip(env.possible_agents, acts.tolist(), strict=True)))
+        team_return, t = team_return + rew[env.possible_agents[0]], t + 1
+    moved = env.assembly.centre - start
+    towards = (env.goal - start) / np.linalg.norm(env.goal - start)
+    return {"moved": float(np.hypot(*moved)), "towards": float(moved @ towards),
+            "return": team_return, "ticks": t}  # fmt: skip
+
+
+def uniform(obs, rng):
+    return rng.integers(9, size=len(obs))
+
+
+def held(max_hold: int):
+    """Random actions, each held 1..``max_hold`` ticks (the policy keeps its own state)."""
+    state = {"left": None, "act": None}
+
+    def choose(obs, rng):
+        if state["left"] is None:
+            state["left"], state["act"] = np.zeros(len(obs), int), np.zeros(len(obs), int)
+        new = state["left"] == 0
+        state["act"][new] = rng.integers(9, size=new.sum())
+        state["left"][new] = rng.integers(1, max_hold + 1, size=new.sum())
+        state["left"] -= 1
+        return state["act"].copy()
+
+    return choose
+
+
+def q_values(model, obs: np.ndarray) -> np.ndarray:
+    """The motion Q-values (n, 9) of a DQN-family agent."""
+    with th.no_grad():
+        q = model.q_net(th.as_tensor(obs, dtype=th.float32)).numpy()
+    return q[:, :9]
+
+
+def epsilon_greedy(model, eps: float):
+    def choose(obs, rng):
+        greedy = q_values(model, obs).argmax(axis=1)
+        explore = rng.random(len(obs)) < eps
+        return np.where(explore, rng.integers(9, size=len(obs)), greedy)
+
+    return choose
+
+
+def reach_rows(env, model, n_episodes: int, seed: int) -> list[str]:
+    policies = [("uniform random", uniform), ("random, held 1-100 ticks", None)]
+    policies += [(f"agent, epsilon {e:g}", epsilon_greedy(model, e)) for e in EPSILONS]
+    lines = ["| policy | moved [m] | towards the goal [m] | team return | ticks |", "|---|---|---|---|---|"]
+    for name, policy in policies:
+        runs = [play(env, policy or held(HOLD_TICKS), seed + k, env.max_steps) for k in range(n_episodes)]
+        mean = {k: np.mean([r[k] for r in runs]) for k in runs[0]}
+        lines.append(f"| {name} | {mean['moved']:.2f} | {mean['towards']:.2f} | "
+                     f"{mean['return']:.0f} | {mean['ticks']:.0f} |")  # fmt: skip
+    return lines
+
+
+def held_rows(env, seed: int) -> list[str]:
+    lines = ["| every robot holds | moved [m] | towards the goal [m] | reward over the ticks |",
+             "|---|---|---|---|"]  # fmt: skip
+    for a in range(9):
+        r = play(env, lambda obs, rng, a=a: np.full(len(obs), a), seed, HOLD_TICKS)
+        lines.append(f"| action {a} | {r['moved']:.3f} | {r['towards']:.3f} | {r['return']:.1f} |")
+    r = play(env, lambda obs, rng: role_action(obs), seed, HOLD_TICKS)
+    lines.append(f"| its role's action | {r['moved']:.3f} | {r['towards']:.3f} | {r['return']:.1f} |")
+    return lines
+
+
+def checkpoints(run: Path) -> list[tuple[int, Path]]:
+    found = [(int(m.group(1)), f) for f in run.glob("rl_model_*_steps.zip")
+             if (m := re.fullmatch(r"rl_model_(\d+)_steps\.zip", f.name))]  # fmt: skip
+    return sorted(found)
+
+
+def q_rows(algo: str, agents: list[tuple[str, object]], start_obs: np.ndarray) -> list[str]:
+    lines = ["| agent | Q spread per robot | mean Q | greedy action per robot |", "|---|---|---|---|"]
+    for name, model in agents:
+        q = q_values(model, start_obs)
+        spread = " / ".join(f"{s:.2f}" for s in q.max(axis=1) - q.min(axis=1))
+        greedy = " / ".join(str(int(a)) for a in q.argmax(axis=1))
+        lines.append(f"| {name} | {spread} | {q.mean():.1f} | {greedy} |")
+    return lines
+
+
+def discount_rows(arrival_ticks: int) -> list[str]:
+    lines = ["| gamma | horizon [ticks] | gamma^T | worth of arriving 100 ticks earlier |",
+             "|---|---|---|---|"]  # fmt: skip
+    for g in GAMMAS:
+        # -1 a tick while carrying, 0 from arrival on: V(T) = -(1 - g^T) / (1 - g)
+        value = lambda t, g=g: -(1 - g**t) / (1 - g)  # noqa: E731
+        lines.append(f"| {g:g} | {1 / (1 - g):.0f} | {g**arrival_ticks:.3f} | "
+                     f"{value(arrival_ticks - HOLD_TICKS) - value(arrival_ticks):.1f} |")  # fmt: skip
+    return lines
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = cli.analysis_parser(__doc__, 5)
+    p.add_argument("--run", default=None, help="a training run's folder: Q-values at its checkpoints")
+    args = p.parse_args(argv)
+    cli.check_positive(p, args, "n_episodes")
+    try:
+        exp, agent, model, _ = cli.experiment_and_agent(args)
+        if exp.env_id != "collective_transport_v0" or not hasattr(model, "q_net"):
+            raise ConfigError(
+                f"{exp.name} ({args.algo} on {exp.env_id}): the diagnosis reads a DQN-family "
+                "agent on collective_transport_v0"
+            )
+        run = Path(args.run) if args.run else None
+        if run is not None and not checkpoints(run):
+            raise FileNotFoundError(f"no rl_model_<steps>_steps.zip in {run}")
+    except (ConfigError, ValueError, FileNotFoundError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    env = envs.make(exp.env_id, **exp.env_kwargs)
+    obs, _ = env.reset(seed=args.seed)
+    start_obs = np.stack([obs[a] for a in env.possible_agents])
+    scripted = play(env, lambda o, rng: role_action(o), args.seed, env.max_steps)
+    trained = [(f"{s:,} steps", load_model(args.algo, f)) for s, f in checkpoints(run)] if run else []
+    text = "\n".join([
+        f"# Transport diagnosis: {exp.name}",
+        "",
+        f"Written by `python -m experiments.analysis.transport --algo {args.algo} --env {exp.name} "
+        f"--model {agent}" + (f" --run {run}" if run else "") + "` (make transport-diagnosis); "
+        f"test episodes from seed {args.seed}.",
+        "",
+        f"## How far exploration moves the object ({args.n_episodes} episodes each)",
+        "", *reach_rows(env, model, args.n_episodes, args.seed), "",
+        f"## Every robot holding one action for {HOLD_TICKS} ticks from rest",
+        "", *held_rows(env, args.seed), "",
+        "## Q-values of the 9 actions at the start state (robots 0-3)",
+        "", *q_rows(args.algo, [*trained, ("the agent", model)], start_obs), "",
+        f"## The discount, for the scripted team's {scripted['ticks']} ticks to the goal",
+        "", *discount_rows(scripted["ticks"]), "",
+    ])  # fmt: skip
+    write_atomic(Path(args.out) / "tables" / f"transport_diagnosis_{exp.name}.md", text)
+    print(text)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
