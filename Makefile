@@ -11,7 +11,7 @@ TRIALS ?= 40
 FOLDER ?= logs
 ARGS ?=
 
-.PHONY: help venv test test-all test-rllib maddpg-check lint format train train-table ship enjoy reproduce-table visibility time-loss gifs bench tune clean
+.PHONY: help venv test test-all test-rllib maddpg-check lint format train train-table ship enjoy reproduce-table visibility time-loss transport-diagnosis gifs bench tune clean
 
 help:
 	@echo "make test              run the test suite (fast; slow training checks: make test-all)"
@@ -24,6 +24,7 @@ help:
 	@echo "make bench             env and training speed, written to results/bench.json"
 	@echo "make visibility        do the two cars see each other? (beam hits, by distance)"
 	@echo "make time-loss         where the navigation robots lose their time (three circles, two cars)"
+	@echo "make transport-diagnosis [RUN=logs/dqn/ct_dqn_baseline_N]   why a transport learner moves or not"
 	@echo "make tune EXP=... TRIALS=N   Optuna study of the experiment's reward weights"
 
 $(STAMP): pyproject.toml
@@ -110,6 +111,16 @@ time-loss: $(STAMP)
 	  --model results/trained_agents/ppo/nav_circle3_fig6_1_tuned_near_1/nav_circle3_fig6_1_tuned_near.zip $(ARGS)
 	$(PY) -m experiments.time_loss --env nav_car2_random_penalty \
 	  --model results/trained_agents/ppo/nav_car2_random_penalty_1/nav_car2_random_penalty.zip $(ARGS)
+
+# Why a seed 002 learner moves the object or not: exploration reach, held actions, the
+# Q-values at the start state (at every checkpoint of RUN, a training run's folder, when
+# given) and the discount: results/tables/transport_diagnosis_<exp>.md
+DIAG_ALGO ?= dqn
+DIAG_EXP ?= ct_dqn_baseline
+transport-diagnosis: $(STAMP)
+	$(PY) -m experiments.analysis.transport --algo $(DIAG_ALGO) --env $(DIAG_EXP) \
+	  --model results/trained_agents/$(DIAG_ALGO)/$(DIAG_EXP)_1/$(DIAG_EXP).zip \
+	  $(if $(RUN),--run $(RUN)) $(ARGS)
 
 # MADDPG on MPE simple_spread against a published figure (seed 000's sanity check):
 # trains into $(FOLDER)/maddpg/simple_spread_<N>; ship it with make ship.

@@ -1,0 +1,42 @@
+"""Seed 002's diagnosis (experiments.analysis.transport): what it measures can fail."""
+
+import numpy as np
+
+import envs
+from experiments.analysis import transport
+
+
+def test_role_action_steers_each_wheel_towards_v_max_cos_goal_angle():
+    # columns: goal distance, goal angle / pi, left and right wheel / v_max
+    obs = np.array([[0.5, 0.0, 0.0, 0.0], [0.5, 1.0, 0.0, 0.0], [0.5, 0.5, 0.0, 0.0],
+                    [0.5, 0.0, 1.0, 0.5]])  # fmt: skip
+    # rear: both up (8); front: both down (0); side: no change (4); at speed: right up (5)
+    assert transport.role_action(obs).tolist() == [8, 0, 4, 5]
+
+
+def test_shared_held_actions_cancel_and_the_role_actions_carry_the_object_home():
+    env = envs.make("collective_transport_v0")
+    rows = transport.held_rows(env, seed=0)
+    moved = [float(line.split("|")[2]) for line in rows[2:]]
+    assert max(moved[:9]) == 0.0  # every robot holding the same action: the forces cancel
+    towards = float(rows[-1].split("|")[3])
+    assert towards > 0.3  # the role's action moves it towards the goal within 100 ticks
+
+
+def test_discount_rows_say_what_arriving_earlier_is_worth():
+    rows = transport.discount_rows(1200)
+    worth = [float(line.split("|")[4]) for line in rows[2:]]
+    assert worth == sorted(worth) and worth[0] < 1.0 < 90.0 < worth[-1]
+
+
+def test_a_non_transport_experiment_is_refused_by_name(capsys):
+    code = transport.main(["--algo", "ppo", "--env", "nav_circle1_empty", "--model",
+                           "results/trained_agents/ppo/nav_circle1_empty_1/nav_circle1_empty.zip"])  # fmt: skip
+    assert code == 2 and "nav_circle1_empty" in capsys.readouterr().err
+
+
+def test_a_run_without_checkpoints_is_refused(capsys, tmp_path):
+    model = "results/trained_agents/dqn/ct_dqn_obstacles_1/ct_dqn_obstacles.zip"
+    code = transport.main(["--algo", "dqn", "--env", "ct_dqn_obstacles", "--model", model,
+                           "--run", str(tmp_path / "no_run"), "--out", str(tmp_path)])  # fmt: skip
+    assert code == 2 and "rl_model_" in capsys.readouterr().err
