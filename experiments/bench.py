@@ -7,9 +7,10 @@ one core with random actions; the same scene's raw cost (the env's ``raw_step``:
 physics plus every sensor ray, no env logic); a peer env measured in the same run;
 where ``step``'s time goes (the share of each function it calls, from cProfile);
 and the training throughput (agent-steps/s including updates) of the listed
-configs (``against``: its ratio to another config measured in the same run), with PPO's ceiling: the same config on a zero-cost env with the same
-spaces. Every figure is the median of ``--rounds`` short runs, ours and the
-peer's interleaved, so that load on a shared machine hits both alike.
+configs (``against``: the ratio to another config measured in the same run), with
+PPO's ceiling: the same config on a zero-cost env with the same spaces. Every figure
+is the median of ``--rounds`` short runs, ours and the peer's interleaved, so that
+load on a shared machine hits both alike.
 """
 
 import argparse

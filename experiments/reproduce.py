@@ -11,10 +11,11 @@ first N episodes); a row names its experiment, algorithm, shipped agent and the
 paper's values (a number, or a bound such as ``"> 0.5"``; ``paper_std`` for the spread
 a paper reports). A row may set its own ``n_episodes``, ``trajectories`` and ``env_kwargs``
 (e.g. a test map; shown in the table), or ``pool``: the names of earlier rows whose
-test episodes it summarizes together, evaluating nothing again (with each pooled row's
-value, their mean and range: the spread over training seeds when the rows are seeds); a spec its ``n_episodes``
-cap (long episodes), ``n_parallel`` (env copies stepped together: speed; the policy sees
-larger batches) and ``curves``, training curves from the rows' monitor files.
+test episodes it summarizes together, evaluating nothing again (with each pooled
+row's value, their mean and range: the spread over training seeds when the rows are
+seeds); a spec its ``n_episodes`` cap (long episodes), ``n_parallel`` (env copies
+stepped together: speed; the policy sees larger batches) and ``curves``, training
+curves from the rows' monitor files.
 Everything is seeded: two runs write identical files.
 """
 
@@ -339,8 +340,9 @@ def table_markdown(spec: dict, results: list[RowResult]) -> str:
             for name in spec["metrics"]:
                 m, sp = lookup(res.exp.env_id, name), spread_over_parts(res, name)
                 shown = lambda v, m=m: _show(v, m.shown_as_percent, m.unit)  # noqa: E731
+                values = " / ".join(shown(v) for v in sp["values"])
                 per_part.append(
-                    f"{name} {' / '.join(shown(v) for v in sp['values'])} (mean {shown(sp['mean'])}, "
+                    f"{name} {values} (mean {shown(sp['mean'])}, "
                     f"range {shown(sp['low'])} to {shown(sp['high'])})"
                 )
             lines.append("Per pooled row: " + "; ".join(per_part) + ".")

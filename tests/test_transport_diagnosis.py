@@ -8,8 +8,9 @@ from experiments.analysis import transport
 
 def test_role_action_steers_each_wheel_towards_v_max_cos_goal_angle():
     # columns: goal distance, goal angle / pi, left and right wheel / v_max
-    obs = np.array([[0.5, 0.0, 0.0, 0.0], [0.5, 1.0, 0.0, 0.0], [0.5, 0.5, 0.0, 0.0],
-                    [0.5, 0.0, 1.0, 0.5]])  # fmt: skip
+    obs = np.array(
+        [[0.5, 0.0, 0.0, 0.0], [0.5, 1.0, 0.0, 0.0], [0.5, 0.5, 0.0, 0.0], [0.5, 0.0, 1.0, 0.5]]
+    )
     # rear: both up (8); front: both down (0); side: no change (4); at speed: right up (5)
     assert transport.role_action(obs).tolist() == [8, 0, 4, 5]
 
@@ -30,13 +31,33 @@ def test_discount_rows_say_what_arriving_earlier_is_worth():
 
 
 def test_a_non_transport_experiment_is_refused_by_name(capsys):
-    code = transport.main(["--algo", "ppo", "--env", "nav_circle1_empty", "--model",
-                           "results/trained_agents/ppo/nav_circle1_empty_1/nav_circle1_empty.zip"])  # fmt: skip
+    code = transport.main(
+        [
+            "--algo",
+            "ppo",
+            "--env",
+            "nav_circle1_empty",
+            "--model",
+            "results/trained_agents/ppo/nav_circle1_empty_1/nav_circle1_empty.zip",
+        ]
+    )
     assert code == 2 and "nav_circle1_empty" in capsys.readouterr().err
 
 
 def test_a_run_without_checkpoints_is_refused(capsys, tmp_path):
     model = "results/trained_agents/dqn/ct_dqn_obstacles_1/ct_dqn_obstacles.zip"
-    code = transport.main(["--algo", "dqn", "--env", "ct_dqn_obstacles", "--model", model,
-                           "--run", str(tmp_path / "no_run"), "--out", str(tmp_path)])  # fmt: skip
+    code = transport.main(
+        [
+            "--algo",
+            "dqn",
+            "--env",
+            "ct_dqn_obstacles",
+            "--model",
+            model,
+            "--run",
+            str(tmp_path / "no_run"),
+            "--out",
+            str(tmp_path),
+        ]
+    )
     assert code == 2 and "rl_model_" in capsys.readouterr().err

@@ -49,7 +49,9 @@ def role_action(obs: np.ndarray, deadband: float = 0.05) -> np.ndarray:
     :param deadband: no change within this share of v_max of the target speed.
     """
     target = np.cos(obs[:, 1] * np.pi)[:, None]
-    step = np.where(obs[:, 2:4] < target - deadband, 2, np.where(obs[:, 2:4] > target + deadband, 0, 1))
+    step = np.where(
+        obs[:, 2:4] < target - deadband, 2, np.where(obs[:, 2:4] > target + deadband, 0, 1)
+    )
     return 3 * step[:, 0] + step[:, 1]
 
 
@@ -64,8 +66,12 @@ def play(env, choose, seed: int, ticks: int) -> dict:
         team_return, t = team_return + rew[env.possible_agents[0]], t + 1
     moved = env.assembly.centre - start
     towards = (env.goal - start) / np.linalg.norm(env.goal - start)
-    return {"moved": float(np.hypot(*moved)), "towards": float(moved @ towards),
-            "return": team_return, "ticks": t}  # fmt: skip
+    return {
+        "moved": float(np.hypot(*moved)),
+        "towards": float(moved @ towards),
+        "return": team_return,
+        "ticks": t,
+    }
 
 
 def uniform(obs, rng):
@@ -107,34 +113,52 @@ def epsilon_greedy(model, eps: float):
 def reach_rows(env, model, n_episodes: int, seed: int) -> list[str]:
     policies = [("uniform random", uniform), ("random, held 1-100 ticks", None)]
     policies += [(f"agent, epsilon {e:g}", epsilon_greedy(model, e)) for e in EPSILONS]
-    lines = ["| policy | moved [m] | towards the goal [m] | team return | ticks |", "|---|---|---|---|---|"]
+    lines = [
+        "| policy | moved [m] | towards the goal [m] | team return | ticks |",
+        "|---|---|---|---|---|",
+    ]
     for name, policy in policies:
-        runs = [play(env, policy or held(HOLD_TICKS), seed + k, env.max_steps) for k in range(n_episodes)]
+        runs = [
+            play(env, policy or held(HOLD_TICKS), seed + k, env.max_steps)
+            for k in range(n_episodes)
+        ]
         mean = {k: np.mean([r[k] for r in runs]) for k in runs[0]}
-        lines.append(f"| {name} | {mean['moved']:.2f} | {mean['towards']:.2f} | "
-                     f"{mean['return']:.0f} | {mean['ticks']:.0f} |")  # fmt: skip
+        lines.append(
+            f"| {name} | {mean['moved']:.2f} | {mean['towards']:.2f} | "
+            f"{mean['return']:.0f} | {mean['ticks']:.0f} |"
+        )
     return lines
 
 
 def held_rows(env, seed: int) -> list[str]:
-    lines = ["| every robot holds | moved [m] | towards the goal [m] | reward over the ticks |",
-             "|---|---|---|---|"]  # fmt: skip
+    lines = [
+        "| every robot holds | moved [m] | towards the goal [m] | reward over the ticks |",
+        "|---|---|---|---|",
+    ]
     for a in range(9):
         r = play(env, lambda obs, rng, a=a: np.full(len(obs), a), seed, HOLD_TICKS)
         lines.append(f"| action {a} | {r['moved']:.3f} | {r['towards']:.3f} | {r['return']:.1f} |")
     r = play(env, lambda obs, rng: role_action(obs), seed, HOLD_TICKS)
-    lines.append(f"| its role's action | {r['moved']:.3f} | {r['towards']:.3f} | {r['return']:.1f} |")
+    lines.append(
+        f"| its role's action | {r['moved']:.3f} | {r['towards']:.3f} | {r['return']:.1f} |"
+    )
     return lines
 
 
 def checkpoints(run: Path) -> list[tuple[int, Path]]:
-    found = [(int(m.group(1)), f) for f in run.glob("rl_model_*_steps.zip")
-             if (m := re.fullmatch(r"rl_model_(\d+)_steps\.zip", f.name))]  # fmt: skip
+    found = [
+        (int(m.group(1)), f)
+        for f in run.glob("rl_model_*_steps.zip")
+        if (m := re.fullmatch(r"rl_model_(\d+)_steps\.zip", f.name))
+    ]
     return sorted(found)
 
 
 def q_rows(algo: str, agents: list[tuple[str, object]], start_obs: np.ndarray) -> list[str]:
-    lines = ["| agent | Q spread per robot | mean Q | greedy action per robot |", "|---|---|---|---|"]
+    lines = [
+        "| agent | Q spread per robot | mean Q | greedy action per robot |",
+        "|---|---|---|---|",
+    ]
     for name, model in agents:
         q = q_values(model, start_obs)
         spread = " / ".join(f"{s:.2f}" for s in q.max(axis=1) - q.min(axis=1))
@@ -144,19 +168,23 @@ def q_rows(algo: str, agents: list[tuple[str, object]], start_obs: np.ndarray) -
 
 
 def discount_rows(arrival_ticks: int) -> list[str]:
-    lines = ["| gamma | horizon [ticks] | gamma^T | worth of arriving 100 ticks earlier |",
-             "|---|---|---|---|"]  # fmt: skip
+    lines = [
+        "| gamma | horizon [ticks] | gamma^T | worth of arriving 100 ticks earlier |",
+        "|---|---|---|---|",
+    ]
     for g in GAMMAS:
         # -1 a tick while carrying, 0 from arrival on: V(T) = -(1 - g^T) / (1 - g)
         value = lambda t, g=g: -(1 - g**t) / (1 - g)  # noqa: E731
-        lines.append(f"| {g:g} | {1 / (1 - g):.0f} | {g**arrival_ticks:.3f} | "
-                     f"{value(arrival_ticks - HOLD_TICKS) - value(arrival_ticks):.1f} |")  # fmt: skip
+        lines.append(
+            f"| {g:g} | {1 / (1 - g):.0f} | {g**arrival_ticks:.3f} | "
+            f"{value(arrival_ticks - HOLD_TICKS) - value(arrival_ticks):.1f} |"
+        )
     return lines
 
 
 def main(argv: list[str] | None = None) -> int:
     p = cli.analysis_parser(__doc__, 5)
-    p.add_argument("--run", default=None, help="a training run's folder: Q-values at its checkpoints")
+    p.add_argument("--run", default=None, help="a training run: Q-values at its checkpoints")
     args = p.parse_args(argv)
     cli.check_positive(p, args, "n_episodes")
     try:
@@ -176,23 +204,37 @@ def main(argv: list[str] | None = None) -> int:
     obs, _ = env.reset(seed=args.seed)
     start_obs = np.stack([obs[a] for a in env.possible_agents])
     scripted = play(env, lambda o, rng: role_action(o), args.seed, env.max_steps)
-    trained = [(f"{s:,} steps", load_model(args.algo, f)) for s, f in checkpoints(run)] if run else []
-    text = "\n".join([
-        f"# Transport diagnosis: {exp.name}",
-        "",
-        f"Written by `python -m experiments.analysis.transport --algo {args.algo} --env {exp.name} "
-        f"--model {agent}" + (f" --run {run}" if run else "") + "` (make transport-diagnosis); "
-        f"test episodes from seed {args.seed}.",
-        "",
-        f"## How far exploration moves the object ({args.n_episodes} episodes each)",
-        "", *reach_rows(env, model, args.n_episodes, args.seed), "",
-        f"## Every robot holding one action for {HOLD_TICKS} ticks from rest",
-        "", *held_rows(env, args.seed), "",
-        "## Q-values of the 9 actions at the start state (robots 0-3)",
-        "", *q_rows(args.algo, [*trained, ("the agent", model)], start_obs), "",
-        f"## The discount, for the scripted team's {scripted['ticks']} ticks to the goal",
-        "", *discount_rows(scripted["ticks"]), "",
-    ])  # fmt: skip
+    trained = (
+        [(f"{s:,} steps", load_model(args.algo, f)) for s, f in checkpoints(run)] if run else []
+    )
+    text = "\n".join(
+        [
+            f"# Transport diagnosis: {exp.name}",
+            "",
+            "Written by `python -m experiments.analysis.transport "
+            f"--algo {args.algo} --env {exp.name} --model {agent}"
+            + (f" --run {run}" if run else "")
+            + "` (make transport-diagnosis); "
+            f"test episodes from seed {args.seed}.",
+            "",
+            f"## How far exploration moves the object ({args.n_episodes} episodes each)",
+            "",
+            *reach_rows(env, model, args.n_episodes, args.seed),
+            "",
+            f"## Every robot holding one action for {HOLD_TICKS} ticks from rest",
+            "",
+            *held_rows(env, args.seed),
+            "",
+            "## Q-values of the 9 actions at the start state (robots 0-3)",
+            "",
+            *q_rows(args.algo, [*trained, ("the agent", model)], start_obs),
+            "",
+            f"## The discount, for the scripted team's {scripted['ticks']} ticks to the goal",
+            "",
+            *discount_rows(scripted["ticks"]),
+            "",
+        ]
+    )
     write_atomic(Path(args.out) / "tables" / f"transport_diagnosis_{exp.name}.md", text)
     print(text)
     return 0
