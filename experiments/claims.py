@@ -12,6 +12,7 @@ A table spec lists them under ``claims``::
       stat: value                          # or std: the spread over test episodes, or
                                            #    training_std: the spread of the training
                                            #    episode reward, second half of training
+                                           #    (a pooled row: the mean over its rows)
 
 ``a better than b``: a's 95% interval lies wholly on the better side of b's (the metric
 says which side is better); ``a not better than b``: it does not.

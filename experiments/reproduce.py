@@ -291,8 +291,11 @@ def _claims(spec: dict, results: list[RowResult]) -> list[str]:
         if stat == "training_std":
             for key in ("a", "b"):
                 if key in claim:
-                    run = (ROOT / by_row[claim[key]].spec["agent"]).parent
-                    summaries[claim[key]]["training_std"] = training_spread(run)
+                    res = by_row[claim[key]]
+                    runs = [(ROOT / r.spec["agent"]).parent for r in res.parts or [res]]
+                    # a pooled row (training seeds): the mean of its runs' spreads
+                    spreads = [training_spread(run) for run in runs]
+                    summaries[claim[key]]["training_std"] = sum(spreads) / len(spreads)
         words, holds = evaluate_claim(claim, summaries, a.exp.env_id)
         test = claim["holds_if"] + {
             "value": "", "std": " (std over test episodes)",

@@ -277,3 +277,18 @@ def test_an_episode_does_not_depend_on_the_episode_before_it():
     assert episode(used, 1_000_002)[1] > 1000  # it ended touching the V
     fresh = envs.make("collective_transport_v0", layout="nonconvex")
     assert episode(used, 1_000_005) == episode(fresh, 1_000_005)
+
+
+def test_message_ddqn_takes_sb3_dqns_defaults_and_warns_as_dqn_does():
+    from stable_baselines3 import DQN
+
+    from experiments.algos.dqn_family import MessageDDQN
+    from experiments.vectorize import make_vec_env
+
+    venv = make_vec_env("collective_transport_v0", {"comm": "directed", "max_steps": 20}, 2, 0)
+    model = MessageDDQN("MlpPolicy", venv, buffer_size=100)
+    reference = DQN("MlpPolicy", make_vec_env("collective_transport_v0", {"max_steps": 20}, 2, 0))
+    for key in ("exploration_final_eps", "target_update_interval", "batch_size", "gamma", "tau"):
+        assert getattr(model, key) == getattr(reference, key), key
+    with pytest.warns(UserWarning, match="target network update interval"):
+        MessageDDQN("MlpPolicy", venv, buffer_size=100, target_update_interval=4)

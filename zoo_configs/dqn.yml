@@ -50,3 +50,7 @@ ct_dqn_baseline_1env:             # the first config (1 env copy, a gradient ste
   batch_size: 100
   train_freq: 2
   target_update_interval: 1000
+
+ct_dqn_baseline_dv10:             # beyond the paper, a diagnostic: wheel increments of 0.01 m/s
+  <<: *ct_dqn                     # (10 to full speed, the paper's 100), the rest unchanged
+  env_kwargs: {layout: baseline, dv: 0.01}

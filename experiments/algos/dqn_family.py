@@ -13,7 +13,7 @@ SB3's ``DQN.train`` computes its target inline, so :meth:`DoubleDQN.train` resta
 loop (same replay, loss, clipping and logging) with the target of :func:`double_q_target`.
 """
 
-import warnings
+import inspect
 from typing import Any
 
 import numpy as np
@@ -27,6 +27,17 @@ from stable_baselines3.common.type_aliases import ReplayBufferSamples
 from stable_baselines3.dqn.policies import DQNPolicy, QNetwork
 
 LOSSES = {"huber": F.smooth_l1_loss, "mse": F.mse_loss}
+DQN_DEFAULTS = {
+    name: p.default
+    for name, p in inspect.signature(DQN.__init__).parameters.items()
+    if p.default is not inspect.Parameter.empty and name != "_init_setup_model"
+}
+"""SB3 DQN's keyword defaults, read from its signature."""
+DQN_ONLY = (
+    "exploration_fraction", "exploration_initial_eps", "exploration_final_eps",
+    "target_update_interval", "max_grad_norm",
+)  # fmt: skip
+"""DQN's own arguments, which OffPolicyAlgorithm does not take."""
 
 
 def double_q_target(
@@ -220,27 +231,21 @@ class MessageDDQN(DoubleDQN):
     def __init__(
         self, policy, env, loss: str = "huber", exploration_hold: int = 1, **kwargs: Any
     ) -> None:
-        # DQN.__init__ insists on a Discrete action space; this is its body for MultiDiscrete.
         if loss not in LOSSES:
             raise ValueError(f"loss={loss!r} must be one of {sorted(LOSSES)}")
         self.loss = loss
         self._init_hold(exploration_hold)
         setup = kwargs.pop("_init_setup_model", True)
-        dqn_only = {
-            "exploration_fraction": 0.1, "exploration_initial_eps": 1.0,
-            "exploration_final_eps": 0.05, "target_update_interval": 10_000, "max_grad_norm": 10,
-        }  # fmt: skip
-        for key, default in dqn_only.items():
-            setattr(self, key, kwargs.pop(key, default))
-        defaults = {"learning_rate": 1e-4, "buffer_size": 1_000_000, "learning_starts": 100,
-                    "batch_size": 32, "tau": 1.0, "gamma": 0.99, "train_freq": 4,
-                    "gradient_steps": 1}  # fmt: skip
-        kwargs = {**defaults, **kwargs}
+        # DQN.__init__ asserts a Discrete action space; this is its body, with its defaults
+        # read from its signature so that they follow SB3's
+        defaults = {**DQN_DEFAULTS, **kwargs}
+        for key in DQN_ONLY:
+            setattr(self, key, defaults.pop(key))
         OffPolicyAlgorithm.__init__(
             self, policy if policy != "MlpPolicy" else FactoredDQNPolicy, env,
             action_noise=None, sde_support=False,
             supported_action_spaces=self.supported_action_spaces, support_multi_env=True,
-            **kwargs,
+            **defaults,
         )  # fmt: skip
         self._n_calls = 0
         self.exploration_rate = 0.0
@@ -262,8 +267,3 @@ class MessageDDQN(DoubleDQN):
             )
             loss = loss + LOSSES[self.loss](chosen, y)
         return loss
-
-    def _setup_model(self) -> None:
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            super()._setup_model()

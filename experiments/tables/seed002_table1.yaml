@@ -89,6 +89,29 @@ rows:
   paper_std:
     team_reward: 158.1
   trajectories: 0
+- row: '1. baseline, DQN: training seed 1'
+  experiment: ct_dqn_baseline
+  algo: dqn
+  agent: results/trained_agents/dqn/ct_dqn_baseline_2/ct_dqn_baseline.zip
+  trajectories: 0
+- row: '1. baseline, DQN: training seed 2'
+  experiment: ct_dqn_baseline
+  algo: dqn
+  agent: results/trained_agents/dqn/ct_dqn_baseline_3/ct_dqn_baseline.zip
+  trajectories: 0
+- row: '1. baseline, DQN: 3 training seeds'
+  experiment: ct_dqn_baseline
+  algo: dqn
+  agent: results/trained_agents/dqn/ct_dqn_baseline_1/ct_dqn_baseline.zip
+  pool:
+  - '1. baseline, DQN'
+  - '1. baseline, DQN: training seed 1'
+  - '1. baseline, DQN: training seed 2'
+  paper:
+    team_reward: -1787.7
+    failure: 0.0
+  paper_std:
+    team_reward: 158.1
 - row: 2. baseline, DDQN
   experiment: ct_ddqn_baseline
   algo: ddqn
@@ -99,6 +122,29 @@ rows:
   paper_std:
     team_reward: 404.0
   trajectories: 0
+- row: '2. baseline, DDQN: training seed 1'
+  experiment: ct_ddqn_baseline
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_baseline_2/ct_ddqn_baseline.zip
+  trajectories: 0
+- row: '2. baseline, DDQN: training seed 2'
+  experiment: ct_ddqn_baseline
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_baseline_3/ct_ddqn_baseline.zip
+  trajectories: 0
+- row: '2. baseline, DDQN: 3 training seeds'
+  experiment: ct_ddqn_baseline
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_baseline_1/ct_ddqn_baseline.zip
+  pool:
+  - '2. baseline, DDQN'
+  - '2. baseline, DDQN: training seed 1'
+  - '2. baseline, DDQN: training seed 2'
+  paper:
+    team_reward: -2219
+    failure: 0.0
+  paper_std:
+    team_reward: 404.0
 - row: 3. baseline, DDQN + horizon
   experiment: ct_ddqn_horizon_baseline
   algo: ddqn
@@ -119,6 +165,29 @@ rows:
   paper_std:
     team_reward: 1522.3
   trajectories: 0
+- row: '4. 2 obstacles, DDQN: training seed 1'
+  experiment: ct_ddqn_obstacles
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_obstacles_2/ct_ddqn_obstacles.zip
+  trajectories: 0
+- row: '4. 2 obstacles, DDQN: training seed 2'
+  experiment: ct_ddqn_obstacles
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_obstacles_3/ct_ddqn_obstacles.zip
+  trajectories: 0
+- row: '4. 2 obstacles, DDQN: 3 training seeds'
+  experiment: ct_ddqn_obstacles
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_obstacles_1/ct_ddqn_obstacles.zip
+  pool:
+  - '4. 2 obstacles, DDQN'
+  - '4. 2 obstacles, DDQN: training seed 1'
+  - '4. 2 obstacles, DDQN: training seed 2'
+  paper:
+    team_reward: -2187.8
+    failure: 0.032
+  paper_std:
+    team_reward: 1522.3
 - row: 5. 2 obstacles, DDQN + horizon
   experiment: ct_ddqn_horizon_obstacles
   algo: ddqn
@@ -153,6 +222,29 @@ rows:
   experiment: ct_ddqn_nonconvex
   algo: ddqn
   agent: results/trained_agents/ddqn/ct_ddqn_nonconvex_1/ct_ddqn_nonconvex.zip
+  paper:
+    team_reward: -4472.8
+    failure: 0.027
+  paper_std:
+    team_reward: 1180.0
+- row: '8. non-convex, DDQN: training seed 1'
+  experiment: ct_ddqn_nonconvex
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_nonconvex_2/ct_ddqn_nonconvex.zip
+  trajectories: 0
+- row: '8. non-convex, DDQN: training seed 2'
+  experiment: ct_ddqn_nonconvex
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_nonconvex_3/ct_ddqn_nonconvex.zip
+  trajectories: 0
+- row: '8. non-convex, DDQN: 3 training seeds'
+  experiment: ct_ddqn_nonconvex
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_nonconvex_1/ct_ddqn_nonconvex.zip
+  pool:
+  - '8. non-convex, DDQN'
+  - '8. non-convex, DDQN: training seed 1'
+  - '8. non-convex, DDQN: training seed 2'
   paper:
     team_reward: -4472.8
     failure: 0.027
