@@ -147,3 +147,24 @@ def test_held_switches_are_changes_that_last():
     np.testing.assert_array_equal(switch_steps(pick), [2, 3, 6])
     np.testing.assert_array_equal(switch_steps(pick, held=3), [3, 6])
     assert switches({"a": pick.tolist(), "b": [1, 1]}, held=4) == 1
+
+
+@pytest.mark.parametrize("algo", ["maddpg", "idrl"])
+def test_a_linear_learning_rate_schedule_decays_every_optimizer(algo):
+    from stable_baselines3.common.utils import LinearSchedule
+
+    venv = make_vec_env("idrl_navigation_v0", {"max_time": 2.0}, 1, 0)
+    schedule = LinearSchedule(1e-3, 0.0, 1.0)
+    if algo == "maddpg":
+        model = MADDPG("MlpPolicy", venv, n_agents=3, learning_starts=10, batch_size=16,
+                       learning_rate=schedule)  # fmt: skip
+        optimizers = [model.policy.optimizer, model.policy.actor_optimizer]
+    else:
+        model = IDRL("IDRLPolicy", venv, learning_starts=10, batch_size=16, learning_rate=schedule,
+                     policy_kwargs={"n_targets": 3, "n_beams": B})  # fmt: skip
+        p = model.policy
+        optimizers = [p.optimizer, p.critic_optimizer, p.actor_optimizer]
+    model.learn(120)
+    for optimizer in optimizers:  # the rate of the last update, near the end of the schedule
+        assert optimizer.param_groups[0]["lr"] < 0.3e-3
+    venv.close()

@@ -149,6 +149,7 @@ class IDRL(OffPolicyAlgorithm):
     def train(self, gradient_steps: int, batch_size: int = 100) -> None:
         self.policy.set_training_mode(True)
         p = self.policy
+        self._update_learning_rate([p.optimizer, p.critic_optimizer, p.actor_optimizer])
         ts_losses, ca_losses, actor_losses = [], [], []
         for _ in range(gradient_steps):
             data = self.replay_buffer.sample(batch_size, env=self._vec_normalize_env)

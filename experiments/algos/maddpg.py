@@ -262,6 +262,7 @@ class MADDPG(OffPolicyAlgorithm):
     def train(self, gradient_steps: int, batch_size: int = 100) -> None:
         self.policy.set_training_mode(True)
         p, n = self.policy, self.n_agents
+        self._update_learning_rate([p.optimizer, p.actor_optimizer])  # SB3's schedule
         d, a = self.observation_space.shape[0], self.action_space.shape[0]
         critic_losses, actor_losses = [], []
         for _ in range(gradient_steps):
