@@ -73,6 +73,13 @@ METRICS = (
 )  # fmt: skip
 DT = 0.1
 """One tick [s] (10 ticks/s, the authors' ARGoS setup)."""
+# the observation's components, in order (the module doc says how each is normalised)
+GOAL_DISTANCE, GOAL_ANGLE, WHEEL_LEFT, WHEEL_RIGHT = 0, 1, 2, 3
+OBJECT_DISTANCE, OBJECT_ANGLE, OBJECT_TO_GOAL = 4, 5, 6
+PROXIMITY = 7
+"""The first proximity reading; ``n_proximity`` of them, then the symbols heard."""
+SIGNED = (GOAL_ANGLE, WHEEL_LEFT, WHEEL_RIGHT, OBJECT_ANGLE)
+"""Components in [-1, 1]; the others are in [0, 1]."""
 N_SYMBOLS = 4
 WALL = 0.1
 
@@ -221,9 +228,11 @@ class CollectiveTransportEnv(ParallelEnv, EzPickle):
         self.scanner = RayScanner(angles, np.zeros((p.n_proximity, 2)), p.proximity_range)
         self.d_norm = float(np.hypot(2 * self.half[0], 2 * self.half[1]))
         self.n_heard = {"none": 0, "directed": 1, "undirected": 2}[p.comm]
-        obs_dim = 7 + p.n_proximity + N_SYMBOLS * self.n_heard
+        self.heard_at = PROXIMITY + p.n_proximity
+        """Where the symbols heard start in the observation."""
+        obs_dim = self.heard_at + N_SYMBOLS * self.n_heard
         low = np.full(obs_dim, 0.0, np.float32)
-        low[[1, 2, 3, 5]] = -1.0  # the angles and the wheel speeds are signed
+        low[list(SIGNED)] = -1.0
         self._observation_space = gymnasium.spaces.Box(low, np.ones(obs_dim, np.float32))
         self._action_space = (
             gymnasium.spaces.Discrete(9)
@@ -495,27 +504,33 @@ def heard_messages(symbols, n_heard, n_symbols):
 
 
 @njit(cache=True)
+def wrap(angle: float) -> float:
+    """The angle in [-pi, pi)."""
+    return (angle + math.pi) % (2 * math.pi) - math.pi
+
+
+@njit(cache=True)
 def observation(poses, centre, goal, wheels, proximity, heard, n_heard, v_max, prox_range, d_norm):
     """Per robot: goal distance and angle, wheels, object distance and angle, object-to-goal
     distance, proximity, messages (float32, normalised as the module says)."""
     n, n_prox = proximity.shape
-    obs = np.empty((n, 7 + n_prox + heard.shape[1] * (n_heard > 0)), dtype=np.float32)
+    obs = np.empty((n, PROXIMITY + n_prox + heard.shape[1] * (n_heard > 0)), dtype=np.float32)
     object_goal = math.hypot(goal[0] - centre[0], goal[1] - centre[1])
     for i in range(n):
         x, y, phi = poses[i, 0], poses[i, 1], poses[i, 2]
         gx, gy, ox, oy = goal[0] - x, goal[1] - y, centre[0] - x, centre[1] - y
-        obs[i, 0] = min(math.hypot(gx, gy) / d_norm, 1.0)
-        obs[i, 1] = ((math.atan2(gy, gx) - phi + math.pi) % (2 * math.pi) - math.pi) / math.pi
-        obs[i, 2] = wheels[i, 0] / v_max
-        obs[i, 3] = wheels[i, 1] / v_max
-        obs[i, 4] = min(math.hypot(ox, oy) / d_norm, 1.0)
-        obs[i, 5] = ((math.atan2(oy, ox) - phi + math.pi) % (2 * math.pi) - math.pi) / math.pi
-        obs[i, 6] = min(object_goal / d_norm, 1.0)
+        obs[i, GOAL_DISTANCE] = min(math.hypot(gx, gy) / d_norm, 1.0)
+        obs[i, GOAL_ANGLE] = wrap(math.atan2(gy, gx) - phi) / math.pi
+        obs[i, WHEEL_LEFT] = wheels[i, 0] / v_max
+        obs[i, WHEEL_RIGHT] = wheels[i, 1] / v_max
+        obs[i, OBJECT_DISTANCE] = min(math.hypot(ox, oy) / d_norm, 1.0)
+        obs[i, OBJECT_ANGLE] = wrap(math.atan2(oy, ox) - phi) / math.pi
+        obs[i, OBJECT_TO_GOAL] = min(object_goal / d_norm, 1.0)
         for k in range(n_prox):
-            obs[i, 7 + k] = proximity[i, k] / prox_range
+            obs[i, PROXIMITY + k] = proximity[i, k] / prox_range
         if n_heard > 0:
             for k in range(heard.shape[1]):
-                obs[i, 7 + n_prox + k] = heard[i, k]
+                obs[i, PROXIMITY + n_prox + k] = heard[i, k]
     return obs
 
 

@@ -142,10 +142,13 @@ class GrippedAssembly:
         p, b = self.params, self.body
         velocity = b.velocity
         v, w = drive_impulses(
-            (velocity.x, velocity.y), b.angular_velocity, b.angle, b.mass, b.moment,
-            self.wheel_offsets, self.wheel_headings, np.ravel(wheel_speeds),
-            self.robot_offsets, self.robot_headings, p.wheel_force, p.lateral_damping,
-            p.ground_force, p.ground_torque, dt, iterations, self.impulses,
+            velocity=(velocity.x, velocity.y), omega=b.angular_velocity, angle=b.angle,
+            mass=b.mass, moment=b.moment, wheel_offsets=self.wheel_offsets,
+            wheel_headings=self.wheel_headings, wheel_speeds=np.ravel(wheel_speeds),
+            robot_offsets=self.robot_offsets, robot_headings=self.robot_headings,
+            wheel_force=p.wheel_force, lateral_damping=p.lateral_damping,
+            ground_force=p.ground_force, ground_torque=p.ground_torque, dt=dt,
+            iterations=iterations, impulses=self.impulses,
         )  # fmt: skip
         b.velocity = (v[0], v[1])
         b.angular_velocity = w

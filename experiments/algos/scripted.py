@@ -14,6 +14,8 @@ import numpy as np
 from gymnasium import spaces
 from numba import njit
 
+from envs import collective_transport as ct
+
 
 class ScriptedController:
     """Base of the scripted controllers: saving, loading and an SB3-like ``predict``.
@@ -254,19 +256,21 @@ class TransportField(ScriptedController):
     def act(self, obs: np.ndarray) -> np.ndarray:
         s = self.settings
         n = s["n_proximity"]
-        bearing = obs[:, 1] * np.pi
+        bearing = obs[:, ct.GOAL_ANGLE] * np.pi
         field = np.stack([np.cos(bearing), np.sin(bearing)], axis=1)
-        ranges = obs[:, 7 : 7 + n] * s["proximity_range"]
+        ranges = obs[:, ct.PROXIMITY : ct.PROXIMITY + n] * s["proximity_range"]
         angles = 2 * np.pi * np.arange(n) / n
         push = np.where(ranges < s["influence"], s["k_rep"] * (s["influence"] - ranges), 0.0)
-        towards_object = np.abs(np.angle(np.exp(1j * (angles[None] - obs[:, 5:6] * np.pi))))
+        towards_object = np.abs(
+            np.angle(np.exp(1j * (angles[None] - obs[:, [ct.OBJECT_ANGLE]] * np.pi)))
+        )
         push[towards_object < np.radians(60)] = 0.0  # these rays see the gripped object
         # a sum per row, not a matrix product: BLAS would round differently for other batch
         # sizes, and an episode's actions must not depend on which episodes share its batch
         field -= (push[:, :, None] * np.stack([np.cos(angles), np.sin(angles)], axis=1)).sum(1)
         target = np.clip(field[:, 0], -1.0, 1.0)  # along the heading, as a share of v_max
         steps = [np.where(w < target - 0.005, 2, np.where(w > target + 0.005, 0, 1))
-                 for w in (obs[:, 2], obs[:, 3])]  # fmt: skip
+                 for w in (obs[:, ct.WHEEL_LEFT], obs[:, ct.WHEEL_RIGHT])]  # fmt: skip
         motion = 3 * steps[0] + steps[1]
         if s["multi_discrete"]:
             return np.stack([motion, np.zeros_like(motion)], axis=1)

@@ -28,6 +28,7 @@ import numpy as np
 import torch as th
 
 import envs
+from envs.collective_transport import GOAL_ANGLE, WHEEL_LEFT, WHEEL_RIGHT
 from experiments import cli
 from experiments.agents import load_model
 from experiments.config import ConfigError
@@ -44,14 +45,12 @@ GAMMAS = (0.995, 0.999, 0.99997)
 def role_action(obs: np.ndarray, deadband: float = 0.05) -> np.ndarray:
     """Per robot, the increments steering both wheels towards ``v_max cos(goal angle)``.
 
-    :param obs: the team's observations (n, d): goal angle / pi in column 1, the wheel
-        speeds / v_max in columns 2-3.
+    :param obs: the team's observations (n, d) (:mod:`envs.collective_transport`'s order).
     :param deadband: no change within this share of v_max of the target speed.
     """
-    target = np.cos(obs[:, 1] * np.pi)[:, None]
-    step = np.where(
-        obs[:, 2:4] < target - deadband, 2, np.where(obs[:, 2:4] > target + deadband, 0, 1)
-    )
+    target = np.cos(obs[:, GOAL_ANGLE] * np.pi)[:, None]
+    wheels = obs[:, [WHEEL_LEFT, WHEEL_RIGHT]]
+    step = np.where(wheels < target - deadband, 2, np.where(wheels > target + deadband, 0, 1))
     return 3 * step[:, 0] + step[:, 1]
 
 
