@@ -147,15 +147,15 @@ def test_slowest_agreeing_push_moves_the_object_at_its_speed():
 def test_messages_reach_exactly_the_named_neighbours_one_tick_later(comm, heard):
     env = envs.make("collective_transport_v0", comm=comm)
     obs, _ = env.reset(seed=0)
-    heard = env.heard_at
-    assert not obs["robot_0"][heard:].any()  # silent before the first message
+    first = env.heard_at
+    assert not obs["robot_0"][first:].any()  # silent before the first message
     symbols = {f"robot_{i}": i for i in range(4)}  # robot i sends symbol i
     obs, *_ = env.step({a: np.array([STAY, s]) for a, s in symbols.items()})
     for i, sources in heard.items():
-        got = obs[f"robot_{i}"][heard:].reshape(len(sources), 4)
+        got = obs[f"robot_{i}"][first:].reshape(len(sources), 4)
         assert got.argmax(axis=1).tolist() == sources and got.sum() == len(sources)
     obs, *_ = env.step({a: np.array([STAY, 0]) for a in symbols})
-    assert all(o[heard:].reshape(-1, 4)[:, 0].all() for o in obs.values())
+    assert all(o[first:].reshape(-1, 4)[:, 0].all() for o in obs.values())
 
 
 def test_message_bonus_rewards_symbols_that_predict_the_receivers_action():
