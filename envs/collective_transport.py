@@ -70,6 +70,8 @@ METRICS = (
            key="team_reward", per_episode=True),
     Metric("ticks", "time", False, "ticks to the goal, of the episodes that arrive",
            key="steps", per_episode=True, outcomes=("success",), unit_name="ticks"),
+    Metric("entered_v", "mean", False, "share of episodes whose object entered the V's "
+           "pocket (the triangle of its walls)", key="entered_v", per_episode=True, percent=True),
 )  # fmt: skip
 DT = 0.1
 """One tick [s] (10 ticks/s, the authors' ARGoS setup)."""
@@ -136,6 +138,14 @@ class TransportParams:
                 raise ValueError(f"{name}={getattr(self, name)!r} must be a whole number")
 
 
+def v_pocket(centre: np.ndarray, facing: float) -> np.ndarray:
+    """The V's pocket, the triangle of its apex and its two walls' open ends (3, 2)."""
+    rot = np.array([[math.cos(facing), -math.sin(facing)], [math.sin(facing), math.cos(facing)]])
+    h = math.sqrt(0.5)  # a wall's half-length (1 m) along +-45 degrees
+    corners = np.array([[h, 0.0], [-h, 0.7 + h], [-h, -0.7 - h]])
+    return centre + corners @ rot.T
+
+
 def v_walls(centre: np.ndarray, facing: float) -> list[np.ndarray]:
     """The V: two 0.1 x 2 m walls, apex towards ``facing`` [rad], mouth the other way.
 
@@ -161,8 +171,9 @@ class CollectiveTransportEnv(ParallelEnv, EzPickle):
     """Four robots gripping an object and carrying it to a goal (seed 002).
 
     Every robot's final ``info`` holds ``outcome`` (``success`` or ``timeout``),
-    ``steps`` (ticks), ``team_reward`` and ``contact_ticks`` (ticks the assembly touched
-    a wall or an obstacle).
+    ``steps`` (ticks), ``team_reward``, ``contact_ticks`` (ticks the assembly touched
+    a wall or an obstacle) and ``entered_v`` (1 when the object's centre was ever inside
+    the V's pocket, :func:`v_pocket`; 0 without a V).
 
     :param render_mode: None, ``"rgb_array"`` or ``"human"``.
     :param record_trajectories: put the object's and each robot's path and the arena
@@ -246,6 +257,8 @@ class CollectiveTransportEnv(ParallelEnv, EzPickle):
         self.last_motion = np.zeros(n, dtype=np.int64)
         self.mi_counts = np.full((N_SYMBOLS, 9), 1.0)  # (symbol, receiver's next action)
         self.steps, self.team_return, self.contact_ticks = 0, 0.0, 0
+        self.pocket: np.ndarray | None = None
+        self.entered_v = False
         self.paths: list[list] = []
         self.proximity = np.ones((n, p.n_proximity))
         self._was_reset = False
@@ -286,6 +299,7 @@ class CollectiveTransportEnv(ParallelEnv, EzPickle):
         self.sent[:] = -1
         self.last_motion[:] = 4  # "no change"
         self.steps, self.team_return, self.contact_ticks = 0, 0.0, 0
+        self.entered_v = self.pocket is not None and in_triangle(self.assembly.centre, self.pocket)
         self.agents = self.possible_agents[:]
         self._was_reset = True
         self.proximity = self._scan()
@@ -305,18 +319,22 @@ class CollectiveTransportEnv(ParallelEnv, EzPickle):
 
     def _layout(self, start: np.ndarray, options: dict) -> tuple[list, np.ndarray]:
         layout, rng = self.params.layout, self.np_random
+        self.pocket = None
         if "v" in options:
             x, y, facing = options["v"]
+            self.pocket = v_pocket(np.array([x, y]), facing)
             return v_walls(np.array([x, y]), facing), np.zeros((0, 3))
         if layout == "baseline":
             return [], np.zeros((0, 3))
         if layout == "obstacles":
             return [], np.array([[rng.uniform(-5, 0), rng.uniform(-4, 4), 0.5] for _ in range(2)])
         if layout in ("nonconvex", "nonconvex_narrow"):
+            self.pocket = v_pocket(np.zeros(2), 0.0)
             return v_walls(np.zeros(2), 0.0), np.zeros((0, 3))
         # nonconvex_random: on the start-goal line, 40 % to 75 % of the way, facing the start
         towards = self.goal - start[:2]
         centre = start[:2] + rng.uniform(0.4, 0.75) * towards
+        self.pocket = v_pocket(centre, math.atan2(towards[1], towards[0]))
         return v_walls(centre, math.atan2(towards[1], towards[0])), np.zeros((0, 3))
 
     # --- step --------------------------------------------------------------------------------
@@ -344,6 +362,8 @@ class CollectiveTransportEnv(ParallelEnv, EzPickle):
         self.steps += 1
         if self._touching():
             self.contact_ticks += 1
+        if self.pocket is not None and not self.entered_v:
+            self.entered_v = in_triangle(after, self.pocket)
         success = np.hypot(*(after - self.goal)) < p.goal_radius
         timeout = not success and self.steps >= self.max_steps
         reward = 0.0 if success else reward_tick(before, after, self.goal, p.r_tick, p.w_align)
@@ -406,6 +426,7 @@ class CollectiveTransportEnv(ParallelEnv, EzPickle):
             "steps": self.steps,
             "team_reward": self.team_return,
             "contact_ticks": self.contact_ticks,
+            "entered_v": float(self.entered_v),
         }
         if self.record_trajectories:
             info.update(
@@ -501,6 +522,15 @@ def heard_messages(symbols, n_heard, n_symbols):
             source = (i + 1) % n if n_heard == 1 or k == 1 else (i - 1) % n
             out[i, k * n_symbols + symbols[source]] = 1.0
     return out
+
+
+def in_triangle(point: np.ndarray, triangle: np.ndarray) -> bool:
+    """Whether ``point`` lies inside ``triangle`` (3, 2), either orientation."""
+    signs = []
+    for k in range(3):
+        (ax, ay), (bx, by) = triangle[(k + 1) % 3] - triangle[k], point - triangle[k]
+        signs.append(np.sign(ax * by - ay * bx))
+    return bool(all(x >= 0 for x in signs) or all(x <= 0 for x in signs))
 
 
 @njit(cache=True)

@@ -56,6 +56,24 @@ def test_nothing_tunnels_into_the_v():
     assert env.assembly.centre[0] < 0.5  # stopped by the V
 
 
+def test_entering_the_vs_pocket_is_recorded_in_the_final_info():
+    env = envs.make("collective_transport_v0", layout="nonconvex", max_steps=400)
+    env.reset(seed=0, options={"start": (-3.0, 0.0, math.pi / 4)})  # in front of the mouth
+    push = {"robot_0": BACKWARD, "robot_1": FORWARD, "robot_2": FORWARD, "robot_3": BACKWARD}
+    while env.agents:
+        *_, info = env.step(push)
+    assert info["robot_0"]["entered_v"] == 1.0
+    env.reset(seed=0, options={"start": (-3.0, 3.5, 0.0)})  # beside the V, standing still
+    while env.agents:
+        *_, info = env.step(dict.fromkeys(env.agents, STAY))
+    assert info["robot_0"]["entered_v"] == 0.0
+    baseline = envs.make("collective_transport_v0", max_steps=5)
+    baseline.reset(seed=0)
+    while baseline.agents:
+        *_, info = baseline.step(dict.fromkeys(baseline.agents, FORWARD))
+    assert info["robot_0"]["entered_v"] == 0.0
+
+
 def _circle_polygon_depth(centre, r, polygon) -> float:
     """How deep a circle reaches into a convex polygon [m] (0 when apart)."""
     edges = np.roll(polygon, -1, axis=0) - polygon

@@ -7,6 +7,7 @@ metrics:
 - failure
 - success
 - ticks
+- entered_v
 n_episodes: 100
 n_parallel: 100
 trajectories: 3
