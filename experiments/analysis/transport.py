@@ -40,6 +40,8 @@ EPSILONS = (1.0, 0.3, 0.1, 0.01)
 """Exploration rates of the agent's epsilon-greedy policy in the reach measurement."""
 GAMMAS = (0.995, 0.999, 0.99997)
 """Ours, the middle way, the paper's."""
+MAX_CHECKPOINTS = 10
+"""Checkpoints of a run shown in the Q-value table."""
 
 
 def role_action(obs: np.ndarray, deadband: float = 0.05) -> np.ndarray:
@@ -144,13 +146,17 @@ def held_rows(env, seed: int) -> list[str]:
     return lines
 
 
-def checkpoints(run: Path) -> list[tuple[int, Path]]:
-    found = [
+def checkpoints(run: Path, most: int = MAX_CHECKPOINTS) -> list[tuple[int, Path]]:
+    """At most ``most`` of the run's checkpoints ``(steps, path)``, evenly spaced, the last kept."""
+    pattern = re.compile(r"rl_model_(\d+)_steps\.zip")
+    found = sorted(
         (int(m.group(1)), f)
         for f in run.glob("rl_model_*_steps.zip")
-        if (m := re.fullmatch(r"rl_model_(\d+)_steps\.zip", f.name))
-    ]
-    return sorted(found)
+        if (m := pattern.fullmatch(f.name))
+    )
+    if len(found) <= most:
+        return found
+    return [found[k] for k in np.linspace(0, len(found) - 1, most).round().astype(int)]
 
 
 def q_rows(algo: str, agents: list[tuple[str, object]], start_obs: np.ndarray) -> list[str]:
