@@ -11,13 +11,14 @@ TRIALS ?= 40
 FOLDER ?= logs
 ARGS ?=
 
-.PHONY: help venv test test-all test-rllib maddpg-check lint format train train-table ship enjoy reproduce-table visibility time-loss transport-diagnosis gifs bench tune clean
+.PHONY: help venv test test-all test-rllib maddpg-check lint format train train-table ship enjoy reproduce-table select-checkpoint visibility time-loss transport-diagnosis gifs bench tune clean
 
 help:
 	@echo "make test              run the test suite (fast; slow training checks: make test-all)"
 	@echo "make reproduce-table   evaluate the shipped agents, write results/tables and figures"
 	@echo "make train EXP=...     train one experiment of zoo_configs/$(ALGO).yml into $(FOLDER)/"
 	@echo "make train-table TABLE=...   train every row of experiments/tables/<TABLE>.yaml"
+	@echo "make select-checkpoint ALGO=... EXP=... RUN=logs/<algo>/<exp>_<N>   its best checkpoint"
 	@echo "make ship RUN=logs/<algo>/<exp>_<N> [SHIP_AS=<exp>_<M>]   copy a run into results/trained_agents"
 	@echo "make enjoy EXP=...     run a shipped agent and write a GIF to results/figures/"
 	@echo "make gifs              a GIF of every shipped agent (results/figures/<exp>.gif)"
@@ -69,14 +70,21 @@ train: $(STAMP)
 train-table: $(STAMP)
 	$(PY) -m experiments.train_table --table $(TABLE) -f $(FOLDER) $(ARGS)
 
-# A shipped agent is its run folder without the checkpoints (kept small); a run that
+# The run's best checkpoint on validation episodes (its training seed + 10000), as
+# EvalCallback would keep it: <run>/best_model.zip and <run>/checkpoint_selection.yml
+LAST ?= 20
+select-checkpoint: $(STAMP)
+	$(PY) -m experiments.select_checkpoint --algo $(ALGO) --env $(EXP) --run $(RUN) --last $(LAST) $(ARGS)
+
+# A shipped agent is its run folder without the checkpoints (kept small; best_model.zip,
+# EvalCallback's or select-checkpoint's, is kept); a run that
 # stopped early (train_info.yml: completed: false) is refused.
 ship:
 	test -f $(RUN)/train_info.yml
 	@if grep -q "^completed: false" $(RUN)/train_info.yml; then \
 	  echo "error: $(RUN) did not complete ($$(grep stopped_by $(RUN)/train_info.yml)); resume it with -i"; exit 1; fi
 	d=results/trained_agents/$$(basename $$(dirname $(RUN)))/$(or $(SHIP_AS),$$(basename $(RUN))); \
-	  mkdir -p $$d && cp -r $$(ls -d $(RUN)/* | grep -v -e rl_model_ -e best_model) $$d/ && echo "shipped $$d"
+	  mkdir -p $$d && cp -r $$(ls -d $(RUN)/* | grep -v -e rl_model_) $$d/ && echo "shipped $$d"
 
 enjoy: $(STAMP)
 	$(PY) -m experiments.enjoy --algo $(ALGO) --env $(EXP) $(ARGS)
