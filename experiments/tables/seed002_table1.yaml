@@ -35,14 +35,14 @@ curves:
 claims:
 - claim: DDQN learns more stably than DQN (Figs. 4-5)
   metric: team_reward
-  a: 2. baseline, DDQN
-  b: 1. baseline, DQN
+  a: '2. baseline, DDQN: 3 training seeds'
+  b: '1. baseline, DQN: 3 training seeds'
   holds_if: a <= b
   stat: training_std
 - claim: at test, DQN's team reward varies less than DDQN's on the baseline (the paper's surprise)
   metric: team_reward
-  a: 1. baseline, DQN
-  b: 2. baseline, DDQN
+  a: '1. baseline, DQN: 3 training seeds'
+  b: '2. baseline, DDQN: 3 training seeds'
   holds_if: a <= b
   stat: std
 - claim: DQN fails to learn with 2 obstacles (half of its test episodes or more fail)
@@ -51,9 +51,17 @@ claims:
   holds_if: a >= 0.5
 - claim: DDQN fails less than DQN with 2 obstacles
   metric: failure
-  a: 4. 2 obstacles, DDQN
+  a: '4. 2 obstacles, DDQN: 3 training seeds'
   b: 'check: 2 obstacles, DQN (the paper: DQN fails to learn here)'
   holds_if: a better than b
+- claim: DDQN brings the object home past the V in most episodes (the paper's 2.7% failure)
+  metric: failure
+  a: '8. non-convex, DDQN: 3 training seeds'
+  holds_if: a <= 0.5
+- claim: the non-convex DDQN goes round the V rather than into its pocket
+  metric: entered_v
+  a: '8. non-convex, DDQN: 3 training seeds'
+  holds_if: a <= 0.1
 - claim: directed messages do not help (2 obstacles)
   metric: failure
   a: 6. 2 obstacles, DDQN + horizon, directed (right) messages
@@ -83,7 +91,7 @@ rows:
 - row: 1. baseline, DQN
   experiment: ct_dqn_baseline
   algo: dqn
-  agent: results/trained_agents/dqn/ct_dqn_baseline_1/ct_dqn_baseline.zip
+  agent: results/trained_agents/dqn/ct_dqn_baseline_1/best_model.zip
   paper:
     team_reward: -1787.7
     failure: 0.0
@@ -93,17 +101,17 @@ rows:
 - row: '1. baseline, DQN: training seed 1'
   experiment: ct_dqn_baseline
   algo: dqn
-  agent: results/trained_agents/dqn/ct_dqn_baseline_2/ct_dqn_baseline.zip
+  agent: results/trained_agents/dqn/ct_dqn_baseline_2/best_model.zip
   trajectories: 0
 - row: '1. baseline, DQN: training seed 2'
   experiment: ct_dqn_baseline
   algo: dqn
-  agent: results/trained_agents/dqn/ct_dqn_baseline_3/ct_dqn_baseline.zip
+  agent: results/trained_agents/dqn/ct_dqn_baseline_3/best_model.zip
   trajectories: 0
 - row: '1. baseline, DQN: 3 training seeds'
   experiment: ct_dqn_baseline
   algo: dqn
-  agent: results/trained_agents/dqn/ct_dqn_baseline_1/ct_dqn_baseline.zip
+  agent: results/trained_agents/dqn/ct_dqn_baseline_1/best_model.zip
   pool:
   - '1. baseline, DQN'
   - '1. baseline, DQN: training seed 1'
@@ -113,10 +121,15 @@ rows:
     failure: 0.0
   paper_std:
     team_reward: 158.1
+- row: '1. baseline, DQN: training seed 0, the final model (not the best checkpoint)'
+  experiment: ct_dqn_baseline
+  algo: dqn
+  agent: results/trained_agents/dqn/ct_dqn_baseline_1/ct_dqn_baseline.zip
+  trajectories: 0
 - row: 2. baseline, DDQN
   experiment: ct_ddqn_baseline
   algo: ddqn
-  agent: results/trained_agents/ddqn/ct_ddqn_baseline_1/ct_ddqn_baseline.zip
+  agent: results/trained_agents/ddqn/ct_ddqn_baseline_1/best_model.zip
   paper:
     team_reward: -2219
     failure: 0.0
@@ -126,17 +139,17 @@ rows:
 - row: '2. baseline, DDQN: training seed 1'
   experiment: ct_ddqn_baseline
   algo: ddqn
-  agent: results/trained_agents/ddqn/ct_ddqn_baseline_2/ct_ddqn_baseline.zip
+  agent: results/trained_agents/ddqn/ct_ddqn_baseline_2/best_model.zip
   trajectories: 0
 - row: '2. baseline, DDQN: training seed 2'
   experiment: ct_ddqn_baseline
   algo: ddqn
-  agent: results/trained_agents/ddqn/ct_ddqn_baseline_3/ct_ddqn_baseline.zip
+  agent: results/trained_agents/ddqn/ct_ddqn_baseline_3/best_model.zip
   trajectories: 0
 - row: '2. baseline, DDQN: 3 training seeds'
   experiment: ct_ddqn_baseline
   algo: ddqn
-  agent: results/trained_agents/ddqn/ct_ddqn_baseline_1/ct_ddqn_baseline.zip
+  agent: results/trained_agents/ddqn/ct_ddqn_baseline_1/best_model.zip
   pool:
   - '2. baseline, DDQN'
   - '2. baseline, DDQN: training seed 1'
@@ -146,6 +159,11 @@ rows:
     failure: 0.0
   paper_std:
     team_reward: 404.0
+- row: '2. baseline, DDQN: training seed 0, the final model (not the best checkpoint)'
+  experiment: ct_ddqn_baseline
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_baseline_1/ct_ddqn_baseline.zip
+  trajectories: 0
 - row: 3. baseline, DDQN + horizon
   experiment: ct_ddqn_horizon_baseline
   algo: ddqn
@@ -159,7 +177,7 @@ rows:
 - row: 4. 2 obstacles, DDQN
   experiment: ct_ddqn_obstacles
   algo: ddqn
-  agent: results/trained_agents/ddqn/ct_ddqn_obstacles_1/ct_ddqn_obstacles.zip
+  agent: results/trained_agents/ddqn/ct_ddqn_obstacles_1/best_model.zip
   paper:
     team_reward: -2187.8
     failure: 0.032
@@ -169,17 +187,17 @@ rows:
 - row: '4. 2 obstacles, DDQN: training seed 1'
   experiment: ct_ddqn_obstacles
   algo: ddqn
-  agent: results/trained_agents/ddqn/ct_ddqn_obstacles_2/ct_ddqn_obstacles.zip
+  agent: results/trained_agents/ddqn/ct_ddqn_obstacles_2/best_model.zip
   trajectories: 0
 - row: '4. 2 obstacles, DDQN: training seed 2'
   experiment: ct_ddqn_obstacles
   algo: ddqn
-  agent: results/trained_agents/ddqn/ct_ddqn_obstacles_3/ct_ddqn_obstacles.zip
+  agent: results/trained_agents/ddqn/ct_ddqn_obstacles_3/best_model.zip
   trajectories: 0
 - row: '4. 2 obstacles, DDQN: 3 training seeds'
   experiment: ct_ddqn_obstacles
   algo: ddqn
-  agent: results/trained_agents/ddqn/ct_ddqn_obstacles_1/ct_ddqn_obstacles.zip
+  agent: results/trained_agents/ddqn/ct_ddqn_obstacles_1/best_model.zip
   pool:
   - '4. 2 obstacles, DDQN'
   - '4. 2 obstacles, DDQN: training seed 1'
@@ -222,7 +240,7 @@ rows:
 - row: 8. non-convex, DDQN
   experiment: ct_ddqn_nonconvex
   algo: ddqn
-  agent: results/trained_agents/ddqn/ct_ddqn_nonconvex_1/ct_ddqn_nonconvex.zip
+  agent: results/trained_agents/ddqn/ct_ddqn_nonconvex_1/best_model.zip
   paper:
     team_reward: -4472.8
     failure: 0.027
@@ -231,17 +249,17 @@ rows:
 - row: '8. non-convex, DDQN: training seed 1'
   experiment: ct_ddqn_nonconvex
   algo: ddqn
-  agent: results/trained_agents/ddqn/ct_ddqn_nonconvex_2/ct_ddqn_nonconvex.zip
+  agent: results/trained_agents/ddqn/ct_ddqn_nonconvex_2/best_model.zip
   trajectories: 0
 - row: '8. non-convex, DDQN: training seed 2'
   experiment: ct_ddqn_nonconvex
   algo: ddqn
-  agent: results/trained_agents/ddqn/ct_ddqn_nonconvex_3/ct_ddqn_nonconvex.zip
+  agent: results/trained_agents/ddqn/ct_ddqn_nonconvex_3/best_model.zip
   trajectories: 0
 - row: '8. non-convex, DDQN: 3 training seeds'
   experiment: ct_ddqn_nonconvex
   algo: ddqn
-  agent: results/trained_agents/ddqn/ct_ddqn_nonconvex_1/ct_ddqn_nonconvex.zip
+  agent: results/trained_agents/ddqn/ct_ddqn_nonconvex_1/best_model.zip
   pool:
   - '8. non-convex, DDQN'
   - '8. non-convex, DDQN: training seed 1'
