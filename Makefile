@@ -141,12 +141,16 @@ tune: $(STAMP)
 SHIPPED := ppo:nav_circle3_fig6_1 ppo:nav_circle1_empty ppo:nav_car1_corridor ppo:nav_car2_random \
 	ppo:nav_circle4_difficult td3:oa_td3_random idrl:idrl_small
 SAMPLED := ppo:cov_fig4 ppo:cov_random
-# seed 002's episodes run to 4500 ticks: every 10th frame
-LONG := transport_field:ct_field_nonconvex ddqn:ct_ddqn_nonconvex
+# seed 002's episodes run to 4500 ticks: every 10th frame; its learners play their best
+# checkpoint of training seed 0 (make select-checkpoint)
+LONG := transport_field:ct_field_nonconvex
+BEST := dqn:ct_dqn_baseline ddqn:ct_ddqn_obstacles ddqn:ct_ddqn_nonconvex
 gifs: $(STAMP)
 	for e in $(SHIPPED); do $(PY) -m experiments.enjoy --algo $${e%%:*} --env $${e#*:} || exit 1; done
 	for e in $(SAMPLED); do $(PY) -m experiments.enjoy --algo $${e%%:*} --env $${e#*:} --stochastic || exit 1; done
 	for e in $(LONG); do $(PY) -m experiments.enjoy --algo $${e%%:*} --env $${e#*:} --every 10 || exit 1; done
+	for e in $(BEST); do a=$${e%%:*}; x=$${e#*:}; $(PY) -m experiments.enjoy --algo $$a --env $$x \
+	  --model results/trained_agents/$$a/$${x}_1/best_model.zip --every 10 || exit 1; done
 
 bench: $(STAMP)
 	$(PY) -m experiments.bench $(ARGS)
