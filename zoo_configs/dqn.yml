@@ -12,10 +12,12 @@
 #   32 a step here). Each copy lets the Q-values grow by one factor gamma, as in value
 #   iteration, so they reach their scale slowly (mean Q at the start state -95 after 2M
 #   agent-steps) and the early targets are nearly the immediate reward, the direction
-#   term cos(alpha) the team can learn from. Copied every 4000 agent-steps instead, Q
-#   reached -281 by 1.2M, the greedy robots all chose one action (whose forces cancel)
-#   and 0 of 112 training episodes arrived in 2.0M agent-steps (the 32,000 run: its first
-#   success in episode 40, 0.7M). make transport-diagnosis prints these Q-values;
+#   term cos(alpha) the team can learn from. Copied every 4000 agent-steps instead
+#   (make train ALGO=dqn EXP=ct_dqn_baseline ARGS="-n 4000000 -params
+#   target_update_interval:4000 exploration_fraction:0.3"), Q reached -281 by 1.2M, the
+#   greedy robots all chose one action (whose forces cancel) and none of 112 training
+#   episodes arrived in 2.0M agent-steps, where the copy every 32,000 had its first
+#   arrival in episode 40 (0.7M). make transport-diagnosis prints these Q-values;
 # - epsilon from 1 to 0.01 over the first 1.2M agent-steps (15% of 8M);
 # - buffer 1e6 transitions (about 55 episodes of the four robots; 1e5 held 5.5).
 # The shared network sees each robot's own observation (parameter sharing).
