@@ -1,7 +1,7 @@
 """``collective_transport_v0``: four robots carry a heavy object past a V-shaped trap (seed 002).
 
 "Multi-agent reinforcement learning for non-convex obstacle navigation in collective
-transport" (seed 002), set up after the authors' public ARGoS code (REFERENCE.md):
+transport" (seed 002), set up after the authors' public ARGoS code (docs/sources/seed002.md):
 a 20 x 10 m arena (walls at +-9.9 / +-4.9 m), 10 ticks/s, at most 4500 ticks; four
 robots of radius 0.085 m gripping an object (r 0.5 m, 100 kg) 0.6 m from its centre,
 evenly spaced and facing it; the object starts at x in [-9.1, -5.9] and must come
@@ -12,7 +12,7 @@ Per robot and tick:
 - action: one of 9 wheel-speed increments, {-dv, 0, +dv} for each wheel (``3 i + j``: left
   ``i``, right ``j``), the speeds clipped to [-v_max, v_max]; with messages the action is
   ``MultiDiscrete([9, 4])``, the second part the symbol it sends;
-- observation (REFERENCE.md's list): goal distance and angle (robot frame), left and right
+- observation (the authors' list, docs/sources/seed002.md): goal distance and angle (robot frame), left and right
   wheel speeds, object distance and angle, object-to-goal distance, 24 proximity readings
   (range 1 m, 1 = nothing seen), then the symbols received at t-1, one-hot (zeros before
   the first). Distances are divided by the arena's diagonal, angles by pi, speeds by v_max;

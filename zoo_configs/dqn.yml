@@ -1,5 +1,5 @@
 # DQN for seed 002 (collective transport), off the shelf from SB3, in the RL Zoo format.
-# REFERENCE.md (the authors' code): MLP 64-128, ReLU, RMSprop, lr 1e-4, epsilon 1 -> 0.01,
+# The authors' code (docs/sources/seed002.md): MLP 64-128, ReLU, RMSprop, lr 1e-4, epsilon 1 -> 0.01,
 # batch 100, buffer 1e5, the target copied every 1000 steps. Ours where it differs:
 # - gamma 0.995, not 0.99997 (values of -2 a tick over a 33,000-tick horizon, -66,000,
 #   swamp the differences the team must learn; 0.995 looks 200 ticks = 20 s ahead);

@@ -42,7 +42,7 @@ from numba import njit
 
 @dataclass(frozen=True)
 class GripParams:
-    """Geometry and drive of robots gripping an object (seed 002 / REFERENCE.md).
+    """Geometry and drive of robots gripping an object (seed 002, docs/sources/seed002.md).
 
     :param n_robots: robots, evenly spaced round the object, facing its centre.
     :param robot_radius: a robot's radius [m] (0.085, the foot-bot).
