@@ -12,7 +12,7 @@ Per robot and tick:
 - action: one of 9 wheel-speed increments, {-dv, 0, +dv} for each wheel (``3 i + j``: left
   ``i``, right ``j``), the speeds clipped to [-v_max, v_max]; with messages the action is
   ``MultiDiscrete([9, 4])``, the second part the symbol it sends;
-- observation (the authors' list, docs/sources/seed002.md): goal distance and angle (robot frame), left and right
+- observation (the authors' list): goal distance and angle (robot frame), left and right
   wheel speeds, object distance and angle, object-to-goal distance, 24 proximity readings
   (range 1 m, 1 = nothing seen), then the symbols received at t-1, one-hot (zeros before
   the first). Distances are divided by the arena's diagonal, angles by pi, speeds by v_max;
