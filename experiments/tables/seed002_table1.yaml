@@ -309,9 +309,10 @@ rows:
     team_reward: 3795.6
   trajectories: 0
 - row: 'check: 2 obstacles, DQN (the paper: DQN fails to learn here)'
+  n_episodes: 50
   experiment: ct_dqn_obstacles
   algo: dqn
-  agent: results/trained_agents/dqn/ct_dqn_obstacles_1/best_model.zip
+  agent: results/trained_agents/dqn/ct_dqn_obstacles_1/ct_dqn_obstacles.zip
 - row: 'beyond: 2 obstacles, DDQN with SB3''s 5-step returns'
   n_episodes: 50
   experiment: ct_ddqn_nstep_obstacles
