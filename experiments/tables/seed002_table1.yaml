@@ -89,6 +89,7 @@ claims:
   holds_if: a better than b
 rows:
 - row: 1. baseline, DQN
+  curve_label: ct_dqn_baseline, seed 0
   experiment: ct_dqn_baseline
   algo: dqn
   agent: results/trained_agents/dqn/ct_dqn_baseline_1/best_model.zip
@@ -99,11 +100,13 @@ rows:
     team_reward: 158.1
   trajectories: 0
 - row: '1. baseline, DQN: training seed 1'
+  curve_label: ct_dqn_baseline, seed 1
   experiment: ct_dqn_baseline
   algo: dqn
   agent: results/trained_agents/dqn/ct_dqn_baseline_2/best_model.zip
   trajectories: 0
 - row: '1. baseline, DQN: training seed 2'
+  curve_label: ct_dqn_baseline, seed 2
   experiment: ct_dqn_baseline
   algo: dqn
   agent: results/trained_agents/dqn/ct_dqn_baseline_3/best_model.zip
@@ -128,6 +131,7 @@ rows:
   agent: results/trained_agents/dqn/ct_dqn_baseline_1/ct_dqn_baseline.zip
   trajectories: 0
 - row: 2. baseline, DDQN
+  curve_label: ct_ddqn_baseline, seed 0
   experiment: ct_ddqn_baseline
   algo: ddqn
   agent: results/trained_agents/ddqn/ct_ddqn_baseline_1/best_model.zip
@@ -138,11 +142,13 @@ rows:
     team_reward: 404.0
   trajectories: 0
 - row: '2. baseline, DDQN: training seed 1'
+  curve_label: ct_ddqn_baseline, seed 1
   experiment: ct_ddqn_baseline
   algo: ddqn
   agent: results/trained_agents/ddqn/ct_ddqn_baseline_2/best_model.zip
   trajectories: 0
 - row: '2. baseline, DDQN: training seed 2'
+  curve_label: ct_ddqn_baseline, seed 2
   experiment: ct_ddqn_baseline
   algo: ddqn
   agent: results/trained_agents/ddqn/ct_ddqn_baseline_3/best_model.zip
@@ -178,6 +184,7 @@ rows:
     team_reward: 163.9
   trajectories: 0
 - row: 4. 2 obstacles, DDQN
+  curve_label: ct_ddqn_obstacles, seed 0
   experiment: ct_ddqn_obstacles
   algo: ddqn
   agent: results/trained_agents/ddqn/ct_ddqn_obstacles_1/best_model.zip
@@ -188,11 +195,13 @@ rows:
     team_reward: 1522.3
   trajectories: 0
 - row: '4. 2 obstacles, DDQN: training seed 1'
+  curve_label: ct_ddqn_obstacles, seed 1
   experiment: ct_ddqn_obstacles
   algo: ddqn
   agent: results/trained_agents/ddqn/ct_ddqn_obstacles_2/best_model.zip
   trajectories: 0
 - row: '4. 2 obstacles, DDQN: training seed 2'
+  curve_label: ct_ddqn_obstacles, seed 2
   experiment: ct_ddqn_obstacles
   algo: ddqn
   agent: results/trained_agents/ddqn/ct_ddqn_obstacles_3/best_model.zip
@@ -244,6 +253,7 @@ rows:
     team_reward: 1842.5
   trajectories: 0
 - row: 8. non-convex, DDQN
+  curve_label: ct_ddqn_nonconvex, seed 0
   experiment: ct_ddqn_nonconvex
   algo: ddqn
   agent: results/trained_agents/ddqn/ct_ddqn_nonconvex_1/best_model.zip
@@ -253,11 +263,13 @@ rows:
   paper_std:
     team_reward: 1180.0
 - row: '8. non-convex, DDQN: training seed 1'
+  curve_label: ct_ddqn_nonconvex, seed 1
   experiment: ct_ddqn_nonconvex
   algo: ddqn
   agent: results/trained_agents/ddqn/ct_ddqn_nonconvex_2/best_model.zip
   trajectories: 0
 - row: '8. non-convex, DDQN: training seed 2'
+  curve_label: ct_ddqn_nonconvex, seed 2
   experiment: ct_ddqn_nonconvex
   algo: ddqn
   agent: results/trained_agents/ddqn/ct_ddqn_nonconvex_3/best_model.zip
