@@ -365,26 +365,48 @@ rows:
   agent: results/trained_agents/transport_field/ct_field_nonconvex_1/ct_field_nonconvex.zip
   n_episodes: 200
 notes: >-
-  Training budget, shortened alike for every learning row: 0.5M agent-steps, i.e. 125,000
-  ticks of the four-robot team (28 episodes at the 4500-tick limit), against the paper's
-  1000 training episodes of up to 4500 ticks. We first gave every row 1.5M agent-steps
-  (an hour's share of this machine); the first row trained so (the check row at 1.5M)
-  never moved the object under its greedy policy (-2 a tick, -8998 an episode: standing
-  still is a local optimum of -2 + cos when a single action changes a wheel by 0.001 m/s),
-  so the session's hours went to the other studies and every row here got a third of it.
-  Tried: the 1.5M budget (check row); held random actions (exploration_hold=100,
-  DoubleDQN) for 300k agent-steps: no motion either. Not tried: the paper's gamma 0.99997
-  (ours 0.995) and its full 1000 episodes (about 12 hours a row here). Evaluation: 100 seeded test episodes a learned row and 200 a scripted row (the paper:
-  1000); an agent that never arrives plays every episode to 4500 ticks, and the
-  learners' team rewards hardly vary (every episode fails; the standard deviation over
-  episodes is 0 to 63 in about -9000), so the 200 a row of earlier runs bought little:
-  100 keeps make reproduce-table within its 15 minutes. A failed episode is a timeout (the object
-  not within 2 m of the goal after 4500 ticks). The DQN rows use SB3's DQN; the DDQN rows
-  its subclass experiments/algos/dqn_family.py (the online network picks the next action,
-  the target network values it); horizon learning samples runs of 10 consecutive
-  transitions from random starts, never across an episode's end; the message rows add a
-  second Double DQN head choosing the symbol. The mutual-information row (beyond) pays the
-  sender the pointwise mutual information between its symbol and the receiver's next
-  motion action (weight in zoo_configs/message_ddqn.yml). The scripted potential-field
-  rows show what the physics allows. Where a learner stands still, the claims below are
-  checked on agents that did not learn the task.
+  What changed for this table (issue 15). Two defects of the env were fixed first, each
+  with a test: the drive solve now warm-starts from the last tick's impulses (before,
+  its 20 cold Gauss-Seidel sweeps never reached the 25 N of ground friction when the
+  wheels asked for 0.001 m/s, so a slow but feasible push moved nothing; now the rear
+  robot at +0.001 m/s and the front one at -0.001 m/s move the object at 0.001 m/s), and
+  the timeout tick pays the normal reward instead of 0. With the warm start, uniform
+  random actions move the object 3.66 m in a test episode, 2.59 m of it towards the goal
+  (make transport-diagnosis, 5 episodes; the issue measured 0.35 m in 1500 ticks before). The DQN family's config (zoo_configs/dqn.yml, ddqn.yml,
+  message_ddqn.yml) became: 8 env copies stepped together, one gradient step of batch 256
+  per step (32 robot transitions), buffer 1e6, epsilon 1 -> 0.01 over the first 1.2M
+  agent-steps, the target copied every 1000 gradient steps (the authors' "every 1000
+  steps"), 8M agent-steps (about 500 training episodes, half the paper's 1000; 17-20
+  minutes a row on this machine). The diagnosis behind the target interval: each copy of
+  the target lets the Q-values grow by one factor gamma, so with copies every 1000
+  gradient steps their scale grows slowly (mean Q at the start state -14 after 0.2M
+  agent-steps, -95 after 2M, -160 after 8M) and the early targets are nearly the
+  immediate reward, whose direction term cos(alpha) is what the team can learn first;
+  with copies every 125 gradient steps Q reached -281 by 1.2M agent-steps, the greedy
+  robots all chose one action (every shared action cancels: the held-actions table of
+  the diagnosis) and none of 112 training episodes arrived in 2M agent-steps (the
+  command is in zoo_configs/dqn.yml). Kept from
+  the paper: its action (+-0.001 m/s increments of a wheel speed capped at 0.1 m/s, the
+  summary's units read as cm/s), its network (64-128, RMSprop, lr 1e-4), its reward;
+  ours: gamma 0.995 (the paper's 0.99997 makes the values -66,000-scale), SB3's Huber
+  loss. The paper tested "the best models learned from each" training: our learned rows
+  test the checkpoint (saved every 200k agent-steps) with the best mean team reward on 10
+  validation episodes among the last 20 (make select-checkpoint; the episodes are seeded
+  from the training seed + 10000, never a test seed); rows 1 and 2 also show seed 0's
+  final model. Rows 1, 2, 4 and 8 are trained from 3 training seeds (0, 1, 2); their
+  pooled row gives each seed's value, the mean and the range, and the claims compare the
+  pooled rows. The other learned rows (3, 5, 6, 7, 9, 10, 11, the DQN check with 2
+  obstacles and the beyond rows) were NOT retrained (no time left this session): their
+  agents are the earlier ones (1 env copy, 0.5M agent-steps, the old
+  physics and config), which never moved the object, evaluated on today's env; claims on
+  them (horizon learning, messages) are checked on agents that did not learn. Evaluation:
+  200 seeded test episodes a retrained row (the paper: 1000), 100 for seed 0's final
+  models, 50 for an earlier agent (standing still, its team reward hardly varies). A
+  failed episode is a timeout (the object not within 2 m of the goal after 4500 ticks);
+  entered_v says whether the object's centre ever entered the V's pocket. The DQN rows use
+  SB3's DQN; the DDQN rows its subclass experiments/algos/dqn_family.py (the online
+  network picks the next action, the target network values it); horizon learning samples
+  runs of 10 consecutive transitions; the message rows add a second Double DQN head
+  choosing the symbol; the mutual-information row (beyond) pays the sender the pointwise
+  mutual information between its symbol and the receiver's next motion action. The
+  scripted potential-field rows show what the physics allows.
