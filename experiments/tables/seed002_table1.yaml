@@ -8,7 +8,7 @@ metrics:
 - success
 - ticks
 - entered_v
-n_episodes: 200
+n_episodes: 100
 n_parallel: 100
 trajectories: 3
 curves:
@@ -125,7 +125,7 @@ rows:
   paper_std:
     team_reward: 158.1
 - row: '1. baseline, DQN: training seed 0, the final model (not the best checkpoint)'
-  n_episodes: 100
+  n_episodes: 50
   experiment: ct_dqn_baseline
   algo: dqn
   agent: results/trained_agents/dqn/ct_dqn_baseline_1/ct_dqn_baseline.zip
@@ -167,13 +167,13 @@ rows:
   paper_std:
     team_reward: 404.0
 - row: '2. baseline, DDQN: training seed 0, the final model (not the best checkpoint)'
-  n_episodes: 100
+  n_episodes: 50
   experiment: ct_ddqn_baseline
   algo: ddqn
   agent: results/trained_agents/ddqn/ct_ddqn_baseline_1/ct_ddqn_baseline.zip
   trajectories: 0
 - row: 3. baseline, DDQN + horizon
-  n_episodes: 50
+  n_episodes: 20
   experiment: ct_ddqn_horizon_baseline
   algo: ddqn
   agent: results/trained_agents/ddqn/ct_ddqn_horizon_baseline_1/ct_ddqn_horizon_baseline.zip
@@ -220,7 +220,7 @@ rows:
   paper_std:
     team_reward: 1522.3
 - row: 5. 2 obstacles, DDQN + horizon
-  n_episodes: 50
+  n_episodes: 20
   experiment: ct_ddqn_horizon_obstacles
   algo: ddqn
   agent: results/trained_agents/ddqn/ct_ddqn_horizon_obstacles_1/ct_ddqn_horizon_obstacles.zip
@@ -231,7 +231,7 @@ rows:
     team_reward: 1890.9
   trajectories: 0
 - row: 6. 2 obstacles, DDQN + horizon, directed (right) messages
-  n_episodes: 50
+  n_episodes: 20
   experiment: ct_msg_directed_obstacles
   algo: message_ddqn
   agent: results/trained_agents/message_ddqn/ct_msg_directed_obstacles_1/ct_msg_directed_obstacles.zip
@@ -242,7 +242,7 @@ rows:
     team_reward: 2665.9
   trajectories: 0
 - row: 7. 2 obstacles, DDQN + horizon, undirected (neighbour) messages
-  n_episodes: 50
+  n_episodes: 20
   experiment: ct_msg_undirected_obstacles
   algo: message_ddqn
   agent: results/trained_agents/message_ddqn/ct_msg_undirected_obstacles_1/ct_msg_undirected_obstacles.zip
@@ -288,7 +288,7 @@ rows:
   paper_std:
     team_reward: 1180.0
 - row: 9. non-convex, DDQN + horizon
-  n_episodes: 50
+  n_episodes: 20
   experiment: ct_ddqn_horizon_nonconvex
   algo: ddqn
   agent: results/trained_agents/ddqn/ct_ddqn_horizon_nonconvex_1/ct_ddqn_horizon_nonconvex.zip
@@ -299,7 +299,7 @@ rows:
     team_reward: 2731.0
   trajectories: 0
 - row: 10. non-convex, DDQN + horizon, directed messages
-  n_episodes: 50
+  n_episodes: 20
   experiment: ct_msg_directed_nonconvex
   algo: message_ddqn
   agent: results/trained_agents/message_ddqn/ct_msg_directed_nonconvex_1/ct_msg_directed_nonconvex.zip
@@ -310,7 +310,7 @@ rows:
     team_reward: 1587.7
   trajectories: 0
 - row: 11. non-convex, DDQN + horizon, undirected messages
-  n_episodes: 50
+  n_episodes: 20
   experiment: ct_msg_undirected_nonconvex
   algo: message_ddqn
   agent: results/trained_agents/message_ddqn/ct_msg_undirected_nonconvex_1/ct_msg_undirected_nonconvex.zip
@@ -321,34 +321,34 @@ rows:
     team_reward: 3795.6
   trajectories: 0
 - row: 'check: 2 obstacles, DQN (the paper: DQN fails to learn here)'
-  n_episodes: 50
+  n_episodes: 20
   experiment: ct_dqn_obstacles
   algo: dqn
   agent: results/trained_agents/dqn/ct_dqn_obstacles_1/ct_dqn_obstacles.zip
 - row: 'beyond: 2 obstacles, DDQN with SB3''s 5-step returns'
-  n_episodes: 50
+  n_episodes: 20
   experiment: ct_ddqn_nstep_obstacles
   algo: ddqn
   agent: results/trained_agents/ddqn/ct_ddqn_nstep_obstacles_1/ct_ddqn_nstep_obstacles.zip
   trajectories: 0
 - row: 'beyond: non-convex, undirected messages + mutual-information message reward'
-  n_episodes: 50
+  n_episodes: 20
   experiment: ct_msg_bonus_nonconvex
   algo: message_ddqn
   agent: results/trained_agents/message_ddqn/ct_msg_bonus_nonconvex_1/ct_msg_bonus_nonconvex.zip
   trajectories: 0
 - row: 'beyond: non-convex, PPO'
-  n_episodes: 50
+  n_episodes: 20
   experiment: ct_ppo_nonconvex
   algo: ppo
   agent: results/trained_agents/ppo/ct_ppo_nonconvex_1/ct_ppo_nonconvex.zip
 - row: 'beyond: V moved onto the start-goal line each episode, DDQN'
-  n_episodes: 50
+  n_episodes: 20
   experiment: ct_ddqn_nonconvex_random
   algo: ddqn
   agent: results/trained_agents/ddqn/ct_ddqn_nonconvex_random_1/ct_ddqn_nonconvex_random.zip
 - row: 'beyond: non-convex in a narrow arena (5 m), DDQN'
-  n_episodes: 50
+  n_episodes: 20
   experiment: ct_ddqn_nonconvex_narrow
   algo: ddqn
   agent: results/trained_agents/ddqn/ct_ddqn_nonconvex_narrow_1/ct_ddqn_nonconvex_narrow.zip
@@ -400,8 +400,10 @@ notes: >-
   agents are the earlier ones (1 env copy, 0.5M agent-steps, the old
   physics and config), which never moved the object, evaluated on today's env; claims on
   them (horizon learning, messages) are checked on agents that did not learn. Evaluation:
-  200 seeded test episodes a retrained row (the paper: 1000), 100 for seed 0's final
-  models, 50 for an earlier agent (standing still, its team reward hardly varies). A
+  100 seeded test episodes a retrained row (300 a pooled row; the paper: 1000), 50 for
+  seed 0's final models, 20 for an earlier agent (standing still, its team reward hardly
+  varies): with 200 and 100 and 50, make reproduce-table took 1066 s, over its 15 minutes,
+  as our learners still fail many episodes, each of which runs the full 4500 ticks. A
   failed episode is a timeout (the object not within 2 m of the goal after 4500 ticks);
   entered_v says whether the object's centre ever entered the V's pocket. The DQN rows use
   SB3's DQN; the DDQN rows its subclass experiments/algos/dqn_family.py (the online
