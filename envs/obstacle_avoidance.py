@@ -11,7 +11,7 @@ robot (:class:`~envs.core.robots.DiffDriveRobot`) or the map file:
   wheel speeds -6 to 12 rad/s (at most 1.17 m/s forwards, so it can turn on the
   spot); one step is 0.05 s;
 - 16 sonars at the P3-DX's mounts and angles, one ray each, 0.02 to 2 m
-  (gym-vrep's range, REFERENCE.md);
+  (gym-vrep's range, docs/sources/seed004.md);
 - the arena ``p3dx_arena``: a 6 x 6 m room, three cylinders, two boxes and a
   wall stub; 15 fixed start/goal pairs; at most 400 steps (20 s);
 - arrival within d_th = 0.25 m of the goal; a collision is a real contact of the
@@ -23,7 +23,7 @@ arena's diagonal and bearing / pi in the robot frame, v / v_max, w / w_max
 speeds scaled into their range.
 
 **Eq. 8, our reading.** The printed cases are garbled (">1, d < d_th", "-1, exists
-D < d_collision", "-V_L cos(theta), exists otherwise D < d_prox"); REFERENCE.md's
+D < d_collision", "-V_L cos(theta), exists otherwise D < d_prox"); docs/sources/seed004.md's
 closest public setup reads them as below, and so do we, the cases checked in
 this order (a collision in the step that reaches the goal counts as a collision):
 

@@ -22,7 +22,7 @@ Choices where the seed is silent (all in :class:`CoverageParams`):
   changes). No robot has priority, as suits a shared policy.
 - robots start on distinct random free cells, which count as covered;
 - observation per robot: four 20 x 20 channels, obstacles, itself, the other robots,
-  the covered cells (the closest public setup's image, REFERENCE.md);
+  the covered cells (the closest public setup's image, docs/sources/seed003.md);
 - an episode ends on full coverage (terminated) or after 500 steps (truncated).
 
 Maps: ``fig4`` (the training map), ``test1`` ... ``test9`` (random, drawn once from

@@ -23,13 +23,18 @@ def next_run_dir(folder: Path, algo: str, exp: str) -> Path:
     return parent / f"{exp}_{max(runs, default=0) + 1}"
 
 
-def write_yaml_atomic(path: Path, data) -> None:
-    """Write YAML through a temporary file and a rename, so a crash leaves the old file whole."""
+def write_text_atomic(path: Path, text: str) -> None:
+    """Write text through a temporary file and a rename, so a crash leaves the old file whole."""
     path.parent.mkdir(parents=True, exist_ok=True)
     with tempfile.NamedTemporaryFile("w", dir=path.parent, suffix=".tmp", delete=False) as f:
-        yaml.safe_dump(data, f, sort_keys=True)
+        f.write(text)
     os.chmod(f.name, 0o644)
     os.replace(f.name, path)
+
+
+def write_yaml_atomic(path: Path, data) -> None:
+    """Write YAML through a temporary file and a rename, so a crash leaves the old file whole."""
+    write_text_atomic(path, yaml.safe_dump(data, sort_keys=True))
 
 
 def find_agent(folder: Path, algo: str, exp: str, exp_id: int = 0) -> Path:

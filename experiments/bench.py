@@ -169,25 +169,6 @@ def sb3_sampling_env_steps_per_s(exp, steps: int = 2000) -> float:
     return (steps // exp.n_envs) * exp.n_envs / elapsed
 
 
-def rllib_sampling_env_steps_per_s(exp, steps: int = 2000) -> float:
-    """RLlib's sampling alone: its local env runner's ``sample`` (PPO's module, exploring)."""
-    import ray
-
-    from experiments import rllib_train
-
-    ray.init(num_cpus=1, include_dashboard=False, ignore_reinit_error=True, log_to_driver=False)
-    env_name = f"swarmzoo_{exp.env_id}"
-    rllib_train.register(env_name)
-    algo = rllib_train.ppo_config(exp, env_name, [256, 256], 0, 0).build_algo()
-    algo.env_runner.sample(num_timesteps=200)  # warm-up
-    start = time.perf_counter()
-    algo.env_runner.sample(num_timesteps=steps)
-    elapsed = time.perf_counter() - start
-    algo.stop()
-    ray.shutdown()
-    return steps / elapsed
-
-
 def bench_env(
     entry: dict, seconds: float, rounds: int, rollouts: int, train_rounds: int = 3
 ) -> dict:
@@ -246,15 +227,15 @@ def bench_env(
 
 
 def add_rllib(entries: list[dict], out: Path) -> int:
-    """RLlib's sampling throughput beside SB3's, merged into an existing bench file."""
+    """RLlib beside SB3 (``experiments.bench_rllib``), merged into an existing bench file."""
+    from experiments.bench_rllib import bench_rllib
+
     rows = json.loads(out.read_text())
     for entry, row in zip(entries, rows, strict=False):
         for job in entry.get("train", []):
             if job.get("sampling"):
-                exp = get_experiment(job["algo"], job["exp"])
-                rate = round(rllib_sampling_env_steps_per_s(exp))
-                row.setdefault("sampling_env_steps_per_s", {})["rllib"] = rate
-                print(f"{row['env']}: sampling {row['sampling_env_steps_per_s']} env-steps/s")
+                row["rllib"] = bench_rllib(get_experiment(job["algo"], job["exp"]))
+                print(f"{row['env']}: RLlib beside SB3 {json.dumps(row['rllib'])}")
     write_json_atomic(out, rows)
     return 0
 
@@ -281,7 +262,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--out", default=str(ROOT / "results" / "bench.json"))
     p.add_argument(
         "--rllib", action="store_true",
-        help="only add RLlib's sampling throughput to --out (needs the rllib extra)",
+        help="only add RLlib beside SB3 to --out (experiments.bench_rllib; the rllib extra)",
     )  # fmt: skip
     args = p.parse_args(argv)
     torch.set_num_threads(1)

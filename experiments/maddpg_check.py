@@ -4,7 +4,8 @@ published figure, before trusting its row in the seed 000 table.
     python -m experiments.maddpg_check --train      # train (MADDPG's paper settings), ship
     python -m experiments.maddpg_check              # evaluate the shipped agent, write the table
 
-Scales differ (REFERENCE.md), so both are printed and compared on the original one:
+Scales differ (docs/sources/seed000.md, the MADDPG check), so both are printed and compared
+on the original one:
 
 - mpe2's: each agent gets 0.5 x (minus the summed landmark-to-nearest-agent distance) +
   0.5 x (minus its collisions with the others), per step;
@@ -27,11 +28,10 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from experiments.agents import next_run_dir, save_model_atomic, write_yaml_atomic
+from experiments.agents import next_run_dir, save_model_atomic, write_text_atomic, write_yaml_atomic
 from experiments.algos.maddpg import MADDPG
 from experiments.evaluate import torch_threads
 from experiments.paths import ROOT
-from experiments.reproduce import write_atomic
 from experiments.vectorize import share_parameters
 
 PUBLISHED = -416.0
@@ -157,7 +157,7 @@ def main(argv: list[str] | None = None) -> int:
 
     info = yaml.safe_load((agent.parent / "train_info.yml").read_text())
     text = table(ours, random, info)
-    write_atomic(Path(args.out) / "tables" / "maddpg_simple_spread.md", text)
+    write_text_atomic(Path(args.out) / "tables" / "maddpg_simple_spread.md", text)
     print(text)
     return 0
 

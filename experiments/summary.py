@@ -17,9 +17,11 @@ import sys
 from pathlib import Path
 
 from envs.core.metrics import Metric
+from experiments.agents import write_text_atomic
 from experiments.metrics import lookup
 from experiments.paths import ROOT
-from experiments.reproduce import BOUND, load_specs, row_experiment, train_chain, write_atomic
+from experiments.reproduce import train_chain
+from experiments.table_spec import BOUND, TableSpec, load_specs
 
 MARKERS = {"results": ("<!-- results:begin -->", "<!-- results:end -->"),
            "bench": ("<!-- bench:begin -->", "<!-- bench:end -->")}  # fmt: skip
@@ -51,27 +53,27 @@ def _training(agent: Path) -> str:
     return f"{steps_text}, {info['total_wall_time_s'] / 60:.0f} min{more}"
 
 
-def table_section(spec: dict, folder: Path) -> list[str]:
+def table_section(spec: TableSpec, folder: Path) -> list[str]:
     """One spec's rows: headline metrics, ours [interval] (paper), training."""
-    path = folder / spec.get("folder", "tables") / f"{spec['table']}.csv"
+    path = folder / spec.folder / f"{spec.table}.csv"
     if not path.is_file():
-        return [f"### {spec['title']}", "", f"(not yet reproduced: `{path.name}` is missing)", ""]
+        return [f"### {spec.title}", "", f"(not yet reproduced: `{path.name}` is missing)", ""]
     values = {(r["row"], r["metric"]): r for r in csv.DictReader(path.open())}
-    headline = spec.get("headline", spec["metrics"][:1])
-    env_id = row_experiment(spec["rows"][0]).env_id
+    headline = spec.headline or spec.metrics[:1]
+    env_id = spec.rows[0].experiment_config().env_id
     metrics = [lookup(env_id, name) for name in headline]
     lines = [
-        f"### {spec['title']}",
+        f"### {spec.title}",
         "",
-        f"[full table](results/{spec.get('folder', 'tables')}/{spec['table']}.md)",
+        f"[full table](results/{spec.folder}/{spec.table}.md)",
         "",
         "| row | " + " | ".join(f"{name} (paper)" for name in headline) + " | training |",
         "|---|" + "---|" * len(headline) + "---|",
     ]
-    for row in spec["rows"]:
+    for row in spec.rows:
         cells = []
         for name, metric in zip(headline, metrics, strict=True):
-            r = values.get((row["row"], name))
+            r = values.get((row.row, name))
             if r is None:
                 cells.append("")
                 continue
@@ -80,9 +82,9 @@ def table_section(spec: dict, folder: Path) -> list[str]:
                 ours += f" [{_show(r['ci_low'], metric)}, {_show(r['ci_high'], metric)}]"
             paper = _paper(r["paper"], metric)
             cells.append(ours + (f" ({paper})" if paper else ""))
-        n = next((r["n_episodes"] for (rn, _), r in values.items() if rn == row["row"]), "")
-        label = f"{row['row']} ({n} episodes)" if n else row["row"]
-        cells.append(_training(ROOT / row["agent"]))
+        n = next((r["n_episodes"] for (rn, _), r in values.items() if rn == row.row), "")
+        label = f"{row.row} ({n} episodes)" if n else row.row
+        cells.append(_training(ROOT / row.agent))
         lines.append(f"| {label} | " + " | ".join(cells) + " |")
     return lines + [""]
 
@@ -131,6 +133,30 @@ def bench_section(bench_file: Path) -> str:
             f"{r['peer']}: {r['peer_agent_steps_per_s']:,} | {r.get('ratio_to_peer', '')} "
             f"({low}-{high}) | {train} | {parts} |"
         )
+    rllib = [r["rllib"] for r in rows if "rllib" in r]
+    if rllib:
+        lines += [
+            "",
+            "RLlib beside SB3 in one process (`python -m experiments.bench --rllib`, "
+            "`experiments/bench_rllib.py`), env-steps/s (one step of one env copy, all its "
+            "robots); sampling in interleaved rounds, the median and the range of the ratio:",
+            "",
+            "| experiment | env copies a runner | sampling SB3 | sampling RLlib | RLlib / SB3 "
+            "(range) | training SB3 | training RLlib | RLlib / SB3 | RLlib sampling, 1 and 2 "
+            "env runners | 2 / 1 |",
+            "|---|---|---|---|---|---|---|---|---|---|",
+        ]
+        for b in rllib:
+            low, high = b["sampling_rllib_over_sb3_range"]
+            by_runners = b["rllib_sampling_by_env_runners"]
+            lines.append(
+                f"| {b['experiment']} | {b['envs_per_runner']} | {b['sampling']['sb3']:,} | "
+                f"{b['sampling']['rllib']:,} | {b['sampling_rllib_over_sb3']} ({low}-{high}) | "
+                f"{b['training']['sb3']:,} | {b['training']['rllib']:,} | "
+                f"{b['training_rllib_over_sb3']} | "
+                + ", ".join(f"{v:,}" for v in by_runners.values())
+                + f" | {b['rllib_two_runners_over_one']} |"
+            )
     return "\n".join(lines) + "\n"
 
 
@@ -157,7 +183,7 @@ def main(argv: list[str] | None = None) -> int:
     except (OSError, ValueError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
-    write_atomic(readme, text)
+    write_text_atomic(readme, text)
     return 0
 
 

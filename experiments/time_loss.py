@@ -27,11 +27,11 @@ import numpy as np
 import envs
 from envs.core.units import DT
 from experiments import cli
+from experiments.agents import write_text_atomic
 from experiments.config import ConfigError
 from experiments.evaluate import run_episodes
 from experiments.figures import plot_trajectories
 from experiments.paths import ROOT
-from experiments.reproduce import write_atomic
 
 PROFILE_EVERY = 10
 """Steps between the points of the goal-distance profile."""
@@ -214,7 +214,7 @@ def main(argv: list[str] | None = None) -> int:
         normalizer=normalizer, record_trajectories=True,
     )  # fmt: skip
     text = report(measure(episodes, v_step), exp.name, agent, args.n_episodes, v_step)
-    write_atomic(Path(args.out) / "tables" / f"time_loss_{exp.name}.md", text)
+    write_text_atomic(Path(args.out) / "tables" / f"time_loss_{exp.name}.md", text)
     timed_out = [
         e for e in episodes if any(r["outcome"] == "timeout" for r in e["robots"].values())
     ]

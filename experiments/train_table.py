@@ -12,7 +12,7 @@ import argparse
 import sys
 
 from experiments import train
-from experiments.reproduce import load_specs
+from experiments.table_spec import load_specs
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -27,16 +27,16 @@ def main(argv: list[str] | None = None) -> int:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     done = set()
-    for row in spec["rows"]:
-        key = (row["algo"], row["experiment"])
-        if key in done or (args.rows and row["experiment"] not in args.rows):
+    for row in spec.rows:
+        key = (row.algo, row.experiment)
+        if key in done or (args.rows and row.experiment not in args.rows):
             continue
         done.add(key)
-        conf = ["-conf", row["config"]] if "config" in row else []
-        command = ["--algo", row["algo"], "--env", row["experiment"], "-f", args.folder, *conf]
+        conf = ["-conf", row.config] if row.config else []
+        command = ["--algo", row.algo, "--env", row.experiment, "-f", args.folder, *conf]
         print("train", " ".join(command + rest), flush=True)
         if train.main(command + rest) != 0:
-            print(f"error: training {row['experiment']} failed", file=sys.stderr)
+            print(f"error: training {row.experiment} failed", file=sys.stderr)
             return 2
     return 0
 

@@ -20,10 +20,10 @@ import numpy as np
 
 import envs
 from experiments import cli
+from experiments.agents import write_text_atomic
 from experiments.config import ConfigError
 from experiments.evaluate import TEST_SEED, torch_threads
 from experiments.paths import ROOT
-from experiments.reproduce import write_atomic
 
 BINS = (0.0, 2.0, 4.0, 6.0, 10.0, np.inf)
 LOOKBACK = 5
@@ -118,7 +118,7 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     result = measure(model, exp.env_id, exp.env_kwargs, args.n_episodes, args.seed)
     text = report(result, exp.name, agent, args.n_episodes, args.seed)
-    write_atomic(Path(args.out) / "tables" / f"visibility_{exp.name}.md", text)
+    write_text_atomic(Path(args.out) / "tables" / f"visibility_{exp.name}.md", text)
     print(text)
     return 0
 

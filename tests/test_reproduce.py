@@ -1,25 +1,27 @@
 import csv
+import dataclasses
 import math
 
 import pytest
+import yaml
 
 import envs
-from experiments import reproduce
+from experiments import reproduce, table_writers
 from experiments.metrics import lookup
-from experiments.reproduce import CSV_COLUMNS, load_specs, row_experiment
+from experiments.paths import ROOT
+from experiments.table_spec import check_spec, load_specs, parse_spec
+from experiments.table_writers import CSV_COLUMNS, RowResult
 
 
 def test_every_spec_names_a_shipped_agent_a_config_and_declared_metrics():
-    from experiments.reproduce import ROOT
-
     specs = load_specs()
-    assert {s["table"] for s in specs} >= {
+    assert {s.table for s in specs} >= {
         "table_6_2", "table_6_3", "table_6_4", "fig_6_4", "seed004_obstacle_avoidance",
     }  # fmt: skip
     for spec in specs:
-        reproduce.check_spec(spec)
-        for row in spec["rows"]:
-            assert (ROOT / row["agent"]).is_file(), row["agent"]
+        check_spec(spec)
+        for row in spec.rows:
+            assert (ROOT / row.agent).is_file(), row.agent
 
 
 @pytest.fixture(scope="module")
@@ -31,16 +33,16 @@ def tiny_tables(tmp_path_factory):
 
 def test_tiny_reproduce_fills_every_row_of_every_table(tiny_tables):
     for spec in load_specs():
-        folder = tiny_tables / spec.get("folder", "tables")
-        rows = list(csv.DictReader((folder / f"{spec['table']}.csv").open()))
+        folder = tiny_tables / spec.folder
+        rows = list(csv.DictReader((folder / f"{spec.table}.csv").open()))
         assert list(rows[0]) == CSV_COLUMNS
-        assert len(rows) == len(spec["rows"]) * len(spec["metrics"])
-        for spec_row, first in zip(spec["rows"], rows[:: len(spec["metrics"])], strict=True):
-            assert first["row"] == spec_row["row"]
+        assert len(rows) == len(spec.rows) * len(spec.metrics)
+        for spec_row, first in zip(spec.rows, rows[:: len(spec.metrics)], strict=True):
+            assert first["row"] == spec_row.row
         for r in rows:
-            spec_row = next(x for x in spec["rows"] if x["row"] == r["row"])
-            metric = lookup(row_experiment(spec_row).env_id, r["metric"])
-            assert r["n_episodes"] == str(2 * len(spec_row.get("pool", [None])))
+            spec_row = spec.row_named(r["row"])
+            metric = lookup(spec_row.experiment_config().env_id, r["metric"])
+            assert r["n_episodes"] == str(2 * max(1, len(spec_row.pool)))
             if r["ours"] == "":  # only a filtered mean or time may have no value at all
                 assert metric.kind != "rate" and metric.outcomes
                 continue
@@ -49,21 +51,22 @@ def test_tiny_reproduce_fills_every_row_of_every_table(tiny_tables):
             if metric.kind == "rate":
                 assert 0.0 <= value <= 1.0
                 assert float(r["ci_low"]) <= value <= float(r["ci_high"])
-        md = (folder / f"{spec['table']}.md").read_text()
+        md = (folder / f"{spec.table}.md").read_text()
         assert "make reproduce-table" in md and "Environment parameters" in md
-        for row in spec["rows"]:
-            if int(row.get("trajectories", spec.get("trajectories", 6))) > 0 and "pool" not in row:
-                figure = f"{spec['table']}_{reproduce._row_key(row)}_trajectories.png"
+        for row in spec.rows:
+            count = spec.trajectories if row.trajectories is None else row.trajectories
+            if count > 0 and not row.pool:
+                figure = f"{spec.table}_{row.key}_trajectories.png"
                 assert (tiny_tables / "figures" / figure).stat().st_size > 0
 
 
 def test_outcome_rates_partition_the_robots(tiny_tables):
     for spec in load_specs():
-        folder = tiny_tables / spec.get("folder", "tables")
-        rows = list(csv.DictReader((folder / f"{spec['table']}.csv").open()))
-        env_id = row_experiment(spec["rows"][0]).env_id
+        folder = tiny_tables / spec.folder
+        rows = list(csv.DictReader((folder / f"{spec.table}.csv").open()))
+        env_id = spec.rows[0].experiment_config().env_id
         outcomes = set(envs.env_class(env_id).outcomes)
-        if not outcomes <= set(spec["metrics"]):
+        if not outcomes <= set(spec.metrics):
             continue
         total = {}
         for r in rows:
@@ -93,56 +96,74 @@ def test_unknown_table_is_an_error(tmp_path, capsys):
 
 def test_a_pooled_row_summarizes_its_parts_episodes():
     parts = [
-        reproduce.RowResult({}, None, {}, 2, {}, [{"seed": k, "robots": {}} for k in range(2)]),
-        reproduce.RowResult({}, None, {}, 1, {}, [{"seed": 9, "robots": {}}]),
+        RowResult(None, None, {}, 2, {}, [{"seed": k, "robots": {}} for k in range(2)]),
+        RowResult(None, None, {}, 1, {}, [{"seed": 9, "robots": {}}]),
     ]
-    spec = next(s for s in load_specs() if any("pool" in r for r in s["rows"]))
-    row = next(r for r in spec["rows"] if "pool" in r)
+    spec = next(s for s in load_specs() if any(r.pool for r in s.rows))
+    row = next(r for r in spec.rows if r.pool)
     res = reproduce.pooled_row(row, parts, [])
     assert [e["seed"] for e in res.episodes] == [0, 1, 9] and res.n_episodes == 3
 
 
 def test_a_pooled_row_gives_each_parts_value_their_mean_and_range():
-    parts = [
-        reproduce.RowResult({}, None, {"failure": {"value": v}}, 1, {}, []) for v in (0.1, 0.4, 0.7)
-    ]
-    res = reproduce.RowResult({}, None, {}, 3, {}, [], parts)
-    spread = reproduce.spread_over_parts(res, "failure")
+    parts = [RowResult(None, None, {"failure": {"value": v}}, 1, {}, []) for v in (0.1, 0.4, 0.7)]
+    res = RowResult(None, None, {}, 3, {}, [], parts)
+    spread = table_writers.spread_over_parts(res, "failure")
     assert spread["values"] == [0.1, 0.4, 0.7]
     assert spread["mean"] == pytest.approx(0.4) and (spread["low"], spread["high"]) == (0.1, 0.7)
 
 
+def _spec_yaml(name: str) -> dict:
+    return yaml.safe_load((ROOT / "experiments" / "tables" / f"{name}.yaml").read_text())
+
+
 def test_a_row_pooling_an_unknown_row_is_refused():
-    spec = next(s for s in load_specs() if any("pool" in r for r in s["rows"]))
-    rows = [{**r, "pool": ["no such row"]} if "pool" in r else r for r in spec["rows"]]
+    data = _spec_yaml("seed002_table1")
+    data["rows"] = [{**r, "pool": ["no such row"]} if "pool" in r else r for r in data["rows"]]
     with pytest.raises(ValueError, match="no such row"):
-        reproduce.check_spec({**spec, "rows": rows})
+        check_spec(parse_spec(data, "seed002_table1"))
 
 
 @pytest.mark.parametrize("bad", [0, -3, 2.5, "many"])
 def test_a_bad_n_parallel_is_refused_by_name(bad):
-    spec = load_specs()[0]
     with pytest.raises(ValueError, match="n_parallel"):
-        reproduce.check_spec({**spec, "n_parallel": bad})
+        parse_spec({**_spec_yaml("table_6_2"), "n_parallel": bad}, "table_6_2")
+
+
+@pytest.mark.parametrize(
+    ("edit", "named"),
+    [
+        (lambda d: d.update(colour="red"), "colour"),  # an unknown key of the table
+        (lambda d: d["rows"][0].update(agnet="x.zip"), "agnet"),  # a misspelt row key
+        (lambda d: d["rows"][0].pop("agent"), "agent"),  # a missing row key
+        (lambda d: d["rows"][0].update(n_episodes="many"), "n_episodes"),  # a wrong type
+        (lambda d: d.update(metrics="success"), "metrics"),
+        (lambda d: d.update(rows=[]), "rows"),
+    ],
+)
+def test_a_malformed_spec_names_the_culprit(edit, named):
+    data = _spec_yaml("table_6_2")
+    edit(data)
+    with pytest.raises(ValueError, match=named) as info:
+        parse_spec(data, "table_6_2")
+    assert "table_6_2" in str(info.value)
 
 
 def test_claims_are_checked_and_written_under_the_table():
-    exp = row_experiment(
-        next(s for s in load_specs() if s["table"] == "seed004_obstacle_avoidance")["rows"][0]
-    )
+    (spec,) = load_specs(["seed004_obstacle_avoidance"])
+    exp = spec.rows[0].experiment_config()
 
     def result(name, value):
         summary = {"value": value, "ci_low": value - 0.02, "ci_high": value + 0.02, "std": 0.1}
-        return reproduce.RowResult(
-            {"row": name, "agent": "none"}, exp, {"success": summary}, 10, {}, []
-        )
+        row = dataclasses.replace(spec.rows[0], row=name, agent="none")
+        return RowResult(row, exp, {"success": summary}, 10, {}, [])
 
-    spec = {"claims": [
+    spec = dataclasses.replace(spec, claims=[
         {"claim": "TD3 beats DDPG", "metric": "success", "a": "td3", "b": "ddpg",
          "holds_if": "a better than b"},
         {"claim": "DDPG reaches 50%", "metric": "success", "a": "ddpg", "holds_if": "a >= 0.5"},
-    ]}  # fmt: skip
-    lines = reproduce._claims(spec, [result("td3", 0.95), result("ddpg", 0.45)])
+    ])  # fmt: skip
+    lines = table_writers._claims(spec, [result("td3", 0.95), result("ddpg", 0.45)])
     text = "\n".join(lines)
     assert "| TD3 beats DDPG | td3 | ddpg |" in text and text.count("| yes |") == 1
     assert "| DDPG reaches 50% | ddpg |" in text and "**no**" in text
@@ -156,15 +177,22 @@ def test_the_readme_sections_are_written_from_the_tables(tiny_tables, tmp_path):
     text = summary.results_section(tiny_tables)
     assert "not yet reproduced" not in text
     for spec in load_specs():
-        assert f"### {spec['title']}" in text
+        assert f"### {spec.title}" in text
     bench = tmp_path / "bench.json"
     row = {"env": "e()", "agents": 3, "agent_steps_per_s": 10, "raw_agent_steps_per_s": 20,
            "peer": "p", "peer_agent_steps_per_s": 5, "ratio_to_peer": 2.0,
            "ratio_to_peer_range": [1.9, 2.1], "step_split": {"x._scan": 0.5},
            "train": {"ppo": 8, "ppo_zero_cost_env": 10}, "train_share_of_ceiling": 0.8,
            "train_share_of_ceiling_range": [0.7, 0.9]}  # fmt: skip
+    row["rllib"] = {
+        "experiment": "nav", "envs_per_runner": 20, "sampling": {"sb3": 100, "rllib": 60},
+        "sampling_rllib_over_sb3": 0.6, "sampling_rllib_over_sb3_range": [0.5, 0.7],
+        "training": {"sb3": 50, "rllib": 40}, "training_rllib_over_sb3": 0.8,
+        "rllib_sampling_by_env_runners": {"1": 30, "2": 55}, "rllib_two_runners_over_one": 1.83,
+    }  # fmt: skip
     bench.write_text(json.dumps([row]))
     table = summary.bench_section(bench)
+    assert "| nav | 20 | 100 | 60 | 0.6 (0.5-0.7) | 50 | 40 | 0.8 | 30, 55 | 1.83 |" in table
     assert "| `e()` | 10 | 20 | p: 5 | 2.0 (1.9-2.1) |" in table and "0.8 x the ceiling" in table
     readme = tmp_path / "README.md"
     readme.write_text("a\n<!-- results:begin -->\nold\n<!-- results:end -->\nb\n")

@@ -179,7 +179,7 @@ cov_random:                       # beyond the paper: a new random map every epi
 
 # Seed 002, beyond the paper: PPO on the V layout, the robots sharing one policy; an MLP
 # 64-128 like the DQN rows, the rest SB3's defaults with 4 env copies (16 robots).
-ct_ppo_nonconvex:
+ct_ppo_nonconvex: &ct_ppo
   env: collective_transport_v0
   env_kwargs: {layout: nonconvex}
   n_timesteps: !!float 5e5        # the DQN rows' budget (zoo_configs/dqn.yml)
@@ -194,6 +194,10 @@ ct_ppo_nonconvex:
   clip_range: 0.2
   ent_coef: 0.01
   policy_kwargs: "dict(net_arch=[64, 128])"
+
+ct_ppo_msg_nonconvex:             # the same with the 4-symbol message (MultiDiscrete([9, 4])),
+  <<: *ct_ppo                     # the transport experiment of experiments.rllib_train
+  env_kwargs: {layout: nonconvex, comm: undirected}
 
 # Seed 000, beyond the slides: PPO in DDPG's setting (random targets in advance).
 idrl_ppo_small:

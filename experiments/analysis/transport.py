@@ -30,9 +30,8 @@ import torch as th
 import envs
 from envs.collective_transport import GOAL_ANGLE, WHEEL_LEFT, WHEEL_RIGHT
 from experiments import cli
-from experiments.agents import load_model
+from experiments.agents import load_model, write_text_atomic
 from experiments.config import ConfigError
-from experiments.reproduce import write_atomic
 
 HOLD_TICKS = 100
 """Ticks a held action lasts in the held-actions measurement."""
@@ -240,7 +239,7 @@ def main(argv: list[str] | None = None) -> int:
             "",
         ]
     )
-    write_atomic(Path(args.out) / "tables" / f"transport_diagnosis_{exp.name}.md", text)
+    write_text_atomic(Path(args.out) / "tables" / f"transport_diagnosis_{exp.name}.md", text)
     print(text)
     return 0
 
