@@ -53,7 +53,9 @@ from numba import njit
 from pettingzoo import ParallelEnv
 
 from envs.core.assembly import GripParams, GrippedAssembly
+from envs.core.factories import pettingzoo_factories
 from envs.core.metrics import Metric
+from envs.core.params import check_choice, check_ranges, params_from_arguments
 from envs.core.render import COLOURS, Canvas, HumanWindow
 from envs.core.sensors import RayScanner
 from envs.core.world import World
@@ -116,26 +118,14 @@ class TransportParams:
     message_bonus: float = 0.0
 
     def __post_init__(self) -> None:
-        if self.layout not in LAYOUTS:
-            raise ValueError(f"layout={self.layout!r} must be one of {LAYOUTS}")
-        if self.comm not in COMMS:
-            raise ValueError(f"comm={self.comm!r} must be one of {COMMS}")
+        check_choice("layout", self.layout, LAYOUTS)
+        check_choice("comm", self.comm, COMMS)
         ranges = {
             "max_steps": (1, 1_000_000), "goal_radius": (0.1, 10.0), "v_max": (1e-3, 10.0),
             "dv": (1e-5, 1.0), "n_proximity": (1, 360), "proximity_range": (0.01, 10.0),
             "r_tick": (-1e3, 1e3), "w_align": (0.0, 1e3), "message_bonus": (0.0, 1e3),
         }  # fmt: skip
-        for name, (lo, hi) in ranges.items():
-            value = getattr(self, name)
-            if (
-                isinstance(value, bool)
-                or not isinstance(value, int | float)
-                or not lo <= value <= hi
-            ):
-                raise ValueError(f"{name}={value!r} is out of range: it must be in [{lo}, {hi}]")
-        for name in ("max_steps", "n_proximity"):
-            if int(getattr(self, name)) != getattr(self, name):
-                raise ValueError(f"{name}={getattr(self, name)!r} must be a whole number")
+        check_ranges(self, ranges, whole=("max_steps", "n_proximity"))
 
 
 def v_pocket(centre: np.ndarray, facing: float) -> np.ndarray:
@@ -210,20 +200,11 @@ class CollectiveTransportEnv(ParallelEnv, EzPickle):
             self, render_mode=render_mode, record_trajectories=record_trajectories,
             max_cycles=max_cycles, **kwargs,
         )  # fmt: skip
-        if max_cycles is not None:
-            if kwargs.get("max_steps", max_cycles) != max_cycles:
-                raise ValueError(f"max_cycles={max_cycles} and max_steps disagree; give one")
-            kwargs["max_steps"] = max_cycles
-        unknown = set(kwargs) - set(TransportParams.__dataclass_fields__)
-        if unknown:
-            raise ValueError(
-                f"unknown argument(s) {sorted(unknown)} for collective_transport_v0; "
-                f"known: {sorted(TransportParams.__dataclass_fields__)}"
-            )
-        if render_mode not in (None, *self.metadata["render_modes"]):
-            modes = self.metadata["render_modes"]
-            raise ValueError(f"render_mode={render_mode!r} must be None or one of {modes}")
-        self.params = p = TransportParams(**kwargs)
+        meta = self.metadata
+        params = params_from_arguments(
+            TransportParams, meta["name"], kwargs, render_mode, meta["render_modes"], max_cycles
+        )
+        self.params = p = params
         self.grip = GripParams()
         self.render_mode, self.record_trajectories = render_mode, record_trajectories
         self.max_steps = p.max_steps
@@ -565,18 +546,7 @@ def observation(poses, centre, goal, wheels, proximity, heard, n_heard, v_max, p
 
 
 raw_env = CollectiveTransportEnv
-
-
-def parallel_env(**kwargs) -> CollectiveTransportEnv:
-    """PettingZoo-style constructor: ``collective_transport_v0.parallel_env(...)``."""
-    return CollectiveTransportEnv(**kwargs)
-
-
-def env(**kwargs):
-    """The AEC version (PettingZoo's ``env()``), through ``parallel_to_aec``."""
-    from pettingzoo.utils.conversions import parallel_to_aec
-
-    return parallel_to_aec(parallel_env(**kwargs))
+env, parallel_env = pettingzoo_factories(raw_env)
 
 
 @njit(cache=True)

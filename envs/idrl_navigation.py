@@ -43,7 +43,9 @@ from gymnasium.utils import EzPickle, seeding
 from numba import njit
 from pettingzoo import ParallelEnv
 
+from envs.core.factories import pettingzoo_factories
 from envs.core.metrics import Metric
+from envs.core.params import check_choice, check_flag, check_ranges, params_from_arguments
 from envs.core.render import COLOURS, Canvas, HumanWindow
 from envs.core.robots import CircleRobot
 from envs.core.sensors import RayScanner, clearance
@@ -115,16 +117,9 @@ class IDRLParams:
     share_choices: bool = False
 
     def __post_init__(self) -> None:
-        if self.obstacle_size not in OBSTACLE_SIZES:
-            raise ValueError(
-                f"obstacle_size={self.obstacle_size!r} must be one of {sorted(OBSTACLE_SIZES)}"
-            )
-        if self.target_assignment not in ASSIGNMENTS:
-            raise ValueError(
-                f"target_assignment={self.target_assignment!r} must be one of {ASSIGNMENTS}"
-            )
-        if not isinstance(self.share_choices, bool):
-            raise ValueError(f"share_choices={self.share_choices!r} must be true or false")
+        check_choice("obstacle_size", self.obstacle_size, sorted(OBSTACLE_SIZES))
+        check_choice("target_assignment", self.target_assignment, ASSIGNMENTS)
+        check_flag("share_choices", self.share_choices)
         ranges = {
             "n_robots": (1, 20), "n_targets": (1, 20), "n_obstacles": (0, 100),
             "arena": (5.0, 1000.0), "speed": (0.01, 100.0), "max_time": (0.1, 1e5),
@@ -132,17 +127,7 @@ class IDRLParams:
             "beam_range": (0.1, 100.0), "d_r": (0.0, 100.0), "d_e": (0.0, 100.0),
             "c1": (0.0, 1e6), "c2": (0.0, 1e6), "c3": (0.0, 1e6), "clearance": (0.0, 50.0),
         }  # fmt: skip
-        for name, (lo, hi) in ranges.items():
-            value = getattr(self, name)
-            if (
-                isinstance(value, bool)
-                or not isinstance(value, int | float)
-                or not lo <= value <= hi
-            ):
-                raise ValueError(f"{name}={value!r} is out of range: it must be in [{lo}, {hi}]")
-        for name in ("n_robots", "n_targets", "n_obstacles", "n_beams"):
-            if int(getattr(self, name)) != getattr(self, name):
-                raise ValueError(f"{name}={getattr(self, name)!r} must be a whole number")
+        check_ranges(self, ranges, whole=("n_robots", "n_targets", "n_obstacles", "n_beams"))
         if self.target_assignment == "random" and self.n_targets != self.n_robots:
             raise ValueError("target_assignment='random' needs as many targets as robots")
 
@@ -190,20 +175,11 @@ class IDRLNavigationEnv(ParallelEnv, EzPickle):
             self, render_mode=render_mode, record_trajectories=record_trajectories,
             max_cycles=max_cycles, **kwargs,
         )  # fmt: skip
-        if max_cycles is not None:
-            if "max_time" in kwargs and abs(kwargs["max_time"] - max_cycles * DT) > 1e-9:
-                raise ValueError(f"max_cycles={max_cycles} and max_time disagree; give one")
-            kwargs["max_time"] = max_cycles * DT
-        unknown = set(kwargs) - set(IDRLParams.__dataclass_fields__)
-        if unknown:
-            raise ValueError(
-                f"unknown argument(s) {sorted(unknown)} for idrl_navigation_v0; "
-                f"known: {sorted(IDRLParams.__dataclass_fields__)}"
-            )
-        if render_mode not in (None, *self.metadata["render_modes"]):
-            modes = self.metadata["render_modes"]
-            raise ValueError(f"render_mode={render_mode!r} must be None or one of {modes}")
-        self.params = p = IDRLParams(**kwargs)
+        meta = self.metadata
+        params = params_from_arguments(
+            IDRLParams, meta["name"], kwargs, render_mode, meta["render_modes"], max_cycles, dt=DT
+        )
+        self.params = p = params
         self.render_mode, self.record_trajectories = render_mode, record_trajectories
         self.max_steps = int(round(p.max_time / DT))
         self.window = HumanWindow(self.metadata["name"], self.metadata["render_fps"])
@@ -569,15 +545,4 @@ def observation(pose, targets, reached, order, beams, choices, beam_range, scale
 
 
 raw_env = IDRLNavigationEnv
-
-
-def parallel_env(**kwargs) -> IDRLNavigationEnv:
-    """PettingZoo-style constructor: ``idrl_navigation_v0.parallel_env(...)``."""
-    return IDRLNavigationEnv(**kwargs)
-
-
-def env(**kwargs):
-    """The AEC version (PettingZoo's ``env()``), through ``parallel_to_aec``."""
-    from pettingzoo.utils.conversions import parallel_to_aec
-
-    return parallel_to_aec(parallel_env(**kwargs))
+env, parallel_env = pettingzoo_factories(raw_env)

@@ -26,8 +26,10 @@ from gymnasium.utils import EzPickle, seeding
 from numba import njit
 from pettingzoo import ParallelEnv
 
+from envs.core.factories import pettingzoo_factories
 from envs.core.maps import available_maps, draw_layout, load_map
 from envs.core.metrics import Metric, outcome_rates
+from envs.core.params import check_choice, check_ranges, params_from_arguments
 from envs.core.render import HumanWindow, draw_scene
 from envs.core.robots import ROBOT_KINDS
 from envs.core.sensors import LaserScanner, clearance
@@ -112,18 +114,9 @@ class NavigationParams:
     heading_range: str = "0_2pi"
 
     def __post_init__(self) -> None:
-        if self.heading_range not in HEADING_RANGES:
-            raise ValueError(
-                f"heading_range={self.heading_range!r} must be one of {HEADING_RANGES}"
-            )
-        if self.distance_reward not in DISTANCE_REWARDS:
-            raise ValueError(
-                f"distance_reward={self.distance_reward!r} must be one of {DISTANCE_REWARDS}"
-            )
-        if self.map_name not in available_maps(ROBOTS):
-            raise ValueError(
-                f"map_name={self.map_name!r} is unknown; known: {available_maps(ROBOTS)}"
-            )
+        check_choice("heading_range", self.heading_range, HEADING_RANGES)
+        check_choice("distance_reward", self.distance_reward, DISTANCE_REWARDS)
+        check_choice("map_name", self.map_name, available_maps(ROBOTS))
         ranges = {
             "max_steps": (1, 10_000),
             "n_beams": (1, 1024),
@@ -137,16 +130,7 @@ class NavigationParams:
             "l_neg": (0.0, 1e3),
             "l_laser_px": (0.0, 1e4),
         }
-        for name, (lo, hi) in ranges.items():
-            value = getattr(self, name)
-            if value is None and name == "max_steps":
-                continue
-            if not isinstance(value, int | float) or not lo <= value <= hi:
-                raise ValueError(f"{name}={value!r} is out of range: it must be in [{lo}, {hi}]")
-        for name in ("max_steps", "n_beams", "n_frames"):
-            value = getattr(self, name)
-            if value is not None and int(value) != value:
-                raise ValueError(f"{name}={value!r} must be a whole number")
+        check_ranges(self, ranges, whole=("max_steps", "n_beams", "n_frames"))
 
 
 class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
@@ -194,21 +178,12 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
             max_cycles=max_cycles,
             **kwargs,
         )
-        if max_cycles is not None:
-            if kwargs.get("max_steps", max_cycles) != max_cycles:
-                raise ValueError(f"max_cycles={max_cycles} and max_steps disagree; give one")
-            kwargs["max_steps"] = max_cycles
-        unknown = set(kwargs) - set(NavigationParams.__dataclass_fields__)
-        if unknown:
-            raise ValueError(
-                f"unknown argument(s) {sorted(unknown)} for multi_robot_navigation_v0; "
-                f"known: {sorted(NavigationParams.__dataclass_fields__)}"
-            )
-        if render_mode not in (None, *self.metadata["render_modes"]):
-            modes = self.metadata["render_modes"]
-            raise ValueError(f"render_mode={render_mode!r} must be None or one of {modes}")
+        params = params_from_arguments(
+            NavigationParams, self.metadata["name"], kwargs, render_mode,
+            self.metadata["render_modes"], max_cycles,
+        )  # fmt: skip
         self.window = HumanWindow(self.metadata["name"], self.metadata["render_fps"])
-        self.params = NavigationParams(**kwargs)
+        self.params = params
         self.map = load_map(self.params.map_name)
         self.robot = ROBOT_KINDS[self.map.robot]
         self.max_steps = self.params.max_steps or self.map.max_steps
@@ -537,15 +512,4 @@ def observation_eq_3_4(frames, lasers, push, goals, pose, l_max, centred):
 
 
 raw_env = MultiRobotNavigationEnv
-
-
-def parallel_env(**kwargs) -> MultiRobotNavigationEnv:
-    """PettingZoo-style constructor: ``multi_robot_navigation_v0.parallel_env(...)``."""
-    return MultiRobotNavigationEnv(**kwargs)
-
-
-def env(**kwargs):
-    """The AEC version (PettingZoo's ``env()``), through ``parallel_to_aec``."""
-    from pettingzoo.utils.conversions import parallel_to_aec
-
-    return parallel_to_aec(parallel_env(**kwargs))
+env, parallel_env = pettingzoo_factories(raw_env)

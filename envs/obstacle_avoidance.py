@@ -56,6 +56,7 @@ from numba import njit
 
 from envs.core.maps import available_maps, draw_layout, load_map
 from envs.core.metrics import Metric, outcome_rates
+from envs.core.params import check_choice, check_ranges, params_from_arguments
 from envs.core.render import draw_scene
 from envs.core.robots import ROBOT_KINDS, DiffDriveRobot
 from envs.core.sensors import RayScanner
@@ -106,12 +107,8 @@ class ObstacleAvoidanceParams:
     min_separation: float = 2.0
 
     def __post_init__(self) -> None:
-        if self.pairs not in PAIRS:
-            raise ValueError(f"pairs={self.pairs!r} must be one of {PAIRS}")
-        if self.map_name not in available_maps(("p3dx",)):
-            raise ValueError(
-                f"map_name={self.map_name!r} is unknown; known: {available_maps(('p3dx',))}"
-            )
+        check_choice("pairs", self.pairs, PAIRS)
+        check_choice("map_name", self.map_name, available_maps(("p3dx",)))
         ranges = {
             "max_steps": (1, 100_000),
             "sonar_range": (0.05, 100.0),
@@ -124,18 +121,7 @@ class ObstacleAvoidanceParams:
             "clearance": (0.0, 5.0),
             "min_separation": (0.0, 50.0),
         }
-        for name, (lo, hi) in ranges.items():
-            value = getattr(self, name)
-            if value is None and name == "max_steps":
-                continue
-            if (
-                isinstance(value, bool)
-                or not isinstance(value, int | float)
-                or not lo <= value <= hi
-            ):
-                raise ValueError(f"{name}={value!r} is out of range: it must be in [{lo}, {hi}]")
-        if self.max_steps is not None and int(self.max_steps) != self.max_steps:
-            raise ValueError(f"max_steps={self.max_steps!r} must be a whole number")
+        check_ranges(self, ranges, whole=("max_steps",))
         if self.sonar_min_range >= self.sonar_range:
             raise ValueError("sonar_min_range must be below sonar_range")
 
@@ -175,13 +161,13 @@ class ObstacleAvoidanceEnv(gymnasium.Env, EzPickle):
         EzPickle.__init__(
             self, render_mode=render_mode, record_trajectories=record_trajectories, **kwargs
         )
-        fields = self.params_class.__dataclass_fields__
-        unknown = set(kwargs) - set(fields)
-        if unknown:
-            raise ValueError(f"unknown argument(s) {sorted(unknown)}; known: {sorted(fields)}")
-        if render_mode not in (None, *self.metadata["render_modes"]):
-            raise ValueError(f"render_mode={render_mode!r} must be None or 'rgb_array'")
-        self.params = self.params_class(**kwargs)
+        self.params = params_from_arguments(
+            self.params_class,
+            type(self).__name__,
+            kwargs,
+            render_mode,
+            self.metadata["render_modes"],
+        )
         self.map = load_map(self.params.map_name)
         self.robot: DiffDriveRobot = ROBOT_KINDS[self.map.robot]
         self.max_steps = self.params.max_steps or self.map.max_steps

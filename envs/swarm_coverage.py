@@ -38,8 +38,10 @@ from gymnasium.utils import EzPickle, seeding
 from numba import njit
 from pettingzoo import ParallelEnv
 
+from envs.core.factories import pettingzoo_factories
 from envs.core.grids import available_grids, load_grid, random_grid
 from envs.core.metrics import Metric
+from envs.core.params import check_choice, check_ranges, params_from_arguments
 from envs.core.render import HumanWindow
 
 AGENTS = tuple(f"robot_{i}" for i in range(6))
@@ -92,24 +94,13 @@ class CoverageParams:
 
     def __post_init__(self) -> None:
         maps = [*available_grids(), "test", "random"]
-        if self.map_name not in maps:
-            raise ValueError(f"map_name={self.map_name!r} is unknown; known: {maps}")
+        check_choice("map_name", self.map_name, maps)
         ranges = {
             "n_robots": (1, len(AGENTS)), "max_steps": (1, 100_000), "r_new": (0.0, 1e4),
             "c_move": (0.0, 1e4), "c_stay": (0.0, 1e4), "c_illegal": (0.0, 1e4),
             "r_complete": (0.0, 1e6), "random_share": (0.0, 0.5),
         }  # fmt: skip
-        for name, (lo, hi) in ranges.items():
-            value = getattr(self, name)
-            if (
-                isinstance(value, bool)
-                or not isinstance(value, int | float)
-                or not lo <= value <= hi
-            ):
-                raise ValueError(f"{name}={value!r} is out of range: it must be in [{lo}, {hi}]")
-        for name in ("n_robots", "max_steps"):
-            if int(getattr(self, name)) != getattr(self, name):
-                raise ValueError(f"{name}={getattr(self, name)!r} must be a whole number")
+        check_ranges(self, ranges, whole=("n_robots", "max_steps"))
 
 
 class SwarmCoverageEnv(ParallelEnv, EzPickle):
@@ -152,20 +143,11 @@ class SwarmCoverageEnv(ParallelEnv, EzPickle):
             self, render_mode=render_mode, record_trajectories=record_trajectories,
             max_cycles=max_cycles, **kwargs,
         )  # fmt: skip
-        if max_cycles is not None:
-            if kwargs.get("max_steps", max_cycles) != max_cycles:
-                raise ValueError(f"max_cycles={max_cycles} and max_steps disagree; give one")
-            kwargs["max_steps"] = max_cycles
-        unknown = set(kwargs) - set(CoverageParams.__dataclass_fields__)
-        if unknown:
-            raise ValueError(
-                f"unknown argument(s) {sorted(unknown)} for swarm_coverage_v0; "
-                f"known: {sorted(CoverageParams.__dataclass_fields__)}"
-            )
-        if render_mode not in (None, *self.metadata["render_modes"]):
-            modes = self.metadata["render_modes"]
-            raise ValueError(f"render_mode={render_mode!r} must be None or one of {modes}")
-        self.params = CoverageParams(**kwargs)
+        meta = self.metadata
+        params = params_from_arguments(
+            CoverageParams, meta["name"], kwargs, render_mode, meta["render_modes"], max_cycles
+        )
+        self.params = params
         self.render_mode = render_mode
         self.record_trajectories = record_trajectories
         self.max_steps = self.params.max_steps
@@ -410,15 +392,4 @@ def observation_channels(pos, obstacles, owner):
 
 
 raw_env = SwarmCoverageEnv
-
-
-def parallel_env(**kwargs) -> SwarmCoverageEnv:
-    """PettingZoo-style constructor: ``swarm_coverage_v0.parallel_env(...)``."""
-    return SwarmCoverageEnv(**kwargs)
-
-
-def env(**kwargs):
-    """The AEC version (PettingZoo's ``env()``), through ``parallel_to_aec``."""
-    from pettingzoo.utils.conversions import parallel_to_aec
-
-    return parallel_to_aec(parallel_env(**kwargs))
+env, parallel_env = pettingzoo_factories(raw_env)
