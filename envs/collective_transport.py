@@ -44,19 +44,19 @@ facing the start, at a random point of it), ``nonconvex_narrow`` (the V in an ar
 """
 
 import math
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 
 import gymnasium
 import numpy as np
-from gymnasium.utils import EzPickle, seeding
+from gymnasium.utils import seeding
 from numba import njit
-from pettingzoo import ParallelEnv
 
 from envs.core.assembly import GripParams, GrippedAssembly
+from envs.core.base import StudyParallelEnv, parallel_metadata
 from envs.core.factories import pettingzoo_factories
 from envs.core.metrics import Metric
-from envs.core.params import check_choice, check_ranges, params_from_arguments
-from envs.core.render import COLOURS, Canvas, HumanWindow
+from envs.core.params import check_choice, check_ranges
+from envs.core.render import COLOURS, Canvas
 from envs.core.sensors import RayScanner
 from envs.core.world import World
 
@@ -157,7 +157,7 @@ def v_walls(centre: np.ndarray, facing: float) -> list[np.ndarray]:
     return polygons
 
 
-class CollectiveTransportEnv(ParallelEnv, EzPickle):
+class CollectiveTransportEnv(StudyParallelEnv):
     """Four robots gripping an object and carrying it to a goal (seed 002).
 
     Every robot's final ``info`` holds ``outcome`` (``success`` or ``timeout``),
@@ -165,19 +165,11 @@ class CollectiveTransportEnv(ParallelEnv, EzPickle):
     a wall or an obstacle) and ``entered_v`` (1 when the object's centre was ever inside
     the V's pocket, :func:`v_pocket`; 0 without a V).
 
-    :param render_mode: None, ``"rgb_array"`` or ``"human"``.
-    :param record_trajectories: put the object's and each robot's path and the arena
-        (``scene``) in the final ``info``.
-    :param max_cycles: PettingZoo's name for ``max_steps``.
-    :param kwargs: the fields of :class:`TransportParams`.
+    Constructor arguments: :class:`~envs.core.base.StudyParallelEnv`'s, and the fields
+    of :class:`TransportParams`.
     """
 
-    metadata = {
-        "name": "collective_transport_v0",
-        "render_modes": ["human", "rgb_array"],
-        "is_parallelizable": True,
-        "render_fps": int(1 / DT),
-    }
+    metadata = parallel_metadata("collective_transport_v0", render_fps=int(1 / DT))
     params_class = TransportParams
     outcomes = OUTCOMES
     metrics = METRICS
@@ -189,29 +181,12 @@ class CollectiveTransportEnv(ParallelEnv, EzPickle):
             {"layout": "obstacles", "comm": c} for c in COMMS[1:]
         ]
 
-    def __init__(
-        self,
-        render_mode: str | None = None,
-        record_trajectories: bool = False,
-        max_cycles: int | None = None,
-        **kwargs,
-    ) -> None:
-        EzPickle.__init__(
-            self, render_mode=render_mode, record_trajectories=record_trajectories,
-            max_cycles=max_cycles, **kwargs,
-        )  # fmt: skip
-        meta = self.metadata
-        params = params_from_arguments(
-            TransportParams, meta["name"], kwargs, render_mode, meta["render_modes"], max_cycles
-        )
-        self.params = p = params
+    def setup(self) -> None:
+        p = self.params
         self.grip = GripParams()
-        self.render_mode, self.record_trajectories = render_mode, record_trajectories
         self.max_steps = p.max_steps
-        self.window = HumanWindow(self.metadata["name"], self.metadata["render_fps"])
         n = self.grip.n_robots
         self.possible_agents = [f"robot_{i}" for i in range(n)]
-        self.agents: list[str] = []
         self.half = (9.9, 2.4 if p.layout == "nonconvex_narrow" else 4.9)
         self.goal = np.array([4.5, 0.0])
         self.world = World(None, 0, DT)
@@ -473,13 +448,6 @@ class CollectiveTransportEnv(ParallelEnv, EzPickle):
         self.wheels[0] = -self.params.v_max
         self.assembly.step(self.wheels, DT)
         self._scan()
-
-    def close(self) -> None:
-        self.window.close()
-
-    def describe(self) -> dict:
-        """The parameters in force, for configs and result files."""
-        return asdict(self.params)
 
 
 @njit(cache=True)

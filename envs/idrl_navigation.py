@@ -35,18 +35,18 @@ others' last announcements.
 """
 
 import math
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 
 import gymnasium
 import numpy as np
-from gymnasium.utils import EzPickle, seeding
+from gymnasium.utils import seeding
 from numba import njit
-from pettingzoo import ParallelEnv
 
+from envs.core.base import StudyParallelEnv, parallel_metadata
 from envs.core.factories import pettingzoo_factories
 from envs.core.metrics import Metric
-from envs.core.params import check_choice, check_flag, check_ranges, params_from_arguments
-from envs.core.render import COLOURS, Canvas, HumanWindow
+from envs.core.params import check_choice, check_flag, check_ranges
+from envs.core.render import COLOURS, Canvas
 from envs.core.robots import CircleRobot
 from envs.core.sensors import RayScanner, clearance
 from envs.core.units import DT
@@ -132,26 +132,19 @@ class IDRLParams:
             raise ValueError("target_assignment='random' needs as many targets as robots")
 
 
-class IDRLNavigationEnv(ParallelEnv, EzPickle):
+class IDRLNavigationEnv(StudyParallelEnv):
     """Robots reaching scattered targets among random obstacles (seed 000).
 
     Every robot's final ``info`` holds the episode's ``outcome`` (``complete`` or
     ``timeout``), ``targets_reached``, ``arrival_rate``, ``max_navigation_time`` [s] (the
     time limit when not every target was reached), ``collisions`` and ``collided``.
 
-    :param render_mode: None, ``"rgb_array"`` or ``"human"``.
-    :param record_trajectories: put each robot's path, the targets and the arena (``scene``)
-        in its final ``info``.
-    :param max_cycles: PettingZoo's name for the episode length in steps.
-    :param kwargs: the fields of :class:`IDRLParams`.
+    Constructor arguments: :class:`~envs.core.base.StudyParallelEnv`'s, and the fields
+    of :class:`IDRLParams`.
     """
 
-    metadata = {
-        "name": "idrl_navigation_v0",
-        "render_modes": ["human", "rgb_array"],
-        "is_parallelizable": True,
-        "render_fps": int(1 / DT),
-    }
+    metadata = parallel_metadata("idrl_navigation_v0", render_fps=int(1 / DT))
+    step_seconds = DT
     params_class = IDRLParams
     outcomes = OUTCOMES
     metrics = METRICS
@@ -164,28 +157,11 @@ class IDRLNavigationEnv(ParallelEnv, EzPickle):
             {"target_assignment": "random"}, {"share_choices": True},
         ]  # fmt: skip
 
-    def __init__(
-        self,
-        render_mode: str | None = None,
-        record_trajectories: bool = False,
-        max_cycles: int | None = None,
-        **kwargs,
-    ) -> None:
-        EzPickle.__init__(
-            self, render_mode=render_mode, record_trajectories=record_trajectories,
-            max_cycles=max_cycles, **kwargs,
-        )  # fmt: skip
-        meta = self.metadata
-        params = params_from_arguments(
-            IDRLParams, meta["name"], kwargs, render_mode, meta["render_modes"], max_cycles, dt=DT
-        )
-        self.params = p = params
-        self.render_mode, self.record_trajectories = render_mode, record_trajectories
+    def setup(self) -> None:
+        p = self.params
         self.max_steps = int(round(p.max_time / DT))
-        self.window = HumanWindow(self.metadata["name"], self.metadata["render_fps"])
         n, m = p.n_robots, p.n_targets
         self.possible_agents = [f"robot_{i}" for i in range(n)]
-        self.agents: list[str] = []
         self.robot = CircleRobot(
             radius=p.robot_radius, v_max=p.speed, w_max=(np.pi / 2) / DT,
             goal_tolerance=p.target_radius,
@@ -462,13 +438,6 @@ class IDRLNavigationEnv(ParallelEnv, EzPickle):
         self.pose[:, 2] += 0.01
         self.world.move(list(range(self.params.n_robots)), self.pose.tolist())
         self._scan()
-
-    def close(self) -> None:
-        self.window.close()
-
-    def describe(self) -> dict:
-        """The parameters in force, for configs and result files."""
-        return asdict(self.params)
 
 
 @njit(cache=True)

@@ -22,15 +22,15 @@ from dataclasses import asdict, dataclass
 
 import gymnasium
 import numpy as np
-from gymnasium.utils import EzPickle, seeding
+from gymnasium.utils import seeding
 from numba import njit
-from pettingzoo import ParallelEnv
 
+from envs.core.base import StudyParallelEnv, parallel_metadata
 from envs.core.factories import pettingzoo_factories
 from envs.core.maps import available_maps, draw_layout, load_map
 from envs.core.metrics import Metric, outcome_rates
-from envs.core.params import check_choice, check_ranges, params_from_arguments
-from envs.core.render import HumanWindow, draw_scene
+from envs.core.params import check_choice, check_ranges
+from envs.core.render import draw_scene
 from envs.core.robots import ROBOT_KINDS
 from envs.core.sensors import LaserScanner, clearance
 from envs.core.units import DT, px
@@ -133,7 +133,7 @@ class NavigationParams:
         check_ranges(self, ranges, whole=("max_steps", "n_beams", "n_frames"))
 
 
-class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
+class MultiRobotNavigationEnv(StudyParallelEnv):
     """Circle or car-like robots driving to their goals past obstacles and each other.
 
     Observation per robot (eqs. 3.4-3.7): the last ``n_frames`` laser scans
@@ -141,20 +141,11 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
     heading / 2 pi. Actions: Table 3.1. Each robot's last ``info`` holds its
     ``outcome`` (one of :data:`OUTCOMES`), ``steps`` and ``navigation_time`` [s].
 
-    :param render_mode: None, ``"rgb_array"`` (``render()`` returns a frame) or ``"human"``
-        (a pygame window, refreshed every step at ``metadata["render_fps"]``).
-    :param record_trajectories: put each robot's path (k, 2) [m], its goal and the
-        episode's obstacles (``scene``) in its last ``info``.
-    :param max_cycles: PettingZoo's name for ``max_steps``.
-    :param kwargs: the fields of :class:`NavigationParams`.
+    Constructor arguments: :class:`~envs.core.base.StudyParallelEnv`'s, and the fields
+    of :class:`NavigationParams`.
     """
 
-    metadata = {
-        "name": "multi_robot_navigation_v0",
-        "render_modes": ["human", "rgb_array"],
-        "is_parallelizable": True,
-        "render_fps": int(1 / DT),
-    }
+    metadata = parallel_metadata("multi_robot_navigation_v0", render_fps=int(1 / DT))
     params_class = NavigationParams
     outcomes = OUTCOMES
     metrics = METRICS
@@ -164,35 +155,13 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
         """One constructor argument set per distinct setting (map), for conformance tests."""
         return [{"map_name": m} for m in available_maps(ROBOTS)]
 
-    def __init__(
-        self,
-        render_mode: str | None = None,
-        record_trajectories: bool = False,
-        max_cycles: int | None = None,
-        **kwargs,
-    ) -> None:
-        EzPickle.__init__(
-            self,
-            render_mode=render_mode,
-            record_trajectories=record_trajectories,
-            max_cycles=max_cycles,
-            **kwargs,
-        )
-        params = params_from_arguments(
-            NavigationParams, self.metadata["name"], kwargs, render_mode,
-            self.metadata["render_modes"], max_cycles,
-        )  # fmt: skip
-        self.window = HumanWindow(self.metadata["name"], self.metadata["render_fps"])
-        self.params = params
+    def setup(self) -> None:
         self.map = load_map(self.params.map_name)
         self.robot = ROBOT_KINDS[self.map.robot]
         self.max_steps = self.params.max_steps or self.map.max_steps
-        self.render_mode = render_mode
-        self.record_trajectories = record_trajectories
 
         n = self.map.n_robots
         self.possible_agents = [f"{self.robot.kind}_{i}" for i in range(n)]
-        self.agents: list[str] = []
         self.scanner = LaserScanner(
             self.params.n_beams, px(self.params.laser_range_px), self.robot.laser_offset
         )
@@ -374,11 +343,7 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
 
     def scene(self) -> dict:
         """This episode's arena for figures: ``size`` [m], ``polygons`` and ``circles`` (c, 3)."""
-        return {
-            "size": self.map.size,
-            "polygons": [p.copy() for p in self.world.obstacles],
-            "circles": self.world.obstacle_circles.copy(),
-        }
+        return self.world.scene(self.map.size)
 
     # --- reward: eqs. 4.2-4.6 ----------------------------------------------------------------
     def _reward(self, idx, lasers, hit_world, hit_agent) -> tuple[np.ndarray, ...]:
@@ -433,11 +398,8 @@ class MultiRobotNavigationEnv(ParallelEnv, EzPickle):
         self.world.move(self._live, self.pose[self._live_array].tolist())
         self._scan(slice(None), self._live)
 
-    def close(self) -> None:
-        self.window.close()
-
     def describe(self) -> dict:
-        """The parameters in force, for configs and result files."""
+        """The parameters in force, with the map's episode length."""
         return {**asdict(self.params), "max_steps": self.max_steps}
 
 

@@ -318,11 +318,7 @@ class ObstacleAvoidanceEnv(gymnasium.Env, EzPickle):
 
     def scene(self) -> dict:
         """The arena for figures: ``size`` [m], ``polygons`` and ``circles`` (c, 3)."""
-        return {
-            "size": self.map.size,
-            "polygons": [p.copy() for p in self.world.obstacles],
-            "circles": self.world.obstacle_circles.copy(),
-        }
+        return self.world.scene(self.map.size)
 
     # --- observation -------------------------------------------------------------------------
     def _scan(self) -> np.ndarray:

@@ -30,19 +30,18 @@ fixed seeds and stored), ``test`` (episode k on test map k mod 9 + 1, for pooled
 tables) and ``random`` (a new random map every episode, beyond the paper).
 """
 
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 
 import gymnasium
 import numpy as np
-from gymnasium.utils import EzPickle, seeding
+from gymnasium.utils import seeding
 from numba import njit
-from pettingzoo import ParallelEnv
 
+from envs.core.base import StudyParallelEnv, parallel_metadata
 from envs.core.factories import pettingzoo_factories
 from envs.core.grids import available_grids, load_grid, random_grid
 from envs.core.metrics import Metric
-from envs.core.params import check_choice, check_ranges, params_from_arguments
-from envs.core.render import HumanWindow
+from envs.core.params import check_choice, check_ranges
 
 AGENTS = tuple(f"robot_{i}" for i in range(6))
 """Robot names; the seed calls the first three agents A, B and C."""
@@ -103,26 +102,18 @@ class CoverageParams:
         check_ranges(self, ranges, whole=("n_robots", "max_steps"))
 
 
-class SwarmCoverageEnv(ParallelEnv, EzPickle):
+class SwarmCoverageEnv(StudyParallelEnv):
     """Robots on a grid covering every free cell (seed 003).
 
     Each robot's final ``info`` holds ``outcome`` (``complete`` or ``timeout``),
     ``completion`` (share of free cells covered), ``steps``, its ``episode_reward``
     and the ``team_reward``.
 
-    :param render_mode: None, ``"rgb_array"`` or ``"human"``.
-    :param record_trajectories: put each robot's path (k, 2) [cells, x right y up], and
-        the coverage map (``scene``) in its final ``info``.
-    :param max_cycles: PettingZoo's name for ``max_steps``.
-    :param kwargs: the fields of :class:`CoverageParams`.
+    Constructor arguments: :class:`~envs.core.base.StudyParallelEnv`'s, and the fields
+    of :class:`CoverageParams`.
     """
 
-    metadata = {
-        "name": "swarm_coverage_v0",
-        "render_modes": ["human", "rgb_array"],
-        "is_parallelizable": True,
-        "render_fps": 10,
-    }
+    metadata = parallel_metadata("swarm_coverage_v0", render_fps=10)
     params_class = CoverageParams
     outcomes = OUTCOMES
     metrics = METRICS
@@ -132,32 +123,13 @@ class SwarmCoverageEnv(ParallelEnv, EzPickle):
         """One constructor argument set per distinct setting, for conformance tests."""
         return [{"map_name": "fig4"}, {"map_name": "test3"}, {"map_name": "random"}]
 
-    def __init__(
-        self,
-        render_mode: str | None = None,
-        record_trajectories: bool = False,
-        max_cycles: int | None = None,
-        **kwargs,
-    ) -> None:
-        EzPickle.__init__(
-            self, render_mode=render_mode, record_trajectories=record_trajectories,
-            max_cycles=max_cycles, **kwargs,
-        )  # fmt: skip
-        meta = self.metadata
-        params = params_from_arguments(
-            CoverageParams, meta["name"], kwargs, render_mode, meta["render_modes"], max_cycles
-        )
-        self.params = params
-        self.render_mode = render_mode
-        self.record_trajectories = record_trajectories
+    def setup(self) -> None:
         self.max_steps = self.params.max_steps
-        self.window = HumanWindow(self.metadata["name"], self.metadata["render_fps"])
         fixed = self.params.map_name not in ("test", "random")
         self.obstacles = load_grid(self.params.map_name if fixed else "fig4").copy()
         self.shape = self.obstacles.shape
         n = self.params.n_robots
         self.possible_agents = list(AGENTS[:n])
-        self.agents: list[str] = []
         self._observation_space = gymnasium.spaces.Box(0.0, 1.0, (4, *self.shape), np.float32)
         self._action_space = gymnasium.spaces.Discrete(len(MOVES))
         self.np_random, _ = seeding.np_random(None)
@@ -311,13 +283,6 @@ class SwarmCoverageEnv(ParallelEnv, EzPickle):
         p = self.params
         coverage_step(self.pos, acts, self.obstacles, self.owner, self.n_covered,
                       p.r_new, p.c_move, p.c_stay, p.c_illegal)  # fmt: skip
-
-    def close(self) -> None:
-        self.window.close()
-
-    def describe(self) -> dict:
-        """The parameters in force, for configs and result files."""
-        return asdict(self.params)
 
 
 @njit(cache=True)

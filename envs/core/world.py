@@ -91,6 +91,14 @@ class World:
             np.int64
         )
 
+    def scene(self, size) -> dict:
+        """The arena for figures: ``size`` [m], ``polygons`` and ``circles`` (c, 3)."""
+        return {
+            "size": size,
+            "polygons": [p.copy() for p in self.obstacles],
+            "circles": self.obstacle_circles.copy(),
+        }
+
     def sensing_scene(self, pose: np.ndarray) -> tuple[np.ndarray, ...]:
         """What range sensors see: ``segments, segment_owner, circles, circle_owner``.
 

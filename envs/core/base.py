@@ -1,0 +1,80 @@
+"""The base class of the multi-robot envs: the constructor every study shares.
+
+A study's env subclasses :class:`StudyParallelEnv`, sets ``metadata`` (with
+:func:`parallel_metadata`), ``params_class``, ``outcomes`` and ``metrics``, and builds
+its world from ``self.params`` in :meth:`~StudyParallelEnv.setup`. The constructor's
+arguments are the same for every env:
+
+- ``render_mode``: None, ``"rgb_array"`` (``render()`` returns a frame) or ``"human"``
+  (a pygame window refreshed every step at ``metadata["render_fps"]``);
+- ``record_trajectories``: put each robot's path and the episode's arena (``scene``) in
+  its final ``info``, for figures;
+- ``max_cycles``: PettingZoo's name for the episode length in steps;
+- the fields of ``params_class`` as keyword arguments, checked by name.
+"""
+
+from dataclasses import asdict
+
+from gymnasium.utils import EzPickle
+from pettingzoo import ParallelEnv
+
+from envs.core.params import params_from_arguments
+from envs.core.render import HumanWindow
+
+
+def parallel_metadata(name: str, render_fps: int) -> dict:
+    """PettingZoo's ``metadata`` of a multi-robot env named ``name``."""
+    return {
+        "name": name,
+        "render_modes": ["human", "rgb_array"],
+        "is_parallelizable": True,
+        "render_fps": render_fps,
+    }
+
+
+class StudyParallelEnv(ParallelEnv, EzPickle):
+    """A PettingZoo ParallelEnv built from a parameters dataclass (module docstring).
+
+    :param render_mode: None, ``"rgb_array"`` or ``"human"``.
+    :param record_trajectories: put paths and the arena in the final ``info``.
+    :param max_cycles: PettingZoo's name for the episode length in steps.
+    :param kwargs: the fields of ``params_class``.
+    """
+
+    params_class: type
+    outcomes: tuple[str, ...]
+    metrics: tuple
+    step_seconds: float | None = None
+    """The step [s] of an env whose length is a time (``max_time``), else None."""
+
+    def __init__(
+        self,
+        render_mode: str | None = None,
+        record_trajectories: bool = False,
+        max_cycles: int | None = None,
+        **kwargs,
+    ) -> None:
+        EzPickle.__init__(
+            self, render_mode=render_mode, record_trajectories=record_trajectories,
+            max_cycles=max_cycles, **kwargs,
+        )  # fmt: skip
+        meta = self.metadata
+        self.params = params_from_arguments(
+            self.params_class, meta["name"], kwargs, render_mode, meta["render_modes"],
+            max_cycles, dt=self.step_seconds,
+        )  # fmt: skip
+        self.render_mode, self.record_trajectories = render_mode, record_trajectories
+        self.window = HumanWindow(meta["name"], meta["render_fps"])
+        self.agents: list[str] = []
+        self.setup()
+
+    def setup(self) -> None:
+        """Build the env's world, spaces and state from ``self.params``."""
+        raise NotImplementedError
+
+    def close(self) -> None:
+        self.window.close()
+
+    def describe(self) -> dict:
+        """The parameters in force, for configs and result files."""
+        return asdict(self.params)
