@@ -244,7 +244,7 @@ class ObstacleAvoidanceEnv(gymnasium.Env, EzPickle):
             a = self.np_random.uniform(-np.pi, np.pi)
             dphi = self.np_random.uniform(-self.map.heading_jitter, self.map.heading_jitter)
             pose = start + np.array([r * np.cos(a), r * np.sin(a), dphi])
-            if self._is_free(pose[:2], self.robot.bounding_radius):
+            if self.is_free(pose[:2], self.robot.bounding_radius):
                 return pose, goal
         return start.copy(), goal
 
@@ -256,13 +256,14 @@ class ObstacleAvoidanceEnv(gymnasium.Env, EzPickle):
             b = self.np_random.uniform((c, c), (w - c, h - c))
             if np.hypot(*(b - a)) < self.params.min_separation:
                 continue
-            if self._is_free(a, c) and self._is_free(b, c):
+            if self.is_free(a, c) and self.is_free(b, c):
                 heading = self.np_random.uniform(-np.pi, np.pi)
                 return np.array([a[0], a[1], heading]), b
         raise RuntimeError(f"no free start/goal pair found on map {self.map.name!r}")
 
-    def _is_free(self, point: np.ndarray, clearance: float) -> bool:
-        """No obstacle within ``clearance`` of ``point`` (pymunk's nearest-point query)."""
+    def is_free(self, point: np.ndarray, clearance: float) -> bool:
+        """No obstacle within ``clearance`` of ``point`` (pymunk's nearest-point query). It
+        parks the robot's body out of the way: between episodes only (``reset`` uses it)."""
         self.world.park(0)
         hit = self.world.space.point_query_nearest(
             (float(point[0]), float(point[1])), clearance, pymunk.ShapeFilter()

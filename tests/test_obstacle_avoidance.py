@@ -85,7 +85,7 @@ def test_random_pairs_keep_clear_of_obstacles():
     env = gymnasium.make(ENV, pairs="random").unwrapped
     for seed in range(50):
         env.reset(seed=seed)
-        assert env._is_free(env.pose[0, :2], 0.45) and env._is_free(env.goal, 0.45)
+        assert env.is_free(env.pose[0, :2], 0.45) and env.is_free(env.goal, 0.45)
         assert np.hypot(*(env.goal - env.pose[0, :2])) >= 2.0
 
 
@@ -118,8 +118,8 @@ def test_goal_variant_compute_reward_matches_the_rewards_given():
 
 
 def test_goal_variant_observation():
-    env = hand_made((1.0, 3.0, 0.3), (4.0, 1.0), GOAL_ENV)
-    obs = env._observe()
+    env = gymnasium.make(GOAL_ENV).unwrapped
+    obs, _ = env.reset(seed=0, options={"start": (1.0, 3.0, 0.3), "goal": (4.0, 1.0)})
     assert env.observation_space.contains(obs)
     np.testing.assert_allclose(obs["achieved_goal"], [1.0, 3.0])
     np.testing.assert_allclose(obs["desired_goal"], [4.0, 1.0])

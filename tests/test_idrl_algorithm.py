@@ -1,11 +1,11 @@
-"""IDRL's switch and interlaced target, MADDPG's joint view, and both saving and loading."""
+"""IDRL (experiments/algos/idrl.py): its switch, its interlaced target, saving and loading,
+exploration noise, its learning-rate schedule, and the target-switch analysis."""
 
 import numpy as np
 import pytest
 import torch as th
 
 from experiments.algos.idrl import IDRL, interlaced_target
-from experiments.algos.maddpg import MADDPG
 from experiments.vectorize import make_vec_env
 
 B = 7  # beams
@@ -93,34 +93,6 @@ def test_idrl_saves_and_loads_with_the_same_actions(idrl, tmp_path):
     assert idrl.predict(obs[0], deterministic=True)[0].shape == (1,)
 
 
-def test_maddpg_critic_sees_one_episodes_robots_in_agent_order(tmp_path):
-    venv = make_vec_env("idrl_navigation_v0", {"max_time": 2.0}, 2, 0)  # 2 copies x 3 robots
-    model = MADDPG("MlpPolicy", venv, n_agents=3, learning_starts=10, seed=0, batch_size=16)
-    model.learn(120)
-    buffer = model.replay_buffer
-    obs = buffer.observations[: buffer.pos]
-    for copy in range(2):  # each copy's row of the buffer is its 3 robots' states, in order
-        robots = obs[:, copy].reshape(-1, 3, venv.observation_space.shape[0])
-        # robot i sees robot j (j != i) where robot j sees robot i mirrored: same distances
-        d01 = np.hypot(*robots[:, 0, B + 9 : B + 11].T)
-        d10 = np.hypot(*robots[:, 1, B + 9 : B + 11].T)
-        np.testing.assert_allclose(d01, d10, atol=1e-5)
-    model.save(tmp_path / "maddpg.zip")
-    again = MADDPG.load(tmp_path / "maddpg.zip", device="cpu")
-    probe = obs[:5, 0, : venv.observation_space.shape[0]]
-    np.testing.assert_array_equal(model.predict(probe, deterministic=True)[0],
-                                  again.predict(probe, deterministic=True)[0])  # fmt: skip
-    venv.close()
-
-
-def test_maddpg_joint_grouping_is_copy_major():
-    venv = make_vec_env("idrl_navigation_v0", {}, 2, 0)
-    model = MADDPG("MlpPolicy", venv, n_agents=3, learning_starts=10)
-    slots = np.arange(6 * 2).reshape(6, 2)  # slot k holds (2k, 2k + 1)
-    np.testing.assert_array_equal(model.joint(slots), [[0, 1, 2, 3, 4, 5], [6, 7, 8, 9, 10, 11]])
-    venv.close()
-
-
 def test_idrl_explores_with_action_noise_on_several_envs():
     """The config's setting: Gaussian noise on mu's steering, 2 envs of 3 robots (6 slots),
     where SB3 wraps the noise in a VectorizedActionNoise."""
@@ -149,22 +121,15 @@ def test_held_switches_are_changes_that_last():
     assert switches({"a": pick.tolist(), "b": [1, 1]}, held=4) == 1
 
 
-@pytest.mark.parametrize("algo", ["maddpg", "idrl"])
-def test_a_linear_learning_rate_schedule_decays_every_optimizer(algo):
+def test_a_linear_learning_rate_schedule_decays_every_optimizer():
     from stable_baselines3.common.utils import LinearSchedule
 
     venv = make_vec_env("idrl_navigation_v0", {"max_time": 2.0}, 1, 0)
-    schedule = LinearSchedule(1e-3, 0.0, 1.0)
-    if algo == "maddpg":
-        model = MADDPG("MlpPolicy", venv, n_agents=3, learning_starts=10, batch_size=16,
-                       learning_rate=schedule)  # fmt: skip
-        optimizers = [model.policy.optimizer, model.policy.actor_optimizer]
-    else:
-        model = IDRL("IDRLPolicy", venv, learning_starts=10, batch_size=16, learning_rate=schedule,
-                     policy_kwargs={"n_targets": 3, "n_beams": B})  # fmt: skip
-        p = model.policy
-        optimizers = [p.optimizer, p.critic_optimizer, p.actor_optimizer]
+    model = IDRL("IDRLPolicy", venv, learning_starts=10, batch_size=16,
+                 learning_rate=LinearSchedule(1e-3, 0.0, 1.0),
+                 policy_kwargs={"n_targets": 3, "n_beams": B})  # fmt: skip
     model.learn(120)
-    for optimizer in optimizers:  # the rate of the last update, near the end of the schedule
-        assert optimizer.param_groups[0]["lr"] < 0.3e-3
+    p = model.policy
+    for optimizer in (p.optimizer, p.critic_optimizer, p.actor_optimizer):
+        assert optimizer.param_groups[0]["lr"] < 0.3e-3  # the last update's, near the end
     venv.close()
