@@ -23,6 +23,9 @@ Choices where the seed is silent (all in :class:`CoverageParams`):
 - robots start on distinct random free cells, which count as covered;
 - observation per robot: four 20 x 20 channels, obstacles, itself, the other robots,
   the covered cells (the closest public setup's image, docs/sources/seed003.md);
+  ``view="egocentric"`` (beyond the paper) gives the same channels in a window centred
+  on the robot, cells beyond the grid marked as obstacles, so that one local pattern
+  means one thing on every map;
 - an episode ends on full coverage (terminated) or after 500 steps (truncated).
 
 Maps: ``fig4`` (the training map), ``test1`` ... ``test9`` (random, drawn once from
@@ -48,6 +51,7 @@ AGENTS = tuple(f"robot_{i}" for i in range(6))
 MOVES = np.array([[0, 0], [-1, 0], [1, 0], [0, -1], [0, 1]], dtype=np.int64)
 """(row, column) change of each action: wait, up, down, left, right."""
 OUTCOMES = ("complete", "timeout")
+VIEWS = ("absolute", "egocentric")
 METRICS = (
     Metric("complete", "rate", True, "share of episodes covering every free cell",
            outcomes=("complete",)),
@@ -79,6 +83,11 @@ class CoverageParams:
     :param c_illegal: cost of a refused move.
     :param r_complete: reward to every robot when the grid is fully covered.
     :param random_share: share of obstacle cells of ``random`` maps.
+    :param view: ``absolute``: the whole grid as it lies (the closest public setup's image);
+        ``egocentric``: a ``view_size`` x ``view_size`` window centred on the robot, cells
+        beyond the grid marked as obstacles (beyond the paper, issue 17).
+    :param view_size: the egocentric window's side [cells], odd; 39 sees a 20 x 20 grid
+        whole from any cell.
     """
 
     map_name: str = "fig4"
@@ -90,16 +99,21 @@ class CoverageParams:
     c_illegal: float = 0.5
     r_complete: float = 200.0
     random_share: float = 0.1
+    view: str = "absolute"
+    view_size: int = 39
 
     def __post_init__(self) -> None:
         maps = [*available_grids(), "test", "random"]
         check_choice("map_name", self.map_name, maps)
+        check_choice("view", self.view, VIEWS)
+        if isinstance(self.view_size, int) and self.view_size % 2 == 0:
+            raise ValueError(f"view_size={self.view_size} must be odd (the robot at its centre)")
         ranges = {
             "n_robots": (1, len(AGENTS)), "max_steps": (1, 100_000), "r_new": (0.0, 1e4),
             "c_move": (0.0, 1e4), "c_stay": (0.0, 1e4), "c_illegal": (0.0, 1e4),
-            "r_complete": (0.0, 1e6), "random_share": (0.0, 0.5),
+            "r_complete": (0.0, 1e6), "random_share": (0.0, 0.5), "view_size": (1, 201),
         }  # fmt: skip
-        check_ranges(self, ranges, whole=("n_robots", "max_steps"))
+        check_ranges(self, ranges, whole=("n_robots", "max_steps", "view_size"))
 
 
 class SwarmCoverageEnv(StudyParallelEnv):
@@ -121,7 +135,10 @@ class SwarmCoverageEnv(StudyParallelEnv):
     @classmethod
     def variants(cls) -> list[dict]:
         """One constructor argument set per distinct setting, for conformance tests."""
-        return [{"map_name": "fig4"}, {"map_name": "test3"}, {"map_name": "random"}]
+        return [
+            {"map_name": "fig4"}, {"map_name": "test3"}, {"map_name": "random"},
+            {"map_name": "fig4", "view": "egocentric", "view_size": 9},
+        ]  # fmt: skip
 
     def setup(self) -> None:
         self.max_steps = self.params.max_steps
@@ -130,7 +147,9 @@ class SwarmCoverageEnv(StudyParallelEnv):
         self.shape = self.obstacles.shape
         n = self.params.n_robots
         self.possible_agents = list(AGENTS[:n])
-        self._observation_space = gymnasium.spaces.Box(0.0, 1.0, (4, *self.shape), np.float32)
+        side = self.params.view_size
+        image = self.shape if self.params.view == "absolute" else (side, side)
+        self._observation_space = gymnasium.spaces.Box(0.0, 1.0, (4, *image), np.float32)
         self._action_space = gymnasium.spaces.Discrete(len(MOVES))
         self.np_random, _ = seeding.np_random(None)
         self.pos = np.zeros((n, 2), dtype=np.int64)
@@ -251,6 +270,8 @@ class SwarmCoverageEnv(StudyParallelEnv):
         return {"size": (self.shape[1], self.shape[0]), "image": self.coverage_image()}
 
     def _observe(self) -> np.ndarray:
+        if self.params.view == "egocentric":
+            return egocentric_channels(self.pos, self.obstacles, self.owner, self.params.view_size)
         return observation_channels(self.pos, self.obstacles, self.owner)
 
     # --- rendering ---------------------------------------------------------------------------
@@ -358,3 +379,31 @@ def observation_channels(pos, obstacles, owner):
 
 raw_env = SwarmCoverageEnv
 env, parallel_env = pettingzoo_factories(raw_env)
+
+
+@njit(cache=True)
+def egocentric_channels(pos, obstacles, owner, size):
+    """Every robot's window (n, 4, size, size) centred on its cell: obstacles (and every
+    cell beyond the grid), itself (the centre), the others, covered cells."""
+    n = pos.shape[0]
+    rows, cols = obstacles.shape
+    half = size // 2
+    obs = np.zeros((n, 4, size, size), dtype=np.float32)
+    for i in range(n):
+        for u in range(size):
+            r = pos[i, 0] + u - half
+            for v in range(size):
+                c = pos[i, 1] + v - half
+                if r < 0 or r >= rows or c < 0 or c >= cols:
+                    obs[i, 0, u, v] = 1.0
+                    continue
+                if obstacles[r, c]:
+                    obs[i, 0, u, v] = 1.0
+                if owner[r, c] > 0:
+                    obs[i, 3, u, v] = 1.0
+        obs[i, 1, half, half] = 1.0
+        for j in range(n):
+            u, v = pos[j, 0] - pos[i, 0] + half, pos[j, 1] - pos[i, 1] + half
+            if j != i and 0 <= u < size and 0 <= v < size:
+                obs[i, 2, u, v] = 1.0
+    return obs

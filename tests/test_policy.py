@@ -1,3 +1,4 @@
+import pytest
 import torch
 from stable_baselines3 import PPO
 
@@ -31,3 +32,25 @@ def test_ppo_heads_sit_on_shared_features():
     assert model.policy.value_net.out_features == 1
     assert model.policy.share_features_extractor
     venv.close()
+
+
+def test_ego_grid_cnn_sees_a_far_pattern_alike_wherever_it_lies():
+    """An uncovered patch far from the robot, at two places of the window (8 cells apart,
+    so both stride-2 layers align): the same features, unlike GridCNN's dense layer."""
+    import gymnasium
+
+    from experiments.policies import EgoGridCNN, GridCNN
+
+    torch.manual_seed(0)
+    space = gymnasium.spaces.Box(0.0, 1.0, (4, 39, 39))
+    scenes = torch.zeros(3, 4, 39, 39)
+    scenes[0, 3, 4:7, 12:15] = 1.0
+    scenes[1, 3, 4:7, 20:23] = 1.0  # the same patch 8 cells to the right; scene 2: none
+    ego = EgoGridCNN(space)(scenes)
+    assert ego.shape == (3, 128)
+    torch.testing.assert_close(ego[0], ego[1])
+    assert not torch.allclose(ego[0], ego[2])
+    dense = GridCNN(space)(scenes)
+    assert not torch.allclose(dense[0], dense[1])
+    with pytest.raises(ValueError, match="side odd"):
+        EgoGridCNN(gymnasium.spaces.Box(0.0, 1.0, (4, 20, 20)))

@@ -111,3 +111,25 @@ def test_rgb_frame_paints_cells_by_robot():
     assert len(set(owners.tolist())) == 3
     assert (image[env.obstacles] == 0).all()
     assert env.render().shape == (480, 480, 3)
+
+
+def test_the_egocentric_view_centres_the_robot_and_walls_off_the_grid():
+    env = envs.make("swarm_coverage_v0", view="egocentric", view_size=5)
+    obs, _ = env.reset(seed=0, options={"cells": [[0, 0], [0, 2], [2, 5]]})
+    window = obs["robot_0"]
+    assert window.shape == (4, 5, 5) and env.observation_space("robot_0").contains(window)
+    assert window[1, 2, 2] == 1.0 and window[1].sum() == 1.0  # itself, at the centre
+    np.testing.assert_array_equal(window[0, :2, :], 1.0)  # the rows above row 0: off the grid
+    np.testing.assert_array_equal(window[0, :, :2], 1.0)  # the columns left of column 0
+    assert window[2, 2, 4] == 1.0 and window[2].sum() == 1.0  # robot 1, two cells right
+    assert window[3, 2, 2] == 1.0  # its own start cell is covered
+    # the same neighbourhood in the absolute view
+    absolute = envs.make("swarm_coverage_v0")
+    full, _ = absolute.reset(seed=0, options={"cells": [[0, 0], [0, 2], [2, 5]]})
+    np.testing.assert_array_equal(window[0, 2:, 2:], full["robot_0"][0, :3, :3])
+    np.testing.assert_array_equal(window[3, 2:, 2:], full["robot_0"][3, :3, :3])
+
+
+def test_an_even_view_size_is_refused_by_name():
+    with pytest.raises(ValueError, match="view_size"):
+        envs.make("swarm_coverage_v0", view="egocentric", view_size=8)

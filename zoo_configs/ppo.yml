@@ -177,6 +177,19 @@ cov_random:                       # beyond the paper: a new random map every epi
   <<: *coverage
   env_kwargs: {map_name: random}
 
+# Beyond the paper (issue 17): the egocentric view (envs/swarm_coverage.py, view) and a
+# network without a weight tied to a place of the map (experiments/policies: EgoGridCNN).
+cov_fig4_ego:                     # the paper's recipe: one map, 1500 episodes
+  <<: *coverage
+  env_kwargs: {map_name: fig4, view: egocentric}
+  policy_kwargs: "dict(features_extractor_class=EgoGridCNN, net_arch=[])"
+
+cov_random_ego:                   # a new random map every episode, a longer budget
+  <<: *coverage
+  env_kwargs: {map_name: random, view: egocentric}
+  n_timesteps: !!float 6e6
+  policy_kwargs: "dict(features_extractor_class=EgoGridCNN, net_arch=[])"
+
 # Seed 002, beyond the paper: PPO on the V layout, the robots sharing one policy; an MLP
 # 64-128 like the DQN rows, the rest SB3's defaults with 4 env copies (16 robots).
 ct_ppo_nonconvex: &ct_ppo

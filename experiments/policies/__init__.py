@@ -1,9 +1,11 @@
 """Custom SB3 feature extractors and policies, addressable by short name from the zoo configs."""
 
-from experiments.policies.grid_cnn import GridCNN
+from experiments.policies.grid_cnn import EgoGridCNN, GridCNN
 from experiments.policies.idrl_policy import IDRLPolicy
 from experiments.policies.laser_cnn import LaserCNN
 
-POLICY_CLASSES = {"LaserCNN": LaserCNN, "GridCNN": GridCNN, "IDRLPolicy": IDRLPolicy}
+POLICY_CLASSES = {
+    "LaserCNN": LaserCNN, "GridCNN": GridCNN, "EgoGridCNN": EgoGridCNN, "IDRLPolicy": IDRLPolicy,
+}  # fmt: skip
 """Short names resolved in configs (``policy``, ``features_extractor_class``, ...)."""
-FEATURES_EXTRACTORS = {"LaserCNN": LaserCNN, "GridCNN": GridCNN}
+FEATURES_EXTRACTORS = {"LaserCNN": LaserCNN, "GridCNN": GridCNN, "EgoGridCNN": EgoGridCNN}

@@ -46,3 +46,59 @@ class GridCNN(BaseFeaturesExtractor):
 
     def forward(self, observations: torch.Tensor) -> torch.Tensor:
         return self.linear(self.cnn(observations))
+
+
+class EgoGridCNN(BaseFeaturesExtractor):
+    """GridCNN's convolutions for an egocentric window (the coverage env's
+    ``view="egocentric"``), with no weight tied to a place in the window but the robot's
+    own neighbourhood: the features are the last feature map's global maximum and mean
+    (what lies anywhere in view), its centre ``3 x 3`` cells (what lies around the robot,
+    about +-6 cells of the window) and the window's centre ``(2 local + 1)^2`` input cells
+    (the moves that would be refused), then one fully connected layer. Shifting the
+    grid under the robot shifts nothing the network sees but the window, so one local
+    pattern means one action on every map.
+
+    :param observation_space: a Box of shape (channels, side, side), side odd, values in [0, 1].
+    :param features_dim: width of the last layer.
+    :param channels: output channels of the three convolutions.
+    :param local: half-width of the raw centre crop [cells].
+    """
+
+    def __init__(
+        self,
+        observation_space: gymnasium.spaces.Box,
+        features_dim: int = 128,
+        channels: tuple[int, int, int] = (16, 32, 32),
+        local: int = 1,
+    ) -> None:
+        super().__init__(observation_space, features_dim)
+        shape = observation_space.shape
+        if len(shape) != 3 or shape[1] != shape[2] or shape[1] % 2 == 0:
+            raise ValueError(f"EgoGridCNN needs (channels, side, side), side odd; got {shape}")
+        c0, (c1, c2, c3) = shape[0], channels
+        self.cnn = nn.Sequential(
+            nn.Conv2d(c0, c1, 3, padding=1),
+            nn.ReLU(),
+            nn.Conv2d(c1, c2, 3, stride=2, padding=1),
+            nn.ReLU(),
+            nn.Conv2d(c2, c3, 3, stride=2, padding=1),
+            nn.ReLU(),
+        )
+        with torch.no_grad():
+            side = self.cnn(torch.zeros(1, *shape)).shape[-1]
+        n_crop = min(3, side)
+        first = max(0, side // 2 - n_crop // 2)
+        self.crop = slice(first, first + n_crop)
+        self.window = slice(shape[1] // 2 - local, shape[1] // 2 + local + 1)
+        width = 2 * c3 + c3 * n_crop * n_crop + c0 * (2 * local + 1) ** 2
+        self.linear = nn.Sequential(nn.Linear(width, features_dim), nn.ReLU())
+
+    def forward(self, observations: torch.Tensor) -> torch.Tensor:
+        maps = self.cnn(observations)
+        parts = [
+            maps.amax(dim=(2, 3)),
+            maps.mean(dim=(2, 3)),
+            maps[:, :, self.crop, self.crop].flatten(1),
+            observations[:, :, self.window, self.window].flatten(1),
+        ]
+        return self.linear(torch.cat(parts, dim=1))
