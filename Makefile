@@ -11,7 +11,7 @@ TRIALS ?= 40
 FOLDER ?= logs
 ARGS ?=
 
-.PHONY: help venv test test-all test-rllib maddpg-check lint format train train-table ship enjoy reproduce-table select-checkpoint visibility time-loss transport-diagnosis gifs bench tune clean
+.PHONY: help venv test test-all test-rllib maddpg-check lint format train train-table ship enjoy reproduce-table select-checkpoint visibility time-loss transport-diagnosis coverage-diagnosis gifs bench tune clean
 
 help:
 	@echo "make test              run the test suite (fast; slow training checks: make test-all)"
@@ -26,6 +26,7 @@ help:
 	@echo "make visibility        do the two cars see each other? (beam hits, by distance)"
 	@echo "make time-loss         where the navigation robots lose their time (three circles, two cars)"
 	@echo "make transport-diagnosis [RUN=logs/dqn/ct_dqn_baseline_N]   why a transport learner moves or not"
+	@echo "make coverage-diagnosis   the coverage agent per map: train/test gap, refused moves"
 	@echo "make tune EXP=... TRIALS=N   Optuna study of the experiment's reward weights"
 
 $(STAMP): pyproject.toml
@@ -125,6 +126,11 @@ time-loss: $(STAMP)
 # given) and the discount: results/tables/transport_diagnosis_<exp>.md
 DIAG_ALGO ?= dqn
 DIAG_EXP ?= ct_dqn_baseline
+COV_EXP ?= cov_fig4
+coverage-diagnosis: $(STAMP)
+	$(PY) -m experiments.analysis.coverage --algo ppo --env $(COV_EXP) \
+	  --model results/trained_agents/ppo/$(COV_EXP)_1/$(COV_EXP).zip $(ARGS)
+
 transport-diagnosis: $(STAMP)
 	$(PY) -m experiments.analysis.transport --algo $(DIAG_ALGO) --env $(DIAG_EXP) \
 	  --model results/trained_agents/$(DIAG_ALGO)/$(DIAG_EXP)_1/$(DIAG_EXP).zip \
