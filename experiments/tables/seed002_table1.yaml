@@ -173,10 +173,10 @@ rows:
   agent: results/trained_agents/ddqn/ct_ddqn_baseline_1/ct_ddqn_baseline.zip
   trajectories: 0
 - row: 3. baseline, DDQN + horizon
-  n_episodes: 20
+  n_episodes: 40
   experiment: ct_ddqn_horizon_baseline
   algo: ddqn
-  agent: results/trained_agents/ddqn/ct_ddqn_horizon_baseline_1/ct_ddqn_horizon_baseline.zip
+  agent: results/trained_agents/ddqn/ct_ddqn_horizon_baseline_1/best_model.zip
   paper:
     team_reward: -2162
     failure: 0.0
@@ -220,10 +220,10 @@ rows:
   paper_std:
     team_reward: 1522.3
 - row: 5. 2 obstacles, DDQN + horizon
-  n_episodes: 20
+  n_episodes: 40
   experiment: ct_ddqn_horizon_obstacles
   algo: ddqn
-  agent: results/trained_agents/ddqn/ct_ddqn_horizon_obstacles_1/ct_ddqn_horizon_obstacles.zip
+  agent: results/trained_agents/ddqn/ct_ddqn_horizon_obstacles_1/best_model.zip
   paper:
     team_reward: -2563.1
     failure: 0.045
@@ -231,10 +231,10 @@ rows:
     team_reward: 1890.9
   trajectories: 0
 - row: 6. 2 obstacles, DDQN + horizon, directed (right) messages
-  n_episodes: 20
+  n_episodes: 40
   experiment: ct_msg_directed_obstacles
   algo: message_ddqn
-  agent: results/trained_agents/message_ddqn/ct_msg_directed_obstacles_1/ct_msg_directed_obstacles.zip
+  agent: results/trained_agents/message_ddqn/ct_msg_directed_obstacles_1/best_model.zip
   paper:
     team_reward: -2496.3
     failure: 0.033
@@ -242,10 +242,10 @@ rows:
     team_reward: 2665.9
   trajectories: 0
 - row: 7. 2 obstacles, DDQN + horizon, undirected (neighbour) messages
-  n_episodes: 20
+  n_episodes: 40
   experiment: ct_msg_undirected_obstacles
   algo: message_ddqn
-  agent: results/trained_agents/message_ddqn/ct_msg_undirected_obstacles_1/ct_msg_undirected_obstacles.zip
+  agent: results/trained_agents/message_ddqn/ct_msg_undirected_obstacles_1/best_model.zip
   paper:
     team_reward: -3786.1
     failure: 0.054
@@ -288,10 +288,10 @@ rows:
   paper_std:
     team_reward: 1180.0
 - row: 9. non-convex, DDQN + horizon
-  n_episodes: 20
+  n_episodes: 40
   experiment: ct_ddqn_horizon_nonconvex
   algo: ddqn
-  agent: results/trained_agents/ddqn/ct_ddqn_horizon_nonconvex_1/ct_ddqn_horizon_nonconvex.zip
+  agent: results/trained_agents/ddqn/ct_ddqn_horizon_nonconvex_1/best_model.zip
   paper:
     team_reward: -3995.0
     failure: 0.559
@@ -299,10 +299,10 @@ rows:
     team_reward: 2731.0
   trajectories: 0
 - row: 10. non-convex, DDQN + horizon, directed messages
-  n_episodes: 20
+  n_episodes: 40
   experiment: ct_msg_directed_nonconvex
   algo: message_ddqn
-  agent: results/trained_agents/message_ddqn/ct_msg_directed_nonconvex_1/ct_msg_directed_nonconvex.zip
+  agent: results/trained_agents/message_ddqn/ct_msg_directed_nonconvex_1/best_model.zip
   paper:
     team_reward: -10233.0
     failure: 0.956
@@ -310,10 +310,10 @@ rows:
     team_reward: 1587.7
   trajectories: 0
 - row: 11. non-convex, DDQN + horizon, undirected messages
-  n_episodes: 20
+  n_episodes: 40
   experiment: ct_msg_undirected_nonconvex
   algo: message_ddqn
-  agent: results/trained_agents/message_ddqn/ct_msg_undirected_nonconvex_1/ct_msg_undirected_nonconvex.zip
+  agent: results/trained_agents/message_ddqn/ct_msg_undirected_nonconvex_1/best_model.zip
   paper:
     team_reward: -8856.2
     failure: 0.74
@@ -321,21 +321,21 @@ rows:
     team_reward: 3795.6
   trajectories: 0
 - row: 'check: 2 obstacles, DQN (the paper: DQN fails to learn here)'
-  n_episodes: 20
+  n_episodes: 40
   experiment: ct_dqn_obstacles
   algo: dqn
-  agent: results/trained_agents/dqn/ct_dqn_obstacles_1/ct_dqn_obstacles.zip
+  agent: results/trained_agents/dqn/ct_dqn_obstacles_1/best_model.zip
 - row: 'beyond: 2 obstacles, DDQN with SB3''s 5-step returns'
   n_episodes: 20
   experiment: ct_ddqn_nstep_obstacles
   algo: ddqn
-  agent: results/trained_agents/ddqn/ct_ddqn_nstep_obstacles_1/ct_ddqn_nstep_obstacles.zip
+  agent: results/trained_agents/ddqn/ct_ddqn_nstep_obstacles_1/best_model.zip
   trajectories: 0
 - row: 'beyond: non-convex, undirected messages + mutual-information message reward'
   n_episodes: 20
   experiment: ct_msg_bonus_nonconvex
   algo: message_ddqn
-  agent: results/trained_agents/message_ddqn/ct_msg_bonus_nonconvex_1/ct_msg_bonus_nonconvex.zip
+  agent: results/trained_agents/message_ddqn/ct_msg_bonus_nonconvex_1/best_model.zip
   trajectories: 0
 - row: 'beyond: non-convex, PPO'
   n_episodes: 20
@@ -396,14 +396,20 @@ notes: >-
   final model. Rows 1, 2, 4 and 8 are trained from 3 training seeds (0, 1, 2); their
   pooled row gives each seed's value, the mean and the range, and the claims compare the
   pooled rows. The other learned rows (3, 5, 6, 7, 9, 10, 11, the DQN check with 2
-  obstacles and the beyond rows) were NOT retrained (no time left this session): their
-  agents are the earlier ones (1 env copy, 0.5M agent-steps, the old
-  physics and config), which never moved the object, evaluated on today's env; claims on
-  them (horizon learning, messages) are checked on agents that did not learn. Evaluation:
-  100 seeded test episodes a retrained row (300 a pooled row; the paper: 1000), 50 for
-  seed 0's final models, 20 for an earlier agent (standing still, its team reward hardly
-  varies): with 200 and 100 and 50, make reproduce-table took 1066 s, over its 15 minutes,
-  as our learners still fail many episodes, each of which runs the full 4500 ticks. A
+  obstacles, and the beyond rows with 5-step returns and with the message reward) were
+  retrained with the same config from training seed 0 alone (8M agent-steps each, 17-25
+  minutes; the wall times of rows 6 and 7 include a 106 s pause, those of row 11 and the
+  DQN check 192 s, the trainings stopped while make bench measured RLlib), and test their
+  best checkpoint chosen the same way; so the claims on horizon learning and messages compare
+  single training seeds, which rows 1, 2, 4 and 8 show to differ by far more than these
+  claims' differences (seed-to-seed failure 3% to 100% for DDQN on the baseline): read
+  them as one draw each. Not retrained (no time left in the session): the beyond rows PPO, V on
+  the start-goal line and narrow arena, whose agents are the earlier ones (0.5M
+  agent-steps, the old physics and config), which never moved the object. Evaluation: 100 seeded test episodes for each seed row of rows 1, 2, 4 and 8
+  (300 a pooled row; the paper: 1000), 50 for seed 0's final models, 40 for the other
+  paper rows and 20 for the beyond rows: with 200 and 100 and 50, make
+  reproduce-table took 1066 s, over its 15 minutes, as our learners still fail many
+  episodes, each of which runs the full 4500 ticks. A
   failed episode is a timeout (the object not within 2 m of the goal after 4500 ticks);
   entered_v says whether the object's centre ever entered the V's pocket. The DQN rows use
   SB3's DQN; the DDQN rows its subclass experiments/algos/dqn_family.py (the online

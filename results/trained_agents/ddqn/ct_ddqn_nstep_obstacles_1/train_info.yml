@@ -3,8 +3,8 @@ completed: true
 cpu: x86_64
 env: collective_transport_v0
 experiment: ct_ddqn_nstep_obstacles
-n_timesteps: 500000
+n_timesteps: 8000000
 resumed_from: null
 seed: 0
 torch_threads: 1
-wall_time_s: 625.7
+wall_time_s: 1346.4

@@ -2,9 +2,9 @@ algo: message_ddqn
 conf_file: null
 env_kwargs: null
 eval_episodes: 20
-eval_freq: 100000
+eval_freq: -1
 exp: ct_msg_bonus_nonconvex
-folder: /work/main/logs/ct
+folder: logs
 hyperparams: null
 n_timesteps: -1
 no_progress: true
