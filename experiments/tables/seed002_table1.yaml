@@ -8,7 +8,7 @@ metrics:
 - success
 - ticks
 - entered_v
-n_episodes: 100
+n_episodes: 80
 n_parallel: 100
 trajectories: 3
 curves:
@@ -125,7 +125,7 @@ rows:
   paper_std:
     team_reward: 158.1
 - row: '1. baseline, DQN: training seed 0, the final model (not the best checkpoint)'
-  n_episodes: 50
+  n_episodes: 30
   experiment: ct_dqn_baseline
   algo: dqn
   agent: results/trained_agents/dqn/ct_dqn_baseline_1/ct_dqn_baseline.zip
@@ -167,13 +167,13 @@ rows:
   paper_std:
     team_reward: 404.0
 - row: '2. baseline, DDQN: training seed 0, the final model (not the best checkpoint)'
-  n_episodes: 50
+  n_episodes: 30
   experiment: ct_ddqn_baseline
   algo: ddqn
   agent: results/trained_agents/ddqn/ct_ddqn_baseline_1/ct_ddqn_baseline.zip
   trajectories: 0
 - row: 3. baseline, DDQN + horizon
-  n_episodes: 40
+  n_episodes: 30
   experiment: ct_ddqn_horizon_baseline
   algo: ddqn
   agent: results/trained_agents/ddqn/ct_ddqn_horizon_baseline_1/best_model.zip
@@ -220,7 +220,7 @@ rows:
   paper_std:
     team_reward: 1522.3
 - row: 5. 2 obstacles, DDQN + horizon
-  n_episodes: 40
+  n_episodes: 30
   experiment: ct_ddqn_horizon_obstacles
   algo: ddqn
   agent: results/trained_agents/ddqn/ct_ddqn_horizon_obstacles_1/best_model.zip
@@ -231,7 +231,7 @@ rows:
     team_reward: 1890.9
   trajectories: 0
 - row: 6. 2 obstacles, DDQN + horizon, directed (right) messages
-  n_episodes: 40
+  n_episodes: 30
   experiment: ct_msg_directed_obstacles
   algo: message_ddqn
   agent: results/trained_agents/message_ddqn/ct_msg_directed_obstacles_1/best_model.zip
@@ -242,7 +242,7 @@ rows:
     team_reward: 2665.9
   trajectories: 0
 - row: 7. 2 obstacles, DDQN + horizon, undirected (neighbour) messages
-  n_episodes: 40
+  n_episodes: 30
   experiment: ct_msg_undirected_obstacles
   algo: message_ddqn
   agent: results/trained_agents/message_ddqn/ct_msg_undirected_obstacles_1/best_model.zip
@@ -288,7 +288,7 @@ rows:
   paper_std:
     team_reward: 1180.0
 - row: 9. non-convex, DDQN + horizon
-  n_episodes: 40
+  n_episodes: 30
   experiment: ct_ddqn_horizon_nonconvex
   algo: ddqn
   agent: results/trained_agents/ddqn/ct_ddqn_horizon_nonconvex_1/best_model.zip
@@ -299,7 +299,7 @@ rows:
     team_reward: 2731.0
   trajectories: 0
 - row: 10. non-convex, DDQN + horizon, directed messages
-  n_episodes: 40
+  n_episodes: 30
   experiment: ct_msg_directed_nonconvex
   algo: message_ddqn
   agent: results/trained_agents/message_ddqn/ct_msg_directed_nonconvex_1/best_model.zip
@@ -310,7 +310,7 @@ rows:
     team_reward: 1587.7
   trajectories: 0
 - row: 11. non-convex, DDQN + horizon, undirected messages
-  n_episodes: 40
+  n_episodes: 30
   experiment: ct_msg_undirected_nonconvex
   algo: message_ddqn
   agent: results/trained_agents/message_ddqn/ct_msg_undirected_nonconvex_1/best_model.zip
@@ -321,7 +321,7 @@ rows:
     team_reward: 3795.6
   trajectories: 0
 - row: 'check: 2 obstacles, DQN (the paper: DQN fails to learn here)'
-  n_episodes: 40
+  n_episodes: 30
   experiment: ct_dqn_obstacles
   algo: dqn
   agent: results/trained_agents/dqn/ct_dqn_obstacles_1/best_model.zip
@@ -338,17 +338,17 @@ rows:
   agent: results/trained_agents/message_ddqn/ct_msg_bonus_nonconvex_1/best_model.zip
   trajectories: 0
 - row: 'beyond: non-convex, PPO'
-  n_episodes: 20
+  n_episodes: 10
   experiment: ct_ppo_nonconvex
   algo: ppo
   agent: results/trained_agents/ppo/ct_ppo_nonconvex_1/ct_ppo_nonconvex.zip
 - row: 'beyond: V moved onto the start-goal line each episode, DDQN'
-  n_episodes: 20
+  n_episodes: 10
   experiment: ct_ddqn_nonconvex_random
   algo: ddqn
   agent: results/trained_agents/ddqn/ct_ddqn_nonconvex_random_1/ct_ddqn_nonconvex_random.zip
 - row: 'beyond: non-convex in a narrow arena (5 m), DDQN'
-  n_episodes: 20
+  n_episodes: 10
   experiment: ct_ddqn_nonconvex_narrow
   algo: ddqn
   agent: results/trained_agents/ddqn/ct_ddqn_nonconvex_narrow_1/ct_ddqn_nonconvex_narrow.zip
@@ -357,13 +357,13 @@ rows:
   experiment: ct_field_obstacles
   algo: transport_field
   agent: results/trained_agents/transport_field/ct_field_obstacles_1/ct_field_obstacles.zip
-  n_episodes: 200
+  n_episodes: 40
   trajectories: 0
 - row: 'beyond: non-convex, scripted potential field (no learning)'
   experiment: ct_field_nonconvex
   algo: transport_field
   agent: results/trained_agents/transport_field/ct_field_nonconvex_1/ct_field_nonconvex.zip
-  n_episodes: 200
+  n_episodes: 40
 notes: >-
   What changed for this table (issue 15). Two defects of the env were fixed first, each
   with a test: the drive solve now warm-starts from the last tick's impulses (before,
@@ -405,11 +405,12 @@ notes: >-
   claims' differences (seed-to-seed failure 3% to 100% for DDQN on the baseline): read
   them as one draw each. Not retrained (no time left in the session): the beyond rows PPO, V on
   the start-goal line and narrow arena, whose agents are the earlier ones (0.5M
-  agent-steps, the old physics and config), which never moved the object. Evaluation: 100 seeded test episodes for each seed row of rows 1, 2, 4 and 8
-  (300 a pooled row; the paper: 1000), 50 for seed 0's final models, 40 for the other
-  paper rows and 20 for the beyond rows: with 200 and 100 and 50, make
-  reproduce-table took 1066 s, over its 15 minutes, as our learners still fail many
-  episodes, each of which runs the full 4500 ticks. A
+  agent-steps, the old physics and config), which never moved the object. Evaluation: 80 seeded test episodes for each seed row of rows 1, 2, 4 and 8
+  (240 a pooled row; the paper: 1000), 30 for seed 0's final models and the other paper
+  rows, 20 for the retrained beyond rows, 10 for the earlier agents (standing still) and
+  40 for the scripted rows: with 100, 40 and 20 make reproduce-table took 937 s, over its
+  15 minutes, as our learners still fail many episodes, each of which runs the full 4500
+  ticks (a failing 100-episode row costs 20-30 s of one core). A
   failed episode is a timeout (the object not within 2 m of the goal after 4500 ticks);
   entered_v says whether the object's centre ever entered the V's pocket. The DQN rows use
   SB3's DQN; the DDQN rows its subclass experiments/algos/dqn_family.py (the online
