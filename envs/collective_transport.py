@@ -103,6 +103,9 @@ class TransportParams:
     :param r_tick: the per-tick constant of the reward (-2).
     :param w_align: the weight of cos(alpha) (1).
     :param message_bonus: weight of the sender's mutual-information reward (0: none).
+    :param hold: ticks each action is held, its wheel increment applied every tick (1: the
+        paper, a decision every tick; k > 1, beyond the paper: a decision every k ticks,
+        whose reward is the sum of its ticks' rewards, as frame skipping does in Atari).
     """
 
     layout: str = "baseline"
@@ -116,6 +119,7 @@ class TransportParams:
     r_tick: float = -2.0
     w_align: float = 1.0
     message_bonus: float = 0.0
+    hold: int = 1
 
     def __post_init__(self) -> None:
         check_choice("layout", self.layout, LAYOUTS)
@@ -124,8 +128,9 @@ class TransportParams:
             "max_steps": (1, 1_000_000), "goal_radius": (0.1, 10.0), "v_max": (1e-3, 10.0),
             "dv": (1e-5, 1.0), "n_proximity": (1, 360), "proximity_range": (0.01, 10.0),
             "r_tick": (-1e3, 1e3), "w_align": (0.0, 1e3), "message_bonus": (0.0, 1e3),
+            "hold": (1, 100),
         }  # fmt: skip
-        check_ranges(self, ranges, whole=("max_steps", "n_proximity"))
+        check_ranges(self, ranges, whole=("max_steps", "n_proximity", "hold"))
 
 
 def v_pocket(centre: np.ndarray, facing: float) -> np.ndarray:
@@ -311,27 +316,16 @@ class CollectiveTransportEnv(StudyParallelEnv):
         else:
             motion, symbols = np.array([int(a) for a in acts], dtype=np.int64), None
             bonus = 0.0
-        wheel_increments(self.wheels, motion, p.dv, p.v_max)
-        before = self.assembly.centre
-        self.assembly.step(self.wheels, DT)
-        after = self.assembly.centre
-        self.steps += 1
-        if self._touching():
-            self.contact_ticks += 1
-        if self.pocket is not None and not self.entered_v:
-            self.entered_v = in_triangle(after, self.pocket)
-        success = np.hypot(*(after - self.goal)) < p.goal_radius
-        timeout = not success and self.steps >= self.max_steps
-        reward = 0.0 if success else reward_tick(before, after, self.goal, p.r_tick, p.w_align)
-        self.team_return += reward
+        reward, success, timeout = 0.0, False, False
+        for _ in range(p.hold):
+            tick_reward, success, timeout = self._tick(motion)
+            reward += tick_reward
+            if success or timeout:
+                break
         if self.n_heard:
             self.heard[:] = heard_messages(symbols, self.n_heard, N_SYMBOLS)
             self.sent, self.last_motion = symbols, motion
         self.proximity = self._scan()
-        if self.record_trajectories:
-            self.paths[0].append(after.copy())
-            for i, pose in enumerate(self.assembly.poses):
-                self.paths[i + 1].append(pose[:2].copy())
         infos = {a: {} for a in names}
         if success or timeout:
             outcome = "success" if success else "timeout"
@@ -348,6 +342,28 @@ class CollectiveTransportEnv(StudyParallelEnv):
             dict.fromkeys(names, bool(timeout)),
             infos,
         )
+
+    def _tick(self, motion: np.ndarray) -> tuple[float, bool, bool]:
+        """One tick of the physics under the wheel actions ``motion``: reward, success, timeout."""
+        p = self.params
+        wheel_increments(self.wheels, motion, p.dv, p.v_max)
+        before = self.assembly.centre
+        self.assembly.step(self.wheels, DT)
+        after = self.assembly.centre
+        self.steps += 1
+        if self._touching():
+            self.contact_ticks += 1
+        if self.pocket is not None and not self.entered_v:
+            self.entered_v = in_triangle(after, self.pocket)
+        success = bool(np.hypot(*(after - self.goal)) < p.goal_radius)
+        timeout = not success and self.steps >= self.max_steps
+        reward = 0.0 if success else reward_tick(before, after, self.goal, p.r_tick, p.w_align)
+        self.team_return += reward
+        if self.record_trajectories:
+            self.paths[0].append(after.copy())
+            for i, pose in enumerate(self.assembly.poses):
+                self.paths[i + 1].append(pose[:2].copy())
+        return reward, success, timeout
 
     def _message_bonus(self, motion: np.ndarray) -> np.ndarray:
         """The senders' pointwise mutual information with their receivers' action now."""

@@ -20,6 +20,18 @@ Per robot and step (the slides' formulation):
 - a target counts once, when the first robot's centre comes within ``target_radius``;
   the episode ends when all are reached (terminated) or at ``max_time`` (truncated).
 
+Whose episode ends when: the slides give the objective (each robot's navigation time,
+the team's the maximum of them: min E[T_max]) but not the episode's bookkeeping. Two
+readings, the constructor argument ``episode_end``:
+- ``"team"``: every robot acts, and pays the time cost, until every target is reached;
+  reaching a target changes nothing in a robot's own reward (only C1 at the end pays);
+- ``"robot"``: a robot's own episode ends (PettingZoo's per-agent termination) in the
+  step it reaches a target it may claim: under free assignment one no other robot
+  reached before, under random assignment its own. It then stays where it is, an
+  obstacle to the others, and its time cost stops; the team's episode ends as in
+  ``"team"``, and C1 goes to the robots still driving in that step. A robot's final
+  info then says ``outcome="arrived"``; the team's figures are in the last robot's.
+
 A robot cannot enter an obstacle or another robot: a move that would overlap one is
 refused (the robot stays where it was) and counted as a collision.
 
@@ -54,7 +66,8 @@ from envs.core.world import World
 
 OBSTACLE_SIZES = {"1-2": (1.0, 2.0), "3-4": (3.0, 4.0)}
 ASSIGNMENTS = ("free", "random")
-OUTCOMES = ("complete", "timeout")
+EPISODE_ENDS = ("team", "robot")
+OUTCOMES = ("complete", "timeout", "arrived")
 METRICS = (
     Metric("arrival", "mean", True, "share of the targets reached (the slides' arrival rate)",
            key="arrival_rate", per_episode=True),
@@ -94,6 +107,8 @@ class IDRLParams:
     :param clearance: obstacles keep this far from starts and targets [m].
     :param target_assignment: ``free`` (IDRL, MADDPG) or ``random`` (one target each, first).
     :param share_choices: robots announce a target and hear the others' announcements.
+    :param episode_end: ``"team"`` or ``"robot"``: whose episode a reached target ends (the
+        module docstring).
     """
 
     n_robots: int = 3
@@ -115,9 +130,11 @@ class IDRLParams:
     clearance: float = 1.5
     target_assignment: str = "free"
     share_choices: bool = False
+    episode_end: str = "team"
 
     def __post_init__(self) -> None:
         check_choice("obstacle_size", self.obstacle_size, sorted(OBSTACLE_SIZES))
+        check_choice("episode_end", self.episode_end, EPISODE_ENDS)
         check_choice("target_assignment", self.target_assignment, ASSIGNMENTS)
         check_flag("share_choices", self.share_choices)
         ranges = {
@@ -130,6 +147,8 @@ class IDRLParams:
         check_ranges(self, ranges, whole=("n_robots", "n_targets", "n_obstacles", "n_beams"))
         if self.target_assignment == "random" and self.n_targets != self.n_robots:
             raise ValueError("target_assignment='random' needs as many targets as robots")
+        if self.episode_end == "robot" and self.n_targets > self.n_robots:
+            raise ValueError("episode_end='robot' needs n_targets <= n_robots (each ends at one)")
 
 
 class IDRLNavigationEnv(StudyParallelEnv):
@@ -155,6 +174,7 @@ class IDRLNavigationEnv(StudyParallelEnv):
         return [
             {"obstacle_size": "1-2"}, {"obstacle_size": "3-4"},
             {"target_assignment": "random"}, {"share_choices": True},
+            {"episode_end": "robot"}, {"episode_end": "robot", "target_assignment": "random"},
         ]  # fmt: skip
 
     def setup(self) -> None:
@@ -315,22 +335,27 @@ class IDRLNavigationEnv(StudyParallelEnv):
         if not self.agents:  # the episode is over: PettingZoo's empty step
             return {}, {}, {}, {}, {}
         p, names, n = self.params, self.agents, self.params.n_robots
+        live = np.array([self.possible_agents.index(a) for a in names])
+        moving = np.zeros(n, dtype=bool)
+        moving[live] = True
         try:
             acts = np.array([np.ravel(actions[a]) for a in names], dtype=float)
         except KeyError as exc:
             raise KeyError(f"no action given for active agent {exc}") from None
-        steer = np.clip(acts[:, 0], -1.0, 1.0)
+        steer = np.zeros(n)
+        steer[live] = np.clip(acts[:, 0], -1.0, 1.0)
         if p.share_choices:
             share = (np.clip(acts[:, 1], -1, 1) + 1) / 2 * p.n_targets
-            self.choices = np.minimum(share.astype(int), p.n_targets - 1)
+            self.choices[live] = np.minimum(share.astype(int), p.n_targets - 1)
         old = self.pose.copy()
-        x, y, phi = self.robot.move(old[:, 0], old[:, 1], old[:, 2], np.ones(n), steer)
+        speed = moving.astype(float)  # a robot whose episode ended stays where it is
+        x, y, phi = self.robot.move(old[:, 0], old[:, 1], old[:, 2], speed, steer)
         self.pose[:, 0], self.pose[:, 1], self.pose[:, 2] = x, y, phi
         self.world.move(list(range(n)), self.pose.tolist())
         # pymunk's exact shape queries, asked only of robots within reach of something
         reach = clearance(self.pose[:, :2], *self.world.sensing_scene(self.pose), self._owner)
         blocked = np.zeros(n, dtype=bool)
-        for i in np.flatnonzero(reach < self.robot.bounding_radius):
+        for i in np.flatnonzero((reach < self.robot.bounding_radius) & moving):
             blocked[i] = self._overlaps(i)
         if blocked.any():  # refused moves: back to where they were (heading kept)
             self.pose[blocked, :2] = old[blocked, :2]
@@ -339,6 +364,7 @@ class IDRLNavigationEnv(StudyParallelEnv):
             self.collisions += int(blocked.sum())
         self.steps += 1
         before = self.reached.copy()
+        arrived = self._arrivals(before, moving)[live]
         self.reached |= targets_reached(self.pose, self.targets, p.target_radius)
         if self.reached.any() and not np.array_equal(before, self.reached):
             self.last_arrival = self.steps * DT
@@ -349,29 +375,51 @@ class IDRLNavigationEnv(StudyParallelEnv):
             self.world.obstacle_segments[4 * self.n_walls :],
             p.d_r,
         )
-        rewards = -1.0 - p.c2 * near_robots - p.c3 * near_obstacles
+        rewards = (-1.0 - p.c2 * near_robots - p.c3 * near_obstacles)[live]
         if complete:
             rewards += p.c1
         timeout = not complete and self.steps >= self.max_steps
+        terminated = arrived | complete
+        ended = terminated | timeout
         self.beams = self._scan()
         self._obs = self._observe()
         if self.record_trajectories:
             for i in range(n):
                 self.paths[i].append(self.pose[i, :2].copy())
-        infos = {a: {} for a in names}
-        if complete or timeout:
-            infos = {a: self._final_info(i, "complete" if complete else "timeout")
-                     for i, a in enumerate(names)}  # fmt: skip
-            self.agents = []
+        outcome = "complete" if complete else "timeout" if timeout else "arrived"
+        infos = {a: self._final_info(i, outcome) if end else {}
+                 for a, i, end in zip(names, live, ended, strict=True)}  # fmt: skip
+        self.agents = [a for a, end in zip(names, ended, strict=True) if not end]
         if self.render_mode == "human":
             self.render()
         return (
-            dict(zip(names, self._obs, strict=True)),
+            dict(zip(names, self._obs[live], strict=True)),
             dict(zip(names, rewards.tolist(), strict=True)),
-            dict.fromkeys(names, complete),
-            dict.fromkeys(names, timeout),
+            dict(zip(names, terminated.tolist(), strict=True)),
+            dict(zip(names, (ended & ~terminated).tolist(), strict=True)),
             infos,
         )
+
+    def _arrivals(self, reached_before: np.ndarray, moving: np.ndarray) -> np.ndarray:
+        """Per robot: does its episode end by reaching a target this step (the ``"robot"``
+        reading; always False under ``"team"``).
+
+        :param reached_before: the targets reached before this step.
+        :param moving: the robots still driving this step.
+        """
+        p = self.params
+        if p.episode_end == "team":
+            return np.zeros(p.n_robots, dtype=bool)
+        d = np.hypot(*(self.pose[:, None, :2] - self.targets[None]).transpose(2, 0, 1))
+        within = d < p.target_radius  # (robot, target)
+        if p.target_assignment == "random":
+            return within[np.arange(p.n_robots), self.assigned]
+        arrived, claimed = np.zeros(p.n_robots, dtype=bool), reached_before.copy()
+        for i in np.flatnonzero(moving):  # a target ends one robot's episode, the first's
+            free = np.flatnonzero(within[i] & ~claimed)
+            if free.size:
+                arrived[i], claimed[free[0]] = True, True
+        return arrived
 
     def _overlaps(self, i: int) -> bool:
         hit_world, hit_robots = self.world.contacts(i)

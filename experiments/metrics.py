@@ -45,7 +45,7 @@ def _robots(metric: Metric, episode: dict) -> list[dict]:
 def _timed(metric: Metric, episode: dict) -> list[float]:
     """A mean's or time's single values in one episode (once per episode or per robot)."""
     robots = _robots(metric, episode)
-    chosen = robots[:1] if metric.per_episode else robots
+    chosen = robots[-1:] if metric.per_episode else robots
     return [
         float(i[metric.key])
         for i in chosen
@@ -57,7 +57,7 @@ def _values(metric: Metric, episode: dict) -> tuple[float, int]:
     """The episode's sum of the metric's values and how many values it has."""
     if metric.kind == "rate":
         robots = _robots(metric, episode)
-        robots = robots[:1] if metric.per_episode else robots
+        robots = robots[-1:] if metric.per_episode else robots
         return float(sum(i["outcome"] in metric.outcomes for i in robots)), len(robots)
     values = _timed(metric, episode)
     return float(sum(values)), len(values)

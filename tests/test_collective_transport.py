@@ -210,3 +210,36 @@ def test_an_episode_does_not_depend_on_the_episode_before_it():
     assert episode(used, 1_000_002)[1] > 1000  # it ended touching the V
     fresh = envs.make("collective_transport_v0", layout="nonconvex")
     assert episode(used, 1_000_005) == episode(fresh, 1_000_005)
+
+
+@pytest.mark.parametrize("max_steps", [4500, 7])
+def test_a_held_action_is_that_many_ticks_of_the_same_action(max_steps):
+    """hold=k (beyond the paper) is k ticks of hold=1 under one action: the same state, the
+    summed reward, and an episode end inside the k ticks ends the decision there."""
+    start = {"start": (-7.0, 0.5, 0.3)}
+    plan = [8, 8, 7, 5, 1]  # motion actions, one per decision
+    held = envs.make("collective_transport_v0", hold=3, max_steps=max_steps)
+    ticked = envs.make("collective_transport_v0", max_steps=max_steps)
+    held.reset(seed=0, options=start)
+    ticked.reset(seed=0, options=start)
+    for action in plan:
+        if not held.agents:
+            break
+        obs_h, rew_h, _, trunc_h, info_h = held.step(dict.fromkeys(held.agents, action))
+        total = 0.0
+        for _ in range(3):
+            if not ticked.agents:
+                break
+            obs_t, rew_t, _, trunc_t, info_t = ticked.step(dict.fromkeys(ticked.agents, action))
+            total += rew_t["robot_0"]
+        assert rew_h["robot_0"] == pytest.approx(total)
+        np.testing.assert_array_equal(obs_h["robot_2"], obs_t["robot_2"])
+        assert trunc_h == trunc_t
+    assert held.steps == ticked.steps == min(max_steps, 3 * len(plan))
+    if max_steps == 7:
+        assert info_h["robot_0"]["steps"] == 7 and info_h == info_t
+
+
+def test_hold_out_of_range_is_refused_by_name():
+    with pytest.raises(ValueError, match="hold"):
+        envs.make("collective_transport_v0", hold=0)

@@ -124,3 +124,54 @@ def test_shared_choices_are_heard():
                         "robot_2": np.array([0.0, 0.0])})  # fmt: skip
     heard = obs["robot_2"][-6:].reshape(2, 3)  # from robots 0 and 1
     assert heard.argmax(axis=1).tolist() == [0, 2] and heard.sum() == 2
+
+
+def test_per_robot_reading_ends_a_robots_episode_at_its_target():
+    """episode_end="robot": robot 0 reaches target 0 in step 1 and is done there (its slot
+    leaves env.agents, it stays put); the team's episode ends when robot 2 reaches the
+    last target, and C1 goes to the robots still driving."""
+    targets = [[5.5, 5.0], [5.0, 10.5], [20.0, 20.0]]
+    env = hand_made(
+        [[5, 5, 0], [5, 10, np.pi / 2], [19.25, 20, 0]], targets=targets, episode_end="robot"
+    )
+    _, rew, term, trunc, info = env.step({a: np.zeros(1) for a in env.agents})
+    assert term == {"robot_0": True, "robot_1": True, "robot_2": False}
+    assert not any(trunc.values()) and rew["robot_0"] == -1.0
+    assert info["robot_0"]["outcome"] == info["robot_1"]["outcome"] == "arrived"
+    assert env.agents == ["robot_2"]
+    parked = env.pose[:2].copy()
+    for _ in range(3):
+        obs, rew, term, trunc, info = env.step({"robot_2": np.zeros(1)})
+        if not env.agents:
+            break
+    assert set(obs) == {"robot_2"} and term["robot_2"]
+    np.testing.assert_array_equal(env.pose[:2], parked)
+    assert rew["robot_2"] == pytest.approx(-1.0 + 100.0)
+    assert info["robot_2"]["outcome"] == "complete" and info["robot_2"]["arrival_rate"] == 1.0
+
+
+def test_per_robot_reading_one_target_ends_one_robot():
+    """Two robots within reach of the same free target in one step: only the first is done."""
+    env = hand_made(
+        [[5, 5, 0], [5.5, 5.45, -np.pi / 2], [15, 15, 0]],
+        targets=[[5.25, 5.2], [20, 20], [25, 25]], episode_end="robot",
+    )  # fmt: skip
+    _, _, term, *_ = env.step({a: np.zeros(1) for a in env.agents})
+    assert term == {"robot_0": True, "robot_1": False, "robot_2": False}
+
+
+def test_per_robot_reading_with_random_assignment_ends_at_the_robots_own_target():
+    targets = [[5.5, 5.0], [20, 20], [25, 25]]
+    poses = [[5, 5, 0], [5, 10, 0], [5, 15, 0]]
+    env = hand_made(poses, targets, episode_end="robot", target_assignment="random")
+    owner = int(np.flatnonzero(env.assigned == 0)[0])  # whose target is target 0
+    _, _, term, *_ = env.step({a: np.zeros(1) for a in env.agents})
+    assert term["robot_0"] == (owner == 0)
+    assert env.reached[0]  # reached all the same: a target counts for whoever comes first
+
+
+def test_per_robot_reading_needs_no_more_targets_than_robots():
+    with pytest.raises(ValueError, match="episode_end"):
+        envs.make(ENV, episode_end="robot", n_targets=4)
+    with pytest.raises(ValueError, match="episode_end"):
+        envs.make(ENV, episode_end="both")

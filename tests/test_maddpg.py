@@ -47,3 +47,23 @@ def test_a_linear_learning_rate_schedule_decays_both_optimizers():
     for optimizer in (model.policy.optimizer, model.policy.actor_optimizer):
         assert optimizer.param_groups[0]["lr"] < 0.3e-3  # the last update's, near the end
     venv.close()
+
+
+def test_robots_ending_apart_get_their_own_done_and_leave_the_loss_while_padded():
+    """episode_end="robot": robot i's done is set in the step it ends; afterwards, until the
+    team's episode ends, its padded slot is not live (no reward, no loss)."""
+    kwargs = {"episode_end": "robot", "arena": 6.0, "n_obstacles": 0, "target_radius": 1.5,
+              "max_time": 3.0}  # fmt: skip
+    venv = make_vec_env("idrl_navigation_v0", kwargs, 2, 0)
+    model = MADDPG("MlpPolicy", venv, n_agents=3, learning_starts=50, seed=0, batch_size=16)
+    model.learn(600)
+    b = model.replay_buffer
+    live, done, reward = (x[: b.pos].reshape(-1, 3) for x in (b.agent_live, b.agent_dones,
+                                                              b.agent_rewards))  # fmt: skip
+    padded = live == 0
+    assert padded.any() and (done[padded] == 1).all() and (reward[padded] == 0).all()
+    ended_alone = (live == 1) & (done == 1) & ((done == 0).sum(axis=1, keepdims=True) > 0)
+    assert ended_alone.any()  # a robot ended while a teammate drove on
+    data = b.sample(32)
+    assert data.dones.shape == data.live.shape == data.rewards.shape == (32, 3)
+    venv.close()

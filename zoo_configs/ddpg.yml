@@ -89,3 +89,15 @@ idrl_ddpg_small: &idrl_ddpg
 idrl_ddpg_large:
   <<: *idrl_ddpg
   env_kwargs: {obstacle_size: "3-4", target_assignment: random}
+
+# The same DDPG under the per-robot reading of the slides' objective (issue 16): a robot's
+# own episode, and its time cost, ends when it reaches its target (the env's
+# episode_end: robot), so arriving early pays the robot itself; today's reading (team)
+# pays nothing for a target until the last one is reached (C1).
+idrl_ddpg_small_robot: &idrl_ddpg_robot
+  <<: *idrl_ddpg
+  env_kwargs: {obstacle_size: "1-2", target_assignment: random, episode_end: robot}
+
+idrl_ddpg_large_robot:
+  <<: *idrl_ddpg_robot
+  env_kwargs: {obstacle_size: "3-4", target_assignment: random, episode_end: robot}

@@ -55,3 +55,25 @@ ct_ddqn_nonconvex_random:         # the seed's proposal: the V on the start-goal
 ct_ddqn_nonconvex_narrow:         # the seed's other proposal: an arena 5 m wide
   <<: *ct_ddqn
   env_kwargs: {layout: nonconvex_narrow}
+
+# Beyond the paper (issue 15's diagnosis): each action held for 5 ticks (a decision every
+# 0.5 s, the env's `hold`). The paper's action and reward per tick are kept; a decision's
+# reward is its 5 ticks' sum. Two things change for the learner: an action's effect on the
+# return is 5x larger against the same noise (the gap between the 9 actions' Q-values was
+# 0.0008 of |Q| ~ 200 per tick), and gamma 0.995 a decision looks 1000 ticks ahead, not 200,
+# far enough to see that speed brings the episode's end nearer (the failing seeds drive
+# the object towards the goal at about -1 a tick, too slowly to arrive). 2.4M decisions =
+# 12M ticks per robot, 1.5x the paper rows' 8M, for a third of their gradient steps.
+ct_ddqn_baseline_hold5: &ct_ddqn_hold5
+  <<: *ct_ddqn
+  env_kwargs: {layout: baseline, hold: 5}
+  n_timesteps: !!float 2.4e6
+  exploration_fraction: 0.15
+
+ct_ddqn_obstacles_hold5:
+  <<: *ct_ddqn_hold5
+  env_kwargs: {layout: obstacles, hold: 5}
+
+ct_ddqn_nonconvex_hold5:
+  <<: *ct_ddqn_hold5
+  env_kwargs: {layout: nonconvex, hold: 5}

@@ -25,8 +25,10 @@ class Metric:
     :param outcomes: ``rate``: the outcomes counted; ``mean``/``time``: only robots (or
         episodes) with one of these outcomes are averaged (empty: all of them).
     :param key: ``mean``/``time``: the final-``info`` key read.
-    :param per_episode: the episode's figure, the same in every robot's info, read once per
-        episode (a rate then counts episodes); otherwise once per robot.
+    :param per_episode: the episode's figure, read once per episode from the final info of
+        the last robot to end (the one that closes the episode; where robots end together,
+        every robot's holds the same), a rate then counting episodes; otherwise once per
+        robot.
     :param percent: show the value as a percentage (rates always are).
     :param agent: only this agent's info counts (a per-robot figure of a table).
     :param unit: the unit shown after the value; a time defaults to seconds.

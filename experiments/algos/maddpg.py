@@ -10,28 +10,44 @@ robots are alike). Per robot i, with target networks primed:
 
 SB3's ``OffPolicyAlgorithm`` runs the rollouts on the parameter-shared VecEnv (slot
 ``c * n + i`` is robot i of env copy c, as SuperSuit lays them out);
-:class:`JointReplayBuffer` stores each copy's step as one joint transition. The robots
-of a copy must end their episodes together (true of the IDRL env and of MPE).
+:class:`JointReplayBuffer` stores each copy's step as one joint transition, with each
+robot's own end: a robot whose episode ended before its team's (the IDRL env's
+``episode_end="robot"``) has ``done`` set in the step it ends, and its padded slot
+(SuperSuit's black death) is left out of its loss until the team's episode ends.
 """
 
 from copy import deepcopy
+from typing import NamedTuple
 
 import numpy as np
 import torch as th
-import torch.nn.functional as F
 from gymnasium import spaces
 from stable_baselines3.common.buffers import ReplayBuffer
 from stable_baselines3.common.off_policy_algorithm import OffPolicyAlgorithm
 from stable_baselines3.common.policies import BasePolicy
 from stable_baselines3.common.torch_layers import create_mlp
-from stable_baselines3.common.type_aliases import ReplayBufferSamples
 from stable_baselines3.common.utils import polyak_update
 from torch import nn
+
+from experiments.vectorize import PADDING
+
+
+class JointSamples(NamedTuple):
+    """A batch of joint transitions; ``dones``, ``rewards`` and ``live`` are (batch, n)."""
+
+    observations: th.Tensor
+    actions: th.Tensor
+    next_observations: th.Tensor
+    dones: th.Tensor
+    rewards: th.Tensor
+    live: th.Tensor
 
 
 class JointReplayBuffer(ReplayBuffer):
     """Joint transitions of the robots of one env copy: observations and actions
-    concatenated in agent order, one reward per robot (``rewards`` has shape (batch, n)).
+    concatenated in agent order; per robot its reward, whether its episode ended there
+    (terminated, not truncated: ``done``) and whether it acted at all (``live``: False on
+    the padding after its own end).
 
     :param n_agents: robots per env copy.
     :param kwargs: SB3 ReplayBuffer's arguments, with the joint spaces and ``n_envs`` copies.
@@ -40,24 +56,32 @@ class JointReplayBuffer(ReplayBuffer):
     def __init__(self, *args, n_agents: int, **kwargs) -> None:
         super().__init__(*args, **kwargs)
         self.n_agents = n_agents
-        self.agent_rewards = np.zeros((self.buffer_size, self.n_envs, n_agents), dtype=np.float32)
+        shape = (self.buffer_size, self.n_envs, n_agents)
+        self.agent_rewards = np.zeros(shape, dtype=np.float32)
+        self.agent_dones = np.zeros(shape, dtype=np.float32)
+        self.agent_live = np.zeros(shape, dtype=np.float32)
+
+    def add_robots(self, reward, agent_done, agent_live) -> None:
+        """The per-robot part of the next ``add``, each (copies * n,) in slot order."""
+        shape = (self.n_envs, self.n_agents)
+        self.agent_rewards[self.pos] = np.asarray(reward).reshape(shape)
+        self.agent_dones[self.pos] = np.asarray(agent_done).reshape(shape)
+        self.agent_live[self.pos] = np.asarray(agent_live).reshape(shape)
 
     def add(self, obs, next_obs, action, reward, done, infos) -> None:
-        self.agent_rewards[self.pos] = np.asarray(reward).reshape(self.n_envs, self.n_agents)
         super().add(obs, next_obs, action, np.zeros(self.n_envs), done, infos)
 
-    def _get_samples(self, batch_inds: np.ndarray, env=None) -> ReplayBufferSamples:
+    def _get_samples(self, batch_inds: np.ndarray, env=None) -> JointSamples:
         env_inds = np.random.randint(0, self.n_envs, size=len(batch_inds))
         data = (
             self.observations[batch_inds, env_inds],
             self.actions[batch_inds, env_inds],
             self.next_observations[batch_inds, env_inds],
-            (self.dones[batch_inds, env_inds] * (1 - self.timeouts[batch_inds, env_inds])).reshape(
-                -1, 1
-            ),
+            self.agent_dones[batch_inds, env_inds],
             self.agent_rewards[batch_inds, env_inds],
+            self.agent_live[batch_inds, env_inds],
         )
-        return ReplayBufferSamples(*tuple(map(self.to_torch, data)))
+        return JointSamples(*tuple(map(self.to_torch, data)))
 
 
 class MADDPGPolicy(BasePolicy):
@@ -240,7 +264,12 @@ class MADDPG(OffPolicyAlgorithm):
             if done and infos[i].get("terminal_observation") is not None:
                 next_obs[i] = infos[i]["terminal_observation"]
         n = self.n_agents
-        copies_done = dones.reshape(-1, n).any(axis=1)
+        padding = np.array([bool(info.get(PADDING)) for info in infos])
+        truncated = np.array([bool(info.get("TimeLimit.truncated")) for info in infos])
+        # a padded slot is an ended robot: absorbing (done, no reward) and out of the loss
+        agent_done = (dones & ~truncated) | padding
+        replay_buffer.add_robots(reward, agent_done, ~padding)
+        copies_done = dones.reshape(-1, n).all(axis=1)  # every slot done: the team's end
         copy_infos = [
             {
                 "TimeLimit.truncated": all(
@@ -271,19 +300,25 @@ class MADDPG(OffPolicyAlgorithm):
             with th.no_grad():
                 u_next = p.actor_target(x_next.view(-1, d)).view(len(x), n * a)
             critic_loss, actor_loss = 0.0, 0.0
+            live = data.live
+            weight = live / live.sum(dim=0).clamp(min=1.0)  # each robot's mean over its live rows
             for i in range(n):
                 with th.no_grad():
-                    y = data.rewards[:, i : i + 1] + (1 - data.dones) * self.gamma * p.q(
-                        p.critic_target, x_next, u_next, i
+                    bootstrap = p.q(p.critic_target, x_next, u_next, i)
+                    y = (
+                        data.rewards[:, i : i + 1]
+                        + (1 - data.dones[:, i : i + 1]) * self.gamma * bootstrap
                     )
-                critic_loss = critic_loss + F.mse_loss(p.q(p.critic, x, u, i), y)
+                error = (p.q(p.critic, x, u, i) - y).pow(2).squeeze(1)
+                critic_loss = critic_loss + (weight[:, i] * error).sum()
             p.optimizer.zero_grad()
             critic_loss.backward()
             p.optimizer.step()
             for i in range(n):
                 mine = p.actor(x[:, i * d : (i + 1) * d])
                 joint_u = th.cat([u[:, : i * a], mine, u[:, (i + 1) * a :]], dim=1)
-                actor_loss = actor_loss - p.q(p.critic, x, joint_u, i).mean()
+                q_i = p.q(p.critic, x, joint_u, i).squeeze(1)
+                actor_loss = actor_loss - (weight[:, i] * q_i).sum()
             p.actor_optimizer.zero_grad()
             actor_loss.backward()
             p.actor_optimizer.step()
