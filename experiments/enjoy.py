@@ -22,6 +22,7 @@ from experiments.agents import load_agent
 from experiments.config import ConfigError, get_experiment, with_overrides
 from experiments.evaluate import make_episode_env, stack, torch_threads
 from experiments.paths import ROOT
+from experiments.policy_memory import PolicyMemory
 
 
 def record_episode(
@@ -35,6 +36,7 @@ def record_episode(
     env = make_episode_env(env_id, {**env_kwargs, "render_mode": "rgb_array"})
     obs, _ = env.reset(seed=seed)
     frames, finals = [env.render()], {}
+    memory = PolicyMemory()  # a recurrent policy's state per robot
     with torch_threads(1), torch.random.fork_rng():
         torch.manual_seed(seed)
         while env.agents:
@@ -42,7 +44,7 @@ def record_episode(
             batch = stack([obs[a] for a in agents])
             if normalizer is not None:
                 batch = normalizer.normalize_obs(batch)
-            actions, _ = model.predict(batch, deterministic=deterministic)
+            actions = memory.predict(model, batch, agents, deterministic)
             discrete = isinstance(env.action_space(agents[0]), spaces.Discrete)
             acts = {a: (int(x) if discrete else x) for a, x in zip(agents, actions, strict=True)}
             obs, _, terms, truncs, infos = env.step(acts)

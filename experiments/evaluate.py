@@ -25,6 +25,7 @@ import envs
 from experiments import cli
 from experiments.config import ConfigError
 from experiments.metrics import outcome_shares, summarize
+from experiments.policy_memory import PolicyMemory
 
 TEST_SEED = cli.TEST_SEED
 SINGLE_AGENT = "robot_0"
@@ -129,6 +130,7 @@ def run_episodes(
         else:
             slots[j] = None
 
+    memory = PolicyMemory()  # a recurrent policy's state per (env copy, robot)
     with torch_threads(1), torch.random.fork_rng():
         torch.manual_seed(seed)
         for j in range(len(pool)):
@@ -138,7 +140,7 @@ def run_episodes(
             batch = stack([slots[j][1][agent] for j, agent in keys])
             if normalizer is not None:
                 batch = normalizer.normalize_obs(batch)
-            actions, _ = model.predict(batch, deterministic=deterministic)
+            actions = memory.predict(model, batch, keys, deterministic)
             discrete = isinstance(pool[0].action_space(keys[0][1]), spaces.Discrete)
             per_env: dict[int, dict] = {}
             for (j, agent), action in zip(keys, actions, strict=True):
@@ -149,6 +151,7 @@ def run_episodes(
                 for agent in acts:
                     if terms[agent] or truncs[agent]:
                         finals[agent] = infos[agent]
+                        memory.forget((j, agent))
                 live = {a: o for a, o in obs.items() if not (terms[a] or truncs[a])}
                 if live:
                     slots[j] = (episode, live, finals)

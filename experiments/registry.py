@@ -10,6 +10,7 @@ DDPG on a ``Discrete`` env is refused by name before anything is built
 from dataclasses import dataclass
 
 from gymnasium import spaces
+from sb3_contrib import TQC, RecurrentPPO
 from stable_baselines3 import A2C, DDPG, DQN, PPO, SAC, TD3
 
 from experiments.algos import ACTION_SPACES, ALGO_CLASSES
@@ -37,6 +38,11 @@ ALGOS: dict[str, AlgoEntry] = {
     "ddpg": AlgoEntry(DDPG, (spaces.Box,)),
     "td3": AlgoEntry(TD3, (spaces.Box,)),
     "sac": AlgoEntry(SAC, (spaces.Box,)),
+    # sb3-contrib, under the RL Zoo's names
+    "ppo_lstm": AlgoEntry(
+        RecurrentPPO, (spaces.Box, spaces.Discrete, spaces.MultiDiscrete, spaces.MultiBinary)
+    ),
+    "tqc": AlgoEntry(TQC, (spaces.Box,)),
 }
 
 

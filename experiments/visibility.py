@@ -24,6 +24,7 @@ from experiments.agents import write_text_atomic
 from experiments.config import ConfigError
 from experiments.evaluate import TEST_SEED, torch_threads
 from experiments.paths import ROOT
+from experiments.policy_memory import PolicyMemory
 
 BINS = (0.0, 2.0, 4.0, 6.0, 10.0, np.inf)
 LOOKBACK = 5
@@ -59,9 +60,11 @@ def measure(model, env_id: str, env_kwargs: dict, n_episodes: int, seed: int = T
             obs, _ = env.reset(seed=seed + k)
             names = list(env.possible_agents)
             history: list[np.ndarray] = []
+            memory = PolicyMemory()  # a recurrent policy's state per robot, this episode
             while env.agents:
                 live = [names.index(a) for a in env.agents]
-                actions, _ = model.predict(np.stack([obs[a] for a in env.agents]), True)
+                batch = np.stack([obs[a] for a in env.agents])
+                actions = memory.predict(model, batch, list(env.agents), True)
                 obs, _, _, _, infos = env.step(dict(zip(env.agents, actions, strict=True)))
                 seen = seen_matrix(env)
                 history = (history + [seen])[-LOOKBACK:]

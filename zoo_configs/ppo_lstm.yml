@@ -1,0 +1,36 @@
+# sb3-contrib's RecurrentPPO (the RL Zoo's ppo_lstm) for seed 001 (issue 18): a policy
+# with memory of the other robots' motion. The thesis's PPO settings of zoo_configs/ppo.yml
+# (20 env copies, 128 steps, lr 3e-4, gamma 0.99, GAE 0.95, clip 0.2), its LaserCNN in
+# front of an LSTM of 128 cells (the RL Zoo's size), the actor and the critic each with
+# their own LSTM (RecurrentPPO's default). Every evaluation path keeps each robot's LSTM
+# state and resets it at that robot's episode start (experiments/policy_memory.py).
+
+nav_circle3_fig6_1_tuned_near: &nav_lstm   # Table 6.2 with the Optuna weights, l_neg 0.2
+  env: multi_robot_navigation_v0
+  env_kwargs:
+    map_name: fig6_1
+    distance_reward: progress
+    r_goal: 2.064647181332226        # zoo_configs/ppo.yml's nav_circle3_fig6_1_tuned_near
+    c_world: 0.22766130660474146
+    c_agent: 0.1049321626862791
+    r_dir_max: 0.23578241082845536
+    r_dist_max: 0.2773764343841548
+    l_neg: 0.2
+  n_timesteps: !!float 6e6
+  policy: MlpLstmPolicy
+  n_envs: 20
+  n_steps: 128
+  batch_size: 960
+  n_epochs: 10
+  learning_rate: !!float 3e-4
+  gamma: 0.99
+  gae_lambda: 0.95
+  clip_range: 0.2
+  vf_coef: 0.5
+  ent_coef: 0.01
+  policy_kwargs: "dict(features_extractor_class=LaserCNN, net_arch=[], lstm_hidden_size=128)"
+
+nav_car2_random:                  # Table 6.4: two car-like robots, random maps of Fig. 6.9
+  <<: *nav_lstm
+  env_kwargs: {map_name: car2_random, distance_reward: progress}
+  batch_size: 640

@@ -1,0 +1,25 @@
+# SB3's SAC with HerReplayBuffer on seed 004's goal variant (issue 18), the peer of
+# zoo_configs/tqc.yml with the same settings (TQC is SAC with a distributional critic that
+# drops the top quantiles): the RL Zoo's goal-conditioned recipe beside DDPG+HER.
+
+oa_sac_her_fixed: &oa_sac_her
+  env: swarmzoo/ObstacleAvoidanceGoal-v0
+  env_kwargs: {pairs: fixed}
+  n_timesteps: !!float 2e5
+  policy: MultiInputPolicy
+  n_envs: 4
+  learning_rate: !!float 1e-3
+  buffer_size: 300000
+  learning_starts: 5000
+  batch_size: 256
+  gamma: 0.95
+  tau: 0.05
+  train_freq: 1
+  gradient_steps: 2
+  replay_buffer_class: HerReplayBuffer
+  replay_buffer_kwargs: "dict(n_sampled_goal=4, goal_selection_strategy='future', copy_info_dict=True)"
+  policy_kwargs: "dict(net_arch=[256, 256])"
+
+oa_sac_her_random:
+  <<: *oa_sac_her
+  env_kwargs: {pairs: random}

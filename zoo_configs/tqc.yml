@@ -1,0 +1,27 @@
+# sb3-contrib's TQC with SB3's HerReplayBuffer on seed 004's goal variant (issue 18): the
+# RL Zoo's recipe for goal-conditioned tasks (its parking-v0 entry: MultiInputPolicy, the
+# `future` strategy, 4 sampled goals, gamma 0.95, tau 0.05, lr 1e-3, 2 critics), with
+# networks of 256-256 and batch 256 instead of its 512-512-512 and 1024 (2 CPU cores), and
+# the budget of the DDPG+HER rows (zoo_configs/ddpg.yml), 2e5 steps.
+
+oa_tqc_her_fixed: &oa_tqc_her
+  env: swarmzoo/ObstacleAvoidanceGoal-v0
+  env_kwargs: {pairs: fixed}
+  n_timesteps: !!float 2e5
+  policy: MultiInputPolicy
+  n_envs: 4
+  learning_rate: !!float 1e-3
+  buffer_size: 300000
+  learning_starts: 5000
+  batch_size: 256
+  gamma: 0.95
+  tau: 0.05
+  train_freq: 1
+  gradient_steps: 2
+  replay_buffer_class: HerReplayBuffer
+  replay_buffer_kwargs: "dict(n_sampled_goal=4, goal_selection_strategy='future', copy_info_dict=True)"
+  policy_kwargs: "dict(net_arch=[256, 256], n_critics=2)"
+
+oa_tqc_her_random:
+  <<: *oa_tqc_her
+  env_kwargs: {pairs: random}
