@@ -247,6 +247,19 @@ class SwarmCoverageEnv(StudyParallelEnv):
             infos,
         )
 
+    def action_masks(self) -> dict[str, np.ndarray]:
+        """Per live robot, the actions not refused for sure: waiting, and every move that
+        stays on the grid and out of obstacles (a move into a robot may still be refused:
+        it depends on that robot's move). sb3-contrib's MaskablePPO reads these, one slot a
+        robot, through :class:`experiments.vectorize.SeededSB3VecEnv`."""
+        target = self.pos[:, None, :] + MOVES[None]  # (robot, action, 2)
+        rows, cols = self.obstacles.shape
+        inside = (target[..., 0] >= 0) & (target[..., 0] < rows)
+        inside &= (target[..., 1] >= 0) & (target[..., 1] < cols)
+        clipped = np.clip(target, 0, [rows - 1, cols - 1])
+        free = inside & ~self.obstacles[clipped[..., 0], clipped[..., 1]]
+        return {a: free[i] for i, a in enumerate(self.agents)}
+
     def _final_info(self, i: int, outcome: str) -> dict:
         info = {
             "outcome": outcome,

@@ -14,6 +14,7 @@ import tempfile
 from pathlib import Path
 
 import imageio.v2 as imageio
+import numpy as np
 import torch
 from gymnasium import spaces
 
@@ -22,7 +23,7 @@ from experiments.agents import load_agent
 from experiments.config import ConfigError, get_experiment, with_overrides
 from experiments.evaluate import make_episode_env, stack, torch_threads
 from experiments.paths import ROOT
-from experiments.policy_memory import PolicyMemory
+from experiments.policy_memory import PolicyMemory, takes_action_masks
 
 
 def record_episode(
@@ -44,7 +45,11 @@ def record_episode(
             batch = stack([obs[a] for a in agents])
             if normalizer is not None:
                 batch = normalizer.normalize_obs(batch)
-            actions = memory.predict(model, batch, agents, deterministic)
+            masks = None
+            if takes_action_masks(model):
+                live = env.action_masks()
+                masks = np.stack([live[a] for a in agents])
+            actions = memory.predict(model, batch, agents, deterministic, masks)
             discrete = isinstance(env.action_space(agents[0]), spaces.Discrete)
             acts = {a: (int(x) if discrete else x) for a, x in zip(agents, actions, strict=True)}
             obs, _, terms, truncs, infos = env.step(acts)

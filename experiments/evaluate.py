@@ -25,7 +25,7 @@ import envs
 from experiments import cli
 from experiments.config import ConfigError
 from experiments.metrics import outcome_shares, summarize
-from experiments.policy_memory import PolicyMemory
+from experiments.policy_memory import PolicyMemory, takes_action_masks
 
 TEST_SEED = cli.TEST_SEED
 SINGLE_AGENT = "robot_0"
@@ -131,6 +131,11 @@ def run_episodes(
             slots[j] = None
 
     memory = PolicyMemory()  # a recurrent policy's state per (env copy, robot)
+    masked = takes_action_masks(model)
+    if masked and not hasattr(pool[0], "action_masks"):
+        raise ValueError(
+            f"{type(model).__name__} needs action masks; {env_id} has no action_masks()"
+        )
     with torch_threads(1), torch.random.fork_rng():
         torch.manual_seed(seed)
         for j in range(len(pool)):
@@ -140,7 +145,11 @@ def run_episodes(
             batch = stack([slots[j][1][agent] for j, agent in keys])
             if normalizer is not None:
                 batch = normalizer.normalize_obs(batch)
-            actions = memory.predict(model, batch, keys, deterministic)
+            masks = None
+            if masked:
+                env_masks = {j: pool[j].action_masks() for j in {j for j, _ in keys}}
+                masks = np.stack([env_masks[j][agent] for j, agent in keys])
+            actions = memory.predict(model, batch, keys, deterministic, masks)
             discrete = isinstance(pool[0].action_space(keys[0][1]), spaces.Discrete)
             per_env: dict[int, dict] = {}
             for (j, agent), action in zip(keys, actions, strict=True):

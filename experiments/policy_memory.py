@@ -5,12 +5,19 @@ policies (``state`` comes back None) and carries an LSTM's ``(h, c)`` for sb3-co
 ``RecurrentPPO``. Our evaluation loops step many env copies at once and drop a robot from
 the batch when its episode ends, so the batch's rows do not keep their places: this class
 keeps each slot's state by a key (env copy, agent) and says which rows start an episode.
-One code path then serves every policy, with memory or without.
+One code path then serves every policy, with memory or without, and passes the env's
+action masks to a policy that takes them.
 """
 
+import inspect
 from collections.abc import Hashable, Sequence
 
 import numpy as np
+
+
+def takes_action_masks(model) -> bool:
+    """Does the policy's ``predict`` take ``action_masks`` (sb3-contrib's MaskablePPO)?"""
+    return "action_masks" in inspect.signature(model.predict).parameters
 
 
 class PolicyMemory:
@@ -19,7 +26,14 @@ class PolicyMemory:
     def __init__(self) -> None:
         self.states: dict[Hashable, tuple[np.ndarray, ...]] = {}
 
-    def predict(self, model, batch: np.ndarray, keys: Sequence[Hashable], deterministic: bool):
+    def predict(
+        self,
+        model,
+        batch: np.ndarray,
+        keys: Sequence[Hashable],
+        deterministic: bool,
+        action_masks: np.ndarray | None = None,
+    ):
         """The batch's actions; rows whose key is new start an episode (``episode_start``).
 
         :param model: anything with SB3's ``predict``.
@@ -27,6 +41,8 @@ class PolicyMemory:
         :param keys: one key per row, e.g. ``(env copy, agent)``; a key names one robot's
             episode: :meth:`forget` it when that episode ends.
         :param deterministic: the policy's deterministic actions.
+        :param action_masks: (rows, actions) allowed actions, for a policy that takes them
+            (sb3-contrib's MaskablePPO; :func:`takes_action_masks`).
         """
         starts = np.array([key not in self.states for key in keys], dtype=bool)
         state = None
@@ -34,8 +50,9 @@ class PolicyMemory:
             blank = tuple(np.zeros_like(t) for t in next(iter(self.states.values())))
             rows = [self.states.get(key, blank) for key in keys]
             state = tuple(np.concatenate(part, axis=1) for part in zip(*rows, strict=True))
+        masks = {} if action_masks is None else {"action_masks": action_masks}
         actions, new_state = model.predict(
-            batch, state=state, episode_start=starts, deterministic=deterministic
+            batch, state=state, episode_start=starts, deterministic=deterministic, **masks
         )
         if new_state is not None:  # (h, c), each (layers, batch, hidden)
             for j, key in enumerate(keys):

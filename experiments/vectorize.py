@@ -195,6 +195,30 @@ class SeededSB3VecEnv(SB3VecEnvWrapper):
         slots = [markov for markov in vec_envs for _ in range(markov.num_envs)]
         return [getattr(slots[i].par_env.unwrapped, attr_name) for i in self._get_indices(indices)]
 
+    def has_attr(self, attr_name: str) -> bool:
+        try:
+            self.get_attr(attr_name)
+        except AttributeError:
+            return False
+        return True
+
+    def env_method(self, method_name: str, *args, indices=None, **kwargs) -> list:
+        """SB3's ``env_method`` for ``action_masks`` (sb3-contrib's MaskablePPO): each
+        slot's robot's mask, all True on a padded slot (its action is ignored)."""
+        if method_name != "action_masks":
+            raise NotImplementedError(f"env_method({method_name!r}): only action_masks")
+        vec_envs = getattr(self.venv, "vec_envs", None)
+        if vec_envs is None:
+            raise AttributeError("env_method('action_masks'): the envs run in worker processes")
+        masks = []
+        for markov in vec_envs:
+            par = markov.par_env.unwrapped
+            live = par.action_masks(*args, **kwargs)
+            for agent in par.possible_agents:
+                n = par.action_space(agent).n
+                masks.append(live[agent] if agent in live else np.ones(n, dtype=bool))
+        return [masks[i] for i in self._get_indices(indices)]
+
     def step_wait(self):
         observations, rewards, terminations, truncations, infos = self.venv.step_wait()
         for info, term, trunc in zip(infos, terminations, truncations, strict=True):

@@ -133,3 +133,47 @@ def test_the_egocentric_view_centres_the_robot_and_walls_off_the_grid():
 def test_an_even_view_size_is_refused_by_name():
     with pytest.raises(ValueError, match="view_size"):
         envs.make("swarm_coverage_v0", view="egocentric", view_size=8)
+
+
+def test_action_masks_allow_waiting_and_every_move_that_stays_on_the_grid_and_off_obstacles():
+    env = at([[2, 3], [0, 0], [19, 19]])  # A above an obstacle; B, C in corners
+    masks = env.action_masks()
+    assert masks[A].tolist() == [True, True, False, True, True]  # down: the obstacle
+    assert masks[B].tolist() == [True, False, True, False, True]  # up, left: off the grid
+    assert masks[C].tolist() == [True, True, False, True, False]  # down, right: off the grid
+    for name, mask in masks.items():  # what the mask allows is never refused by the grid
+        for action in np.flatnonzero(~mask):
+            probe = at([[2, 3], [0, 0], [19, 19]])
+            _, rew, *_ = probe.step({a: (action if a == name else WAIT) for a in probe.agents})
+            assert rew[name] == pytest.approx(-0.5)
+
+
+def test_maskable_ppo_gets_each_slots_mask_in_training_and_evaluation():
+    from sb3_contrib import MaskablePPO
+    from sb3_contrib.common.maskable.utils import get_action_masks
+
+    from experiments.evaluate import run_episodes
+    from experiments.vectorize import make_vec_env
+
+    venv = make_vec_env("swarm_coverage_v0", {"max_steps": 20}, 2, seed=0)
+    venv.reset()
+    masks = get_action_masks(venv)
+    assert masks.shape == (6, 5) and masks[:, WAIT].all() and not masks.all()
+    model = MaskablePPO("MlpPolicy", venv, n_steps=16, batch_size=32, seed=0, device="cpu")
+    model.learn(96)
+    venv.close()
+
+    class Recorder:  # the trained policy, checking that every chosen action was allowed
+        def predict(self, observation, state=None, episode_start=None, deterministic=True,
+                    action_masks=None):  # fmt: skip
+            actions, state = model.predict(observation, state, episode_start, deterministic,
+                                           action_masks=action_masks)  # fmt: skip
+            assert action_masks[np.arange(len(actions)), actions].all()
+            self.calls = getattr(self, "calls", 0) + 1
+            return actions, state
+
+    recorder = Recorder()
+    run_episodes(recorder, "swarm_coverage_v0", {"map_name": "test1", "max_steps": 20}, 3)
+    assert recorder.calls == 20
+    with pytest.raises(ValueError, match="action masks"):
+        run_episodes(recorder, "multi_robot_navigation_v0", {"map_name": "empty"}, 1)
