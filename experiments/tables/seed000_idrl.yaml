@@ -65,14 +65,6 @@ rows:
   paper:
     arrival: 0.82
     max_time: 48.62
-- row: 'U(1, 2) m: DDPG, targets assigned at random, a robot''s episode ends at its target'
-  experiment: idrl_ddpg_small_robot
-  algo: ddpg
-  agent: results/trained_agents/ddpg/idrl_ddpg_small_robot_1/idrl_ddpg_small_robot.zip
-  paper:
-    arrival: 0.82
-    max_time: 48.62
-  trajectories: 0
 - row: 'U(1, 2) m: MADDPG, steering only'
   experiment: maddpg_small
   algo: maddpg
