@@ -43,7 +43,11 @@ C1 = 100, C2 = C3 = 5. With ``target_assignment="random"`` each robot is given o
 target at the start and lists it first (the slides' DDPG baseline); ``share_choices``
 adds the slides' future work, robots telling each other which target they chose: the
 action gets a second component, the announced target, and each robot observes the
-others' last announcements.
+others' last announcements. ``switch_cost`` (beyond the slides: IDRL's choice flickers
+between two targets, issue 16) charges a robot in a step where its announced target
+changes while the target it announced before is still unreached; the action then has the
+announcement as its second component, and each robot's state ends with its own last
+announcement (one-hot), so that a stateless policy can learn to keep its choice.
 """
 
 import math
@@ -107,6 +111,9 @@ class IDRLParams:
     :param clearance: obstacles keep this far from starts and targets [m].
     :param target_assignment: ``free`` (IDRL, MADDPG) or ``random`` (one target each, first).
     :param share_choices: robots announce a target and hear the others' announcements.
+    :param switch_cost: cost of changing one's announced target while the old one is
+        unreached (0: none, the slides; > 0 adds the announcement to the action and one's
+        own last announcement to the state).
     :param episode_end: ``"team"`` or ``"robot"``: whose episode a reached target ends (the
         module docstring).
     """
@@ -130,6 +137,7 @@ class IDRLParams:
     clearance: float = 1.5
     target_assignment: str = "free"
     share_choices: bool = False
+    switch_cost: float = 0.0
     episode_end: str = "team"
 
     def __post_init__(self) -> None:
@@ -143,6 +151,7 @@ class IDRLParams:
             "robot_radius": (0.01, 5.0), "target_radius": (0.01, 5.0), "n_beams": (1, 360),
             "beam_range": (0.1, 100.0), "d_r": (0.0, 100.0), "d_e": (0.0, 100.0),
             "c1": (0.0, 1e6), "c2": (0.0, 1e6), "c3": (0.0, 1e6), "clearance": (0.0, 50.0),
+            "switch_cost": (0.0, 1e6),
         }  # fmt: skip
         check_ranges(self, ranges, whole=("n_robots", "n_targets", "n_obstacles", "n_beams"))
         if self.target_assignment == "random" and self.n_targets != self.n_robots:
@@ -175,6 +184,7 @@ class IDRLNavigationEnv(StudyParallelEnv):
             {"obstacle_size": "1-2"}, {"obstacle_size": "3-4"},
             {"target_assignment": "random"}, {"share_choices": True},
             {"episode_end": "robot"}, {"episode_end": "robot", "target_assignment": "random"},
+            {"switch_cost": 1.0},
         ]  # fmt: skip
 
     def setup(self) -> None:
@@ -191,17 +201,20 @@ class IDRLNavigationEnv(StudyParallelEnv):
         self.scanner = RayScanner(angles, np.zeros((p.n_beams, 2)), p.beam_range)
         self.scale = p.arena * math.sqrt(2)
         self.obs_layout = {"beams": p.n_beams, "targets": m, "robots": n - 1,
-                           "choices": (n - 1) * m if p.share_choices else 0}  # fmt: skip
-        dim = p.n_beams + 3 * m + 2 * (n - 1) + self.obs_layout["choices"]
+                           "choices": (n - 1) * m if p.share_choices else 0,
+                           "own_choice": m if p.switch_cost > 0 else 0}  # fmt: skip
+        self.announces = p.share_choices or p.switch_cost > 0
+        extra = self.obs_layout["choices"] + self.obs_layout["own_choice"]
+        dim = p.n_beams + 3 * m + 2 * (n - 1) + extra
         low = np.concatenate(
             [np.zeros(p.n_beams), np.tile([-1, -1, 0], m), -np.ones(2 * (n - 1)),
-             np.zeros(self.obs_layout["choices"])]
+             np.zeros(extra)]
         )  # fmt: skip
         self._observation_space = gymnasium.spaces.Box(
             low.astype(np.float32), np.ones(dim, np.float32)
         )
         self._action_space = gymnasium.spaces.Box(
-            -1.0, 1.0, (2 if p.share_choices else 1,), np.float32
+            -1.0, 1.0, (2 if self.announces else 1,), np.float32
         )
         self.state_space = gymnasium.spaces.Box(
             np.tile(self._observation_space.low, n), np.tile(self._observation_space.high, n)
@@ -344,9 +357,15 @@ class IDRLNavigationEnv(StudyParallelEnv):
             raise KeyError(f"no action given for active agent {exc}") from None
         steer = np.zeros(n)
         steer[live] = np.clip(acts[:, 0], -1.0, 1.0)
-        if p.share_choices:
+        switched = np.zeros(len(live), dtype=bool)
+        if self.announces:
             share = (np.clip(acts[:, 1], -1, 1) + 1) / 2 * p.n_targets
-            self.choices[live] = np.minimum(share.astype(int), p.n_targets - 1)
+            chosen = np.minimum(share.astype(int), p.n_targets - 1)
+            before = self.choices[live]
+            kept = before < 0  # no announcement yet
+            kept |= self.reached[np.maximum(before, 0)]  # the old target is reached: free
+            switched = (chosen != before) & ~kept
+            self.choices[live] = chosen
         old = self.pose.copy()
         speed = moving.astype(float)  # a robot whose episode ended stays where it is
         x, y, phi = self.robot.move(old[:, 0], old[:, 1], old[:, 2], speed, steer)
@@ -376,6 +395,7 @@ class IDRLNavigationEnv(StudyParallelEnv):
             p.d_r,
         )
         rewards = (-1.0 - p.c2 * near_robots - p.c3 * near_obstacles)[live]
+        rewards -= p.switch_cost * switched
         if complete:
             rewards += p.c1
         timeout = not complete and self.steps >= self.max_steps
@@ -460,7 +480,7 @@ class IDRLNavigationEnv(StudyParallelEnv):
         p = self.params
         return observation(
             self.pose, self.targets, self.reached, self.order, self.beams, self.choices,
-            p.beam_range, self.scale, p.share_choices, p.n_targets,
+            p.beam_range, self.scale, p.share_choices, p.switch_cost > 0, p.n_targets,
         )  # fmt: skip
 
     # --- rendering, benchmarking -------------------------------------------------------------
@@ -527,12 +547,12 @@ def targets_reached(pose, targets, radius):
 
 
 @njit(cache=True)
-def observation(pose, targets, reached, order, beams, choices, beam_range, scale, share, m):
+def observation(pose, targets, reached, order, beams, choices, beam_range, scale, share, own, m):
     """Per robot: beams / range, then per target (in ``order``) its relative (x, y) in the
     robot frame / scale and whether it is reached, then every other robot's relative (x, y),
-    then (``share``) the others' announced targets, one-hot."""
+    then (``share``) the others' announced targets, one-hot, then (``own``) its own."""
     n, b = pose.shape[0], beams.shape[1]
-    dim = b + 3 * m + 2 * (n - 1) + ((n - 1) * m if share else 0)
+    dim = b + 3 * m + 2 * (n - 1) + ((n - 1) * m if share else 0) + (m if own else 0)
     obs = np.zeros((n, dim), dtype=np.float32)
     for i in range(n):
         c, s = math.cos(pose[i, 2]), math.sin(pose[i, 2])
@@ -558,6 +578,8 @@ def observation(pose, targets, reached, order, beams, choices, beam_range, scale
                     if choices[j] >= 0:
                         obs[i, col + choices[j]] = 1.0
                     col += m
+        if own and choices[i] >= 0:
+            obs[i, col + choices[i]] = 1.0
     return obs
 
 

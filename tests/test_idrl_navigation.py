@@ -175,3 +175,38 @@ def test_per_robot_reading_needs_no_more_targets_than_robots():
         envs.make(ENV, episode_end="robot", n_targets=4)
     with pytest.raises(ValueError, match="episode_end"):
         envs.make(ENV, episode_end="both")
+
+
+ANNOUNCE = {0: -1.0, 1: 0.0, 2: 1.0}  # the action's second component naming target k
+
+
+def test_switching_ones_target_costs_switch_cost_and_ones_choice_is_in_the_state():
+    """switch_cost (beyond the slides): the first announcement is free, keeping it is free,
+    changing it while the old target is unreached costs switch_cost; the robot's own last
+    announcement ends its state, one-hot."""
+    env = hand_made([[5, 5, 0], [5, 10, 0], [5, 15, 0]], switch_cost=2.0)
+    assert env.action_space("robot_0").shape == (2,)
+
+    def step(choice_0):
+        acts = {a: np.array([0.0, ANNOUNCE[0]]) for a in env.agents}
+        acts["robot_0"] = np.array([0.0, ANNOUNCE[choice_0]])
+        return env.step(acts)
+
+    obs, rew, *_ = step(1)
+    assert rew["robot_0"] == rew["robot_1"] == -1.0  # first announcements: free
+    assert obs["robot_0"][-3:].tolist() == [0.0, 1.0, 0.0]
+    obs, rew, *_ = step(1)
+    assert rew["robot_0"] == -1.0
+    obs, rew, *_ = step(2)
+    assert rew["robot_0"] == pytest.approx(-1.0 - 2.0) and rew["robot_1"] == -1.0
+    assert obs["robot_0"][-3:].tolist() == [0.0, 0.0, 1.0]
+
+
+def test_leaving_a_reached_target_for_another_is_free():
+    targets = [[5.5, 5.0], [20.0, 20.0], [25.0, 25.0]]
+    env = hand_made([[5, 5, 0], [5, 10, 0], [5, 15, 0]], targets=targets, switch_cost=2.0)
+    acts = {a: np.array([0.0, ANNOUNCE[0]]) for a in env.agents}
+    env.step(acts)  # robot 0 announces target 0 and reaches it
+    assert env.reached[0]
+    _, rew, *_ = env.step({**acts, "robot_0": np.array([0.0, ANNOUNCE[1]])})
+    assert rew["robot_0"] == -1.0

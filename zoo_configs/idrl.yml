@@ -38,3 +38,15 @@ idrl_small_5:                     # the slides' future work: 5 robots, 5 targets
 idrl_small_shared:                # the slides' future work: robots announce their targets
   <<: *idrl
   env_kwargs: {obstacle_size: "1-2", share_choices: true}
+
+# Beyond the slides (issue 16): IDRL's choice flickers (226 of 243 changes of target in one
+# episode were A-B-A reversals). A cost of 1 for each change of the announced target while
+# the old one is unreached, with the robot's own last choice in its state (the env's
+# switch_cost), so that the stateless Q_ts can learn to keep a choice.
+idrl_small_switch:
+  <<: *idrl
+  env_kwargs: {obstacle_size: "1-2", switch_cost: 1.0}
+
+idrl_large_switch:
+  <<: *idrl
+  env_kwargs: {obstacle_size: "3-4", switch_cost: 1.0}
