@@ -13,6 +13,23 @@ from stable_baselines3.common.torch_layers import BaseFeaturesExtractor
 from torch import nn
 
 
+def grid_convolutions(in_channels: int, channels: tuple[int, int, int]) -> list[nn.Module]:
+    """The three convolutions both extractors share: 3x3, then 3x3 stride 2 twice, ReLU each.
+
+    :param in_channels: the image's channels.
+    :param channels: output channels of the three convolutions.
+    """
+    c1, c2, c3 = channels
+    return [
+        nn.Conv2d(in_channels, c1, 3, padding=1),
+        nn.ReLU(),
+        nn.Conv2d(c1, c2, 3, stride=2, padding=1),
+        nn.ReLU(),
+        nn.Conv2d(c2, c3, 3, stride=2, padding=1),
+        nn.ReLU(),
+    ]
+
+
 class GridCNN(BaseFeaturesExtractor):
     """Three small convolutions and one fully connected layer over a (channels, rows, cols) grid.
 
@@ -30,15 +47,8 @@ class GridCNN(BaseFeaturesExtractor):
         super().__init__(observation_space, features_dim)
         if len(observation_space.shape) != 3:
             raise ValueError(f"GridCNN needs (channels, rows, cols), got {observation_space.shape}")
-        c0, (c1, c2, c3) = observation_space.shape[0], channels
         self.cnn = nn.Sequential(
-            nn.Conv2d(c0, c1, 3, padding=1),
-            nn.ReLU(),
-            nn.Conv2d(c1, c2, 3, stride=2, padding=1),
-            nn.ReLU(),
-            nn.Conv2d(c2, c3, 3, stride=2, padding=1),
-            nn.ReLU(),
-            nn.Flatten(),
+            *grid_convolutions(observation_space.shape[0], channels), nn.Flatten()
         )
         with torch.no_grad():
             flat = self.cnn(torch.zeros(1, *observation_space.shape)).shape[1]
@@ -75,15 +85,8 @@ class EgoGridCNN(BaseFeaturesExtractor):
         shape = observation_space.shape
         if len(shape) != 3 or shape[1] != shape[2] or shape[1] % 2 == 0:
             raise ValueError(f"EgoGridCNN needs (channels, side, side), side odd; got {shape}")
-        c0, (c1, c2, c3) = shape[0], channels
-        self.cnn = nn.Sequential(
-            nn.Conv2d(c0, c1, 3, padding=1),
-            nn.ReLU(),
-            nn.Conv2d(c1, c2, 3, stride=2, padding=1),
-            nn.ReLU(),
-            nn.Conv2d(c2, c3, 3, stride=2, padding=1),
-            nn.ReLU(),
-        )
+        c0, c3 = shape[0], channels[2]
+        self.cnn = nn.Sequential(*grid_convolutions(c0, channels))
         with torch.no_grad():
             side = self.cnn(torch.zeros(1, *shape)).shape[-1]
         n_crop = min(3, side)
