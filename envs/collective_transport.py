@@ -326,22 +326,10 @@ class CollectiveTransportEnv(StudyParallelEnv):
             self.heard[:] = heard_messages(symbols, self.n_heard, N_SYMBOLS)
             self.sent, self.last_motion = symbols, motion
         self.proximity = self._scan()
-        infos = {a: {} for a in names}
-        if success or timeout:
-            outcome = "success" if success else "timeout"
-            infos = {a: self._final_info(i, outcome) for i, a in enumerate(names)}
-            self.agents = []
-        obs = self._observe()
-        if self.render_mode == "human":
-            self.render()
-        rewards = (reward + bonus).tolist() if self.n_heard else [float(reward)] * len(names)
-        return (
-            dict(zip(names, obs, strict=True)),
-            dict(zip(names, rewards, strict=True)),
-            dict.fromkeys(names, bool(success)),
-            dict.fromkeys(names, bool(timeout)),
-            infos,
-        )
+        outcome = "success" if success else "timeout" if timeout else None
+        rewards = reward + bonus if self.n_heard else [reward] * len(names)
+        return self.end_step(names, range(len(names)), self._observe(), rewards,
+                             [outcome] * len(names))  # fmt: skip
 
     def _tick(self, motion: np.ndarray) -> tuple[float, bool, bool]:
         """One tick of the physics under the wheel actions ``motion``: reward, success, timeout."""

@@ -399,26 +399,16 @@ class IDRLNavigationEnv(StudyParallelEnv):
         if complete:
             rewards += p.c1
         timeout = not complete and self.steps >= self.max_steps
-        terminated = arrived | complete
-        ended = terminated | timeout
         self.beams = self._scan()
         self._obs = self._observe()
         if self.record_trajectories:
             for i in range(n):
                 self.paths[i].append(self.pose[i, :2].copy())
-        outcome = "complete" if complete else "timeout" if timeout else "arrived"
-        infos = {a: self._final_info(i, outcome) if end else {}
-                 for a, i, end in zip(names, live, ended, strict=True)}  # fmt: skip
-        self.agents = [a for a, end in zip(names, ended, strict=True) if not end]
-        if self.render_mode == "human":
-            self.render()
-        return (
-            dict(zip(names, self._obs[live], strict=True)),
-            dict(zip(names, rewards.tolist(), strict=True)),
-            dict(zip(names, terminated.tolist(), strict=True)),
-            dict(zip(names, (ended & ~terminated).tolist(), strict=True)),
-            infos,
-        )
+        outcomes = [
+            "complete" if complete else "arrived" if here else "timeout" if timeout else None
+            for here in arrived
+        ]
+        return self.end_step(names, live, self._obs[live], rewards, outcomes)
 
     def _arrivals(self, reached_before: np.ndarray, moving: np.ndarray) -> np.ndarray:
         """Per robot: does its episode end by reaching a target this step (the ``"robot"``

@@ -296,26 +296,13 @@ class MultiRobotNavigationEnv(StudyParallelEnv):
         self.d_prev[idx] = d
         obs = self._observe(idx, lasers)
 
-        timed_out = outcome == TIMEOUT
-        terminated = (outcome != RUNNING) & ~timed_out
-        infos = {a: {} for a in names}
+        outcomes = [OUTCOMES[code - 1] if code != RUNNING else None for code in outcome]
+        result = self.end_step(names, live, obs, reward, outcomes)
         if outcome.any():
-            for k in np.flatnonzero(outcome):
-                i = live[k]
-                self.active[i] = False
-                infos[names[k]] = self._final_info(i, OUTCOMES[outcome[k] - 1])
+            self.active[[live[k] for k in np.flatnonzero(outcome)]] = False
             self._live_array = np.flatnonzero(self.active)
             self._live = self._live_array.tolist()
-            self.agents = [self.possible_agents[i] for i in self._live]
-        if self.render_mode == "human":
-            self.render()
-        return (
-            dict(zip(names, obs, strict=True)),
-            dict(zip(names, reward.tolist(), strict=True)),
-            dict(zip(names, terminated.tolist(), strict=True)),
-            dict(zip(names, timed_out.tolist(), strict=True)),
-            infos,
-        )
+        return result
 
     def _contacts(self, idx, live: list[int], scene: tuple) -> tuple[np.ndarray, np.ndarray]:
         """Which live robots touch the world and which touch another robot: pymunk's exact

@@ -231,21 +231,9 @@ class SwarmCoverageEnv(StudyParallelEnv):
                 self.paths[i].append(self._xy(i))
         names = self.agents
         timeout = not complete and self.steps >= self.max_steps
-        infos = {a: {} for a in names}
-        if complete or timeout:
-            outcome = "complete" if complete else "timeout"
-            infos = {a: self._final_info(i, outcome) for i, a in enumerate(names)}
-            self.agents = []
-        obs = self._observe()
-        if self.render_mode == "human":
-            self.render()
-        return (
-            dict(zip(names, obs, strict=True)),
-            dict(zip(names, rewards.tolist(), strict=True)),
-            dict.fromkeys(names, complete),
-            dict.fromkeys(names, timeout),
-            infos,
-        )
+        outcome = "complete" if complete else "timeout" if timeout else None
+        return self.end_step(names, range(len(names)), self._observe(), rewards,
+                             [outcome] * len(names))  # fmt: skip
 
     def action_masks(self) -> dict[str, np.ndarray]:
         """Per live robot, the actions not refused for sure: waiting, and every move that

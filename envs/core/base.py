@@ -43,6 +43,8 @@ class StudyParallelEnv(ParallelEnv, EzPickle):
 
     params_class: type
     outcomes: tuple[str, ...]
+    truncations: tuple[str, ...] = ("timeout",)
+    """The outcomes that truncate a robot's episode (the others terminate it)."""
     metrics: tuple
     step_seconds: float | None = None
     """The step [s] of an env whose length is a time (``max_time``), else None."""
@@ -74,6 +76,34 @@ class StudyParallelEnv(ParallelEnv, EzPickle):
 
     def close(self) -> None:
         self.window.close()
+
+    def end_step(self, names: list[str], indices, obs, rewards, outcomes: list[str | None]):
+        """The step's PettingZoo return for the robots ``names`` that acted, and the end of
+        the episodes that ended: each of those robots gets ``_final_info(index, outcome)``
+        and leaves ``self.agents``; an outcome in ``truncations`` is a truncation, any
+        other a termination. The one hook every env shares for outcomes.
+
+        :param names: the robots that acted this step, in order.
+        :param indices: their indices, as ``_final_info`` takes them.
+        :param obs: their observations (rows in ``names`` order).
+        :param rewards: their rewards.
+        :param outcomes: per robot, its outcome if its episode ended this step, else None.
+        """
+        infos, terms, truncs = {}, {}, {}
+        for name, i, outcome in zip(names, indices, outcomes, strict=True):
+            infos[name] = {} if outcome is None else self._final_info(i, outcome)
+            truncs[name] = outcome in self.truncations
+            terms[name] = outcome is not None and not truncs[name]
+        self.agents = [a for a, o in zip(names, outcomes, strict=True) if o is None]
+        if self.render_mode == "human":
+            self.render()
+        return (
+            dict(zip(names, obs, strict=True)),
+            dict(zip(names, [float(r) for r in rewards], strict=True)),
+            terms,
+            truncs,
+            infos,
+        )
 
     def describe(self) -> dict:
         """The parameters in force, for configs and result files."""
