@@ -64,15 +64,20 @@ LAYOUTS = ("baseline", "obstacles", "nonconvex", "nonconvex_random", "nonconvex_
 COMMS = ("none", "directed", "undirected")
 OUTCOMES = ("success", "timeout")
 METRICS = (
-    Metric("failure", "rate", False, "share of episodes that time out (Table I)",
+    Metric("failure", kind="rate", higher_is_better=False,
+           description="share of episodes that time out (Table I)",
            outcomes=("timeout",), per_episode=True),
-    Metric("success", "rate", True, "share of episodes bringing the object home",
+    Metric("success", kind="rate", higher_is_better=True,
+           description="share of episodes bringing the object home",
            outcomes=("success",), per_episode=True),
-    Metric("team_reward", "mean", True, "the team's reward over the episode (Table I)",
+    Metric("team_reward", kind="mean", higher_is_better=True,
+           description="the team's reward over the episode (Table I)",
            key="team_reward", per_episode=True),
-    Metric("ticks", "time", False, "ticks to the goal, of the episodes that arrive",
+    Metric("ticks", kind="time", higher_is_better=False,
+           description="ticks to the goal, of the episodes that arrive",
            key="steps", per_episode=True, outcomes=("success",), unit_name="ticks"),
-    Metric("entered_v", "mean", False, "share of episodes whose object entered the V's "
+    Metric("entered_v", kind="mean", higher_is_better=False,
+           description="share of episodes whose object entered the V's "
            "pocket (the triangle of its walls)", key="entered_v", per_episode=True, percent=True),
 )  # fmt: skip
 DT = 0.1

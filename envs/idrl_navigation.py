@@ -73,16 +73,20 @@ ASSIGNMENTS = ("free", "random")
 EPISODE_ENDS = ("team", "robot")
 OUTCOMES = ("complete", "timeout", "arrived")
 METRICS = (
-    Metric("arrival", "mean", True, "share of the targets reached (the slides' arrival rate)",
+    Metric("arrival", kind="mean", higher_is_better=True,
+           description="share of the targets reached (the slides' arrival rate)",
            key="arrival_rate", per_episode=True),
-    Metric("max_time", "time", False,
-           "time the last target was reached; the time limit when not all were",
+    Metric("max_time", kind="time", higher_is_better=False,
+           description="time the last target was reached; the time limit when not all were",
            key="max_navigation_time", per_episode=True),
-    Metric("max_time_complete", "time", False, "the same, of the episodes reaching every target",
+    Metric("max_time_complete", kind="time", higher_is_better=False,
+           description="the same, of the episodes reaching every target",
            key="max_navigation_time", per_episode=True, outcomes=("complete",)),
-    Metric("complete", "rate", True, "share of episodes reaching every target",
+    Metric("complete", kind="rate", higher_is_better=True,
+           description="share of episodes reaching every target",
            outcomes=("complete",), per_episode=True),
-    Metric("collision", "mean", False, "share of episodes with a collision", key="collided",
+    Metric("collision", kind="mean", higher_is_better=False,
+           description="share of episodes with a collision", key="collided",
            per_episode=True, percent=True),
 )  # fmt: skip
 

@@ -58,11 +58,13 @@ RUNNING, SUCCESS, COLLISION_WORLD, COLLISION_AGENT, TIMEOUT = range(5)
 METRICS = (
     *outcome_rates(OUTCOMES, higher=("success",)),
     Metric(
-        "collision", "rate", False, "share of robots ending in any collision",
+        "collision", kind="rate", higher_is_better=False,
+        description="share of robots ending in any collision",
         outcomes=("collision_world", "collision_agent"),
     ),
     Metric(
-        "navigation_time", "time", False, "time to the goal of the robots that arrive",
+        "navigation_time", kind="time", higher_is_better=False,
+        description="time to the goal of the robots that arrive",
         outcomes=("success",), key="navigation_time",
     ),
 )  # fmt: skip

@@ -66,7 +66,8 @@ OUTCOMES = ("success", "collision", "timeout")
 METRICS = (
     *outcome_rates(OUTCOMES, higher=("success",)),
     Metric(
-        "time_to_goal", "time", False, "time to the goal of the episodes that arrive",
+        "time_to_goal", kind="time", higher_is_better=False,
+        description="time to the goal of the episodes that arrive",
         outcomes=("success",), key="navigation_time",
     ),
 )  # fmt: skip

@@ -53,15 +53,20 @@ MOVES = np.array([[0, 0], [-1, 0], [1, 0], [0, -1], [0, 1]], dtype=np.int64)
 OUTCOMES = ("complete", "timeout")
 VIEWS = ("absolute", "egocentric")
 METRICS = (
-    Metric("complete", "rate", True, "share of episodes covering every free cell",
+    Metric("complete", kind="rate", higher_is_better=True,
+           description="share of episodes covering every free cell",
            outcomes=("complete",)),
-    Metric("completion", "mean", True, "share of the free cells covered at the end",
+    Metric("completion", kind="mean", higher_is_better=True,
+           description="share of the free cells covered at the end",
            key="completion", per_episode=True, percent=True),
-    Metric("steps_to_full", "time", False, "steps to full coverage, of the episodes completed",
+    Metric("steps_to_full", kind="time", higher_is_better=False,
+           description="steps to full coverage, of the episodes completed",
            key="steps", per_episode=True, outcomes=("complete",), unit_name="steps"),
-    Metric("team_reward", "mean", True, "the robots' rewards summed over the episode",
+    Metric("team_reward", kind="mean", higher_is_better=True,
+           description="the robots' rewards summed over the episode",
            key="team_reward", per_episode=True),
-    *(Metric(f"reward_{name}", "mean", True, f"agent {name}'s total reward (seed Table 1)",
+    *(Metric(f"reward_{name}", kind="mean", higher_is_better=True,
+             description=f"agent {name}'s total reward (seed Table 1)",
              key="episode_reward", agent=f"robot_{i}") for i, name in enumerate("ABC")),
 )  # fmt: skip
 TEST_MAPS = tuple(f"test{k}" for k in range(1, 10))

@@ -6,7 +6,7 @@ Tables, tuning objectives, figures and evaluation read these declarations;
 they never name a study's terms themselves.
 """
 
-from dataclasses import dataclass
+from dataclasses import KW_ONLY, dataclass
 from typing import Literal
 
 MetricKind = Literal["rate", "mean", "time"]
@@ -35,6 +35,7 @@ class Metric:
     """
 
     name: str
+    _: KW_ONLY  # the rest by keyword: Metric("failure", kind="rate", higher_is_better=False)
     kind: MetricKind
     higher_is_better: bool
     description: str = ""
@@ -67,6 +68,12 @@ class Metric:
 def outcome_rates(outcomes: tuple[str, ...], higher: tuple[str, ...]) -> tuple[Metric, ...]:
     """One rate per outcome; those in ``higher`` are better high, the rest better low."""
     return tuple(
-        Metric(o, "rate", o in higher, f"share of robots ending with {o}", outcomes=(o,))
+        Metric(
+            o,
+            kind="rate",
+            higher_is_better=o in higher,
+            description=f"share of robots ending with {o}",
+            outcomes=(o,),
+        )
         for o in outcomes
     )
