@@ -204,12 +204,18 @@ class IDRLNavigationEnv(StudyParallelEnv):
         angles = np.linspace(-np.pi / 2, np.pi / 2, p.n_beams) if p.n_beams > 1 else np.zeros(1)
         self.scanner = RayScanner(angles, np.zeros((p.n_beams, 2)), p.beam_range)
         self.scale = p.arena * math.sqrt(2)
-        self.obs_layout = {"beams": p.n_beams, "targets": m, "robots": n - 1,
-                           "choices": (n - 1) * m if p.share_choices else 0,
-                           "own_choice": m if p.switch_cost > 0 else 0}  # fmt: skip
+        widths = {"beams": p.n_beams, "targets": 3 * m, "robots": 2 * (n - 1),
+                  "choices": (n - 1) * m if p.share_choices else 0,
+                  "own_choice": m if p.switch_cost > 0 else 0}  # fmt: skip
+        ends = np.cumsum(list(widths.values())).tolist()
+        self.obs_parts = {
+            k: slice(e - w, e) for (k, w), e in zip(widths.items(), ends, strict=True)
+        }
+        """Where each part of a robot's state lies: ``beams``, ``targets`` (x, y, reached per
+        target), ``robots`` (x, y per other robot), ``choices``, ``own_choice``."""
         self.announces = p.share_choices or p.switch_cost > 0
-        extra = self.obs_layout["choices"] + self.obs_layout["own_choice"]
-        dim = p.n_beams + 3 * m + 2 * (n - 1) + extra
+        extra = widths["choices"] + widths["own_choice"]
+        dim = ends[-1]
         low = np.concatenate(
             [np.zeros(p.n_beams), np.tile([-1, -1, 0], m), -np.ones(2 * (n - 1)),
              np.zeros(extra)]

@@ -67,7 +67,7 @@ def test_a_target_counts_once_and_completion_pays_c1():
     assert all(term.values()) and rew["robot_0"] == pytest.approx(-1.0 + 100.0)
     assert info["robot_0"]["arrival_rate"] == 1.0
     assert info["robot_0"]["max_navigation_time"] == pytest.approx(0.3)
-    assert obs["robot_0"][7 + 2] == 1.0  # target 0 is flagged reached in the state
+    assert obs["robot_0"][env.obs_parts["targets"]][2] == 1.0  # target 0 is flagged reached
 
 
 def test_moves_into_obstacles_are_refused_and_counted():
@@ -114,7 +114,8 @@ def test_random_assignment_lists_each_robots_target_first():
         t = env.targets[env.assigned[i]] - env.pose[i, :2]
         c, s = np.cos(env.pose[i, 2]), np.sin(env.pose[i, 2])
         expected = np.array([c * t[0] + s * t[1], -s * t[0] + c * t[1]]) / env.scale
-        np.testing.assert_allclose(obs[a][7:9], expected, atol=1e-6)
+        first_target = obs[a][env.obs_parts["targets"]][:2]
+        np.testing.assert_allclose(first_target, expected, atol=1e-6)
 
 
 def test_shared_choices_are_heard():
@@ -122,7 +123,7 @@ def test_shared_choices_are_heard():
     env.reset(seed=0)
     obs, *_ = env.step({"robot_0": np.array([0.0, -1.0]), "robot_1": np.array([0.0, 1.0]),
                         "robot_2": np.array([0.0, 0.0])})  # fmt: skip
-    heard = obs["robot_2"][-6:].reshape(2, 3)  # from robots 0 and 1
+    heard = obs["robot_2"][env.obs_parts["choices"]].reshape(2, 3)  # from robots 0 and 1
     assert heard.argmax(axis=1).tolist() == [0, 2] and heard.sum() == 2
 
 
@@ -194,12 +195,13 @@ def test_switching_ones_target_costs_switch_cost_and_ones_choice_is_in_the_state
 
     obs, rew, *_ = step(1)
     assert rew["robot_0"] == rew["robot_1"] == -1.0  # first announcements: free
-    assert obs["robot_0"][-3:].tolist() == [0.0, 1.0, 0.0]
+    own = env.obs_parts["own_choice"]
+    assert obs["robot_0"][own].tolist() == [0.0, 1.0, 0.0]
     obs, rew, *_ = step(1)
     assert rew["robot_0"] == -1.0
     obs, rew, *_ = step(2)
     assert rew["robot_0"] == pytest.approx(-1.0 - 2.0) and rew["robot_1"] == -1.0
-    assert obs["robot_0"][-3:].tolist() == [0.0, 0.0, 1.0]
+    assert obs["robot_0"][own].tolist() == [0.0, 0.0, 1.0]
 
 
 def test_leaving_a_reached_target_for_another_is_free():

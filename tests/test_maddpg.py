@@ -3,10 +3,11 @@ saving and loading, and its learning-rate schedule."""
 
 import numpy as np
 
+import envs
 from experiments.algos.maddpg import MADDPG
 from experiments.vectorize import make_vec_env
 
-B = 7  # beams of the IDRL env
+OTHERS = envs.make("idrl_navigation_v0").obs_parts["robots"]  # (x, y) of every other robot
 
 
 def test_maddpg_critic_sees_one_episodes_robots_in_agent_order(tmp_path):
@@ -18,8 +19,9 @@ def test_maddpg_critic_sees_one_episodes_robots_in_agent_order(tmp_path):
     for copy in range(2):  # each copy's row of the buffer is its 3 robots' states, in order
         robots = obs[:, copy].reshape(-1, 3, venv.observation_space.shape[0])
         # robot i sees robot j (j != i) where robot j sees robot i mirrored: same distances
-        d01 = np.hypot(*robots[:, 0, B + 9 : B + 11].T)
-        d10 = np.hypot(*robots[:, 1, B + 9 : B + 11].T)
+        first_other = slice(OTHERS.start, OTHERS.start + 2)
+        d01 = np.hypot(*robots[:, 0, first_other].T)
+        d10 = np.hypot(*robots[:, 1, first_other].T)
         np.testing.assert_allclose(d01, d10, atol=1e-5)
     model.save(tmp_path / "maddpg.zip")
     again = MADDPG.load(tmp_path / "maddpg.zip", device="cpu")
