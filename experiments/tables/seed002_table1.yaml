@@ -62,6 +62,11 @@ claims:
   metric: entered_v
   a: '8. non-convex, DDQN: 3 training seeds'
   holds_if: a <= 0.1
+- claim: horizon learning does not help (baseline; 2 training seeds against 3)
+  metric: failure
+  a: '3. baseline, DDQN + horizon: 2 training seeds'
+  b: '2. baseline, DDQN: 3 training seeds'
+  holds_if: a not better than b
 - claim: directed messages do not help (2 obstacles)
   metric: failure
   a: 6. 2 obstacles, DDQN + horizon, directed (right) messages
@@ -183,6 +188,24 @@ rows:
   paper_std:
     team_reward: 163.9
   trajectories: 0
+- row: '3. baseline, DDQN + horizon: training seed 1'
+  n_episodes: 30
+  experiment: ct_ddqn_horizon_baseline
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_horizon_baseline_2/best_model.zip
+  trajectories: 0
+- row: '3. baseline, DDQN + horizon: 2 training seeds'
+  experiment: ct_ddqn_horizon_baseline
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_horizon_baseline_1/best_model.zip
+  pool:
+  - 3. baseline, DDQN + horizon
+  - '3. baseline, DDQN + horizon: training seed 1'
+  paper:
+    team_reward: -2162
+    failure: 0.0
+  paper_std:
+    team_reward: 163.9
 - row: 4. 2 obstacles, DDQN
   curve_label: ct_ddqn_obstacles, seed 0
   experiment: ct_ddqn_obstacles
@@ -403,7 +426,10 @@ notes: >-
   best checkpoint chosen the same way; so the claims on horizon learning and messages compare
   single training seeds, which rows 1, 2, 4 and 8 show to differ by far more than these
   claims' differences (seed-to-seed failure 3% to 100% for DDQN on the baseline): read
-  them as one draw each. Not retrained (no time left in the session): the beyond rows PPO, V on
+  them as one draw each. Row 3 (horizon, baseline) has a second training seed (1), trained
+  later on a machine about 4 times slower (81.6 minutes for the same 8M agent-steps, beside
+  other runs), so the horizon claim compares its 2 seeds' pooled row with DDQN's 3. Not
+  retrained (no time left in the session): the beyond rows PPO, V on
   the start-goal line and narrow arena, whose agents are the earlier ones (0.5M
   agent-steps, the old physics and config), which never moved the object. Evaluation: 80 seeded test episodes for each seed row of rows 1, 2, 4 and 8
   (240 a pooled row; the paper: 1000), 30 for seed 0's final models and the other paper
