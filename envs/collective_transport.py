@@ -227,7 +227,6 @@ class CollectiveTransportEnv(StudyParallelEnv):
         self.entered_v = False
         self.paths: list[list] = []
         self.proximity = np.ones((n, p.n_proximity))
-        self._was_reset = False
         self._owner = np.arange(n, dtype=np.int64)
         self._no_pose = np.zeros((0, 3))
         self._circle_owner = self._owner
@@ -274,7 +273,7 @@ class CollectiveTransportEnv(StudyParallelEnv):
             self.paths = [[self.assembly.centre]] + [[q[:2].copy()] for q in poses]
         if self.render_mode == "human":
             self.render()
-        obs = self._observe()
+        obs = self._observe(list(range(len(self.agents))))
         return dict(zip(self.agents, obs, strict=True)), {a: {} for a in self.agents}
 
     def _arena(self) -> list[np.ndarray]:
@@ -303,38 +302,38 @@ class CollectiveTransportEnv(StudyParallelEnv):
         self.pocket = v_pocket(centre, math.atan2(towards[1], towards[0]))
         return v_walls(centre, math.atan2(towards[1], towards[0])), np.zeros((0, 3))
 
-    # --- step --------------------------------------------------------------------------------
-    def step(self, actions: dict):
-        if not self._was_reset:
-            raise RuntimeError("collective_transport_v0: call reset() before step()")
-        if not self.agents:  # the episode is over: PettingZoo's empty step
-            return {}, {}, {}, {}, {}
-        p, names = self.params, self.agents
-        try:
-            acts = [actions[a] for a in names]
-        except KeyError as exc:
-            raise KeyError(f"no action given for active agent {exc}") from None
+    # --- step: the contract's hooks (envs.core.base) -----------------------------------------
+    def _move(self, live: list[int], actions: list) -> None:
+        """``hold`` ticks of the physics (fewer if the episode ends), summing the team's
+        tick rewards (the authors' ``reward_tick``) in ``self._team_reward``."""
         if self.n_heard:
-            pairs = np.array([np.ravel(a)[:2] for a in acts], dtype=np.int64)
+            pairs = np.array([np.ravel(a)[:2] for a in actions], dtype=np.int64)
             motion, symbols = pairs[:, 0], pairs[:, 1]
-            bonus = self._message_bonus(motion)
+            self._bonus = self._message_bonus(motion)
         else:
-            motion, symbols = np.array([int(a) for a in acts], dtype=np.int64), None
-            bonus = 0.0
-        reward, success, timeout = 0.0, False, False
-        for _ in range(p.hold):
-            tick_reward, success, timeout = self._tick(motion)
+            motion, symbols = np.array([int(a) for a in actions], dtype=np.int64), None
+        reward, self._success, self._timeout = 0.0, False, False
+        for _ in range(self.params.hold):
+            tick_reward, self._success, self._timeout = self._tick(motion)
             reward += tick_reward
-            if success or timeout:
+            if self._success or self._timeout:
                 break
+        self._team_reward = reward
         if self.n_heard:
             self.heard[:] = heard_messages(symbols, self.n_heard, N_SYMBOLS)
             self.sent, self.last_motion = symbols, motion
         self.proximity = self._scan()
-        outcome = "success" if success else "timeout" if timeout else None
-        rewards = reward + bonus if self.n_heard else [reward] * len(names)
-        return self.end_step(names, range(len(names)), self._observe(), rewards,
-                             [outcome] * len(names))  # fmt: skip
+
+    def _reward(self, live: list[int]):
+        """The team's reward of the step, each robot's; with messages, plus its sender's
+        mutual-information bonus (beyond the paper, ``message_bonus``)."""
+        if self.n_heard:
+            return self._team_reward + self._bonus
+        return [self._team_reward] * len(live)
+
+    def _outcomes(self, live: list[int]) -> list[str | None]:
+        outcome = "success" if self._success else "timeout" if self._timeout else None
+        return [outcome] * len(live)
 
     def _tick(self, motion: np.ndarray) -> tuple[float, bool, bool]:
         """One tick of the physics under the wheel actions ``motion``: reward, success, timeout."""
@@ -422,7 +421,7 @@ class CollectiveTransportEnv(StudyParallelEnv):
             self.assembly.poses, segments, seg_owner, all_circles, owners, self._owner
         )
 
-    def _observe(self) -> np.ndarray:
+    def _observe(self, live: list[int]) -> np.ndarray:
         p = self.params
         return observation(
             self.assembly.poses, self.assembly.team_circles[0, :2], self.goal, self.wheels,

@@ -239,7 +239,6 @@ class IDRLNavigationEnv(StudyParallelEnv):
         self.steps, self.collisions, self.last_arrival = 0, 0, 0.0
         self.paths: list[list] = []
         self._owner = np.arange(n, dtype=np.int64)
-        self._was_reset = False
         self._obs = np.zeros((n, dim), np.float32)
 
     def observation_space(self, agent: str) -> gymnasium.spaces.Box:
@@ -289,13 +288,12 @@ class IDRLNavigationEnv(StudyParallelEnv):
         self.steps, self.collisions, self.last_arrival = 0, 0, 0.0
         self.agents = self.possible_agents[:]
         self._was_reset = True
-        self.beams = self._scan()
-        self._obs = self._observe()
+        obs = self._observe(list(range(n)))
         if self.record_trajectories:
             self.paths = [[self.pose[i, :2].copy()] for i in range(n)]
         if self.render_mode == "human":
             self.render()
-        return dict(zip(self.agents, self._obs, strict=True)), {a: {} for a in self.agents}
+        return dict(zip(self.agents, obs, strict=True)), {a: {} for a in self.agents}
 
     def _free_points(self, k: int, spacing: float) -> np.ndarray:
         """``k`` points inside the arena, ``spacing`` apart (starts, then targets)."""
@@ -351,34 +349,28 @@ class IDRLNavigationEnv(StudyParallelEnv):
                 )
         return polygons, np.array(circles, dtype=float).reshape(-1, 3)
 
-    # --- step --------------------------------------------------------------------------------
-    def step(self, actions: dict):
-        if not self._was_reset:
-            raise RuntimeError("idrl_navigation_v0: call reset() before step()")
-        if not self.agents:  # the episode is over: PettingZoo's empty step
-            return {}, {}, {}, {}, {}
-        p, names, n = self.params, self.agents, self.params.n_robots
-        live = np.array([self.possible_agents.index(a) for a in names])
+    # --- step: the contract's hooks (envs.core.base) -----------------------------------------
+    def _move(self, live: list[int], actions: list) -> None:
+        """The robots ``live`` drive one step at 1 m/s under their steering (the others
+        stay where they are); a move into a wall, an obstacle or a robot is refused."""
+        p, n = self.params, self.params.n_robots
+        live = np.array(live)
         moving = np.zeros(n, dtype=bool)
         moving[live] = True
-        try:
-            acts = np.array([np.ravel(actions[a]) for a in names], dtype=float)
-        except KeyError as exc:
-            raise KeyError(f"no action given for active agent {exc}") from None
+        acts = np.array([np.ravel(a) for a in actions], dtype=float)
         steer = np.zeros(n)
         steer[live] = np.clip(acts[:, 0], -1.0, 1.0)
-        switched = np.zeros(len(live), dtype=bool)
+        self._switched = np.zeros(len(live), dtype=bool)
         if self.announces:
             share = (np.clip(acts[:, 1], -1, 1) + 1) / 2 * p.n_targets
             chosen = np.minimum(share.astype(int), p.n_targets - 1)
             before = self.choices[live]
             kept = before < 0  # no announcement yet
             kept |= self.reached[np.maximum(before, 0)]  # the old target is reached: free
-            switched = (chosen != before) & ~kept
+            self._switched = (chosen != before) & ~kept
             self.choices[live] = chosen
         old = self.pose.copy()
-        speed = moving.astype(float)  # a robot whose episode ended stays where it is
-        x, y, phi = self.robot.move(old[:, 0], old[:, 1], old[:, 2], speed, steer)
+        x, y, phi = self.robot.move(old[:, 0], old[:, 1], old[:, 2], moving.astype(float), steer)
         self.pose[:, 0], self.pose[:, 1], self.pose[:, 2] = x, y, phi
         self.world.move(list(range(n)), self.pose.tolist())
         # pymunk's exact shape queries, asked only of robots within reach of something
@@ -393,11 +385,18 @@ class IDRLNavigationEnv(StudyParallelEnv):
             self.collisions += int(blocked.sum())
         self.steps += 1
         before = self.reached.copy()
-        arrived = self._arrivals(before, moving)[live]
+        self._arrived = self._arrivals(before, moving)[live]
         self.reached |= targets_reached(self.pose, self.targets, p.target_radius)
         if self.reached.any() and not np.array_equal(before, self.reached):
             self.last_arrival = self.steps * DT
-        complete = bool(self.reached.all())
+        if self.record_trajectories:
+            for i in range(n):
+                self.paths[i].append(self.pose[i, :2].copy())
+
+    def _reward(self, live: list[int]) -> np.ndarray:
+        """The slides' r_t (module docstring): -1 - C2 (robots within d_r) - C3 (obstacles
+        within d_r), -switch_cost for a changed announcement, +C1 when every target is reached."""
+        p = self.params
         near_robots, near_obstacles = near_counts(
             self.pose,
             self.world.obstacle_circles,
@@ -405,20 +404,18 @@ class IDRLNavigationEnv(StudyParallelEnv):
             p.d_r,
         )
         rewards = (-1.0 - p.c2 * near_robots - p.c3 * near_obstacles)[live]
-        rewards -= p.switch_cost * switched
-        if complete:
+        rewards -= p.switch_cost * self._switched
+        if self.reached.all():
             rewards += p.c1
+        return rewards
+
+    def _outcomes(self, live: list[int]) -> list[str | None]:
+        complete = bool(self.reached.all())
         timeout = not complete and self.steps >= self.max_steps
-        self.beams = self._scan()
-        self._obs = self._observe()
-        if self.record_trajectories:
-            for i in range(n):
-                self.paths[i].append(self.pose[i, :2].copy())
-        outcomes = [
+        return [
             "complete" if complete else "arrived" if here else "timeout" if timeout else None
-            for here in arrived
+            for here in self._arrived
         ]
-        return self.end_step(names, live, self._obs[live], rewards, outcomes)
 
     def _arrivals(self, reached_before: np.ndarray, moving: np.ndarray) -> np.ndarray:
         """Per robot: does its episode end by reaching a target this step (the ``"robot"``
@@ -476,12 +473,15 @@ class IDRLNavigationEnv(StudyParallelEnv):
         scene = self.world.sensing_scene(self.pose)
         return self.scanner.scan(self.pose, *scene, self._owner)
 
-    def _observe(self) -> np.ndarray:
+    def _observe(self, live: list[int]) -> np.ndarray:
+        """Every robot's state (kept for ``state()``) from fresh beams; the rows of ``live``."""
         p = self.params
-        return observation(
+        self.beams = self._scan()
+        self._obs = observation(
             self.pose, self.targets, self.reached, self.order, self.beams, self.choices,
             p.beam_range, self.scale, p.share_choices, p.switch_cost > 0, p.n_targets,
         )  # fmt: skip
+        return self._obs[live]
 
     # --- rendering, benchmarking -------------------------------------------------------------
     def render(self) -> np.ndarray | None:

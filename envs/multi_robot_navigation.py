@@ -184,7 +184,6 @@ class MultiRobotNavigationEnv(StudyParallelEnv):
         self._live: list[int] = []
         self._live_array = np.zeros(0, dtype=np.int64)
         self.paths: list[list[np.ndarray]] = [[] for _ in range(n)]
-        self._was_reset = False
         self.world.set_obstacles(self.map.obstacles, self.map.circles)
 
     def _make_observation_space(self) -> gymnasium.spaces.Box:
@@ -233,7 +232,7 @@ class MultiRobotNavigationEnv(StudyParallelEnv):
         self.frames[:] = self._scan(slice(None), self._live)[:, None, :]
         if self.record_trajectories:
             self.paths = [[self.pose[i, :2].copy()] for i in range(n)]
-        obs = self._observe(slice(None))
+        obs = self._observation_eq_3_4(slice(None))
         if self.render_mode == "human":
             self.render()
         return dict(zip(self.agents, obs, strict=True)), {a: {} for a in self.agents}
@@ -268,19 +267,10 @@ class MultiRobotNavigationEnv(StudyParallelEnv):
         self.world.place(i, *start)
         return start.copy()
 
-    # --- step --------------------------------------------------------------------------------
-    def step(self, actions: dict):
-        if not self._was_reset:
-            raise RuntimeError("multi_robot_navigation_v0: call reset() before step()")
-        if not self.agents:  # the episode is over: PettingZoo's empty step
-            return {}, {}, {}, {}, {}
-        live = self._live
-        names = self.agents
-        idx = slice(None) if len(live) == len(self.possible_agents) else np.array(live)
-        try:
-            frac = ACTIONS[[actions[a] for a in names]]
-        except KeyError as exc:
-            raise KeyError(f"no action given for active agent {exc}") from None
+    # --- step: the contract's hooks (envs.core.base) -----------------------------------------
+    def _move(self, live: list[int], actions: list) -> None:
+        self._idx = idx = slice(None) if len(live) == len(self.possible_agents) else np.array(live)
+        frac = ACTIONS[actions]
         pose = self.pose[idx]
         x, y, phi = self.robot.move(pose[:, 0], pose[:, 1], pose[:, 2], frac[:, 0], frac[:, 1])
         pose[:, 0], pose[:, 1], pose[:, 2] = x, y, phi
@@ -290,21 +280,18 @@ class MultiRobotNavigationEnv(StudyParallelEnv):
         if self.record_trajectories:
             for i in live:
                 self.paths[i].append(self.pose[i, :2].copy())
-
         scene = self.world.sensing_scene(self.pose)
-        hit_world, hit_agent = self._contacts(idx, live, scene)
-        lasers = self._scan(idx, live, scene)
-        reward, d, outcome = self._reward(idx, lasers, hit_world, hit_agent)
-        self.d_prev[idx] = d
-        obs = self._observe(idx, lasers)
+        self._hits = self._contacts(idx, live, scene)
+        self._lasers = self._scan(idx, live, scene)
 
-        outcomes = [OUTCOMES[code - 1] if code != RUNNING else None for code in outcome]
-        result = self.end_step(names, live, obs, reward, outcomes)
-        if outcome.any():
-            self.active[[live[k] for k in np.flatnonzero(outcome)]] = False
+    def _outcomes(self, live: list[int]) -> list[str | None]:
+        """The outcomes eq. 4.2's kernel found (``_reward``); the robots that ended stop."""
+        codes = self._outcome_codes
+        if codes.any():
+            self.active[[live[k] for k in np.flatnonzero(codes)]] = False
             self._live_array = np.flatnonzero(self.active)
             self._live = self._live_array.tolist()
-        return result
+        return [OUTCOMES[code - 1] if code != RUNNING else None for code in codes]
 
     def _contacts(self, idx, live: list[int], scene: tuple) -> tuple[np.ndarray, np.ndarray]:
         """Which live robots touch the world and which touch another robot: pymunk's exact
@@ -335,14 +322,19 @@ class MultiRobotNavigationEnv(StudyParallelEnv):
         return self.world.scene(self.map.size)
 
     # --- reward: eqs. 4.2-4.6 ----------------------------------------------------------------
-    def _reward(self, idx, lasers, hit_world, hit_agent) -> tuple[np.ndarray, ...]:
-        p = self.params
-        return reward_eq_4_2(
-            self.pose[idx], self.goals[idx], self.d_prev[idx], self.d0[idx], lasers,
+    def _reward(self, live: list[int]) -> np.ndarray:
+        """Eq. 4.2 of the robots ``live``; its kernel also finds their outcomes (eq. 4.3's
+        arrival, the collisions of eqs. 4.4-4.5, the timeout), kept for ``_outcomes``."""
+        p, idx = self.params, self._idx
+        hit_world, hit_agent = self._hits
+        reward, d, self._outcome_codes = reward_eq_4_2(
+            self.pose[idx], self.goals[idx], self.d_prev[idx], self.d0[idx], self._lasers,
             self.beam_extent, hit_world, hit_agent, self.robot.goal_tolerance,
             self.steps >= self.max_steps, p.distance_reward == "per_step", self.robot.v_max * DT,
             p.r_goal, p.c_world, p.c_agent, p.r_dir_max, p.r_dist_max, p.l_neg, self.l_laser,
         )  # fmt: skip
+        self.d_prev[idx] = d
+        return reward
 
     # --- observation: eqs. 3.4-3.7 -----------------------------------------------------------
     def _scan(self, idx, live: list[int], scene: tuple | None = None) -> np.ndarray:
@@ -351,8 +343,12 @@ class MultiRobotNavigationEnv(StudyParallelEnv):
         scene = scene or self.world.sensing_scene(self.pose)
         return self.scanner.scan(self.pose[idx], *scene, self._live_array)
 
-    def _observe(self, idx, lasers: np.ndarray | None = None) -> np.ndarray:
-        """Push ``lasers`` as the newest frame (none at reset), then eq. 3.4."""
+    def _observe(self, live: list[int]) -> np.ndarray:
+        """Eq. 3.4 of the robots ``live``, this step's lasers pushed as the newest frame."""
+        return self._observation_eq_3_4(self._idx, self._lasers)
+
+    def _observation_eq_3_4(self, idx, lasers: np.ndarray | None = None) -> np.ndarray:
+        """Push ``lasers`` as the newest frame of robots ``idx`` (none at reset), then eq. 3.4."""
         frames = self.frames[idx]
         obs = observation_eq_3_4(
             frames, lasers if lasers is not None else frames[:, 0], lasers is not None,

@@ -276,6 +276,20 @@ class ObstacleAvoidanceEnv(gymnasium.Env, EzPickle):
         u = np.asarray(action, dtype=float).reshape(2)
         if not np.isfinite(u).all():
             raise ValueError(f"action {u} is not finite")
+        self._move(u)
+        hit_world, _ = self.world.contacts(0)
+        reward, outcome = self._reward(hit_world)
+        truncated = outcome is None and self.steps >= self.max_steps
+        if truncated:
+            outcome = "timeout"
+        info = {"collision": hit_world}
+        if outcome is not None:
+            info.update(self._final_info(outcome))
+        terminated = outcome in ("success", "collision")
+        return self._observe(), reward, terminated, truncated, info
+
+    def _move(self, u: np.ndarray) -> None:
+        """One step of the robot's dynamics under the command ``u`` (v, w), then its sonar."""
         x, y, phi, v, w = self.robot.drive(
             self.pose[:, 0], self.pose[:, 1], self.pose[:, 2], u[:1], u[1:]
         )
@@ -287,19 +301,9 @@ class ObstacleAvoidanceEnv(gymnasium.Env, EzPickle):
         if self.record_trajectories:
             self.path.append(self.pose[0, :2].copy())
 
-        hit_world, _ = self.world.contacts(0)
-        reward, outcome = self._reward_eq_8(hit_world)
-        truncated = outcome is None and self.steps >= self.max_steps
-        if truncated:
-            outcome = "timeout"
-        info = {"collision": hit_world}
-        if outcome is not None:
-            info.update(self._final_info(outcome))
-        terminated = outcome in ("success", "collision")
-        return self._observe(), reward, terminated, truncated, info
-
-    def _reward_eq_8(self, collision: bool) -> tuple[float, str | None]:
-        """Eq. 8 (our reading, module docstring): the reward and the outcome, if any."""
+    def _reward(self, collision: bool) -> tuple[float, str | None]:
+        """Eq. 8 (our reading, module docstring): the reward and the outcome, if any (the
+        one-robot form of the contract's ``_reward`` and ``_outcomes``: eq. 8 decides both)."""
         p = self.params
         reward, code = reward_eq_8(
             self.pose[0], self.goal, self.sonar, self.velocity[0], collision,
@@ -389,7 +393,8 @@ class ObstacleAvoidanceGoalEnv(ObstacleAvoidanceEnv):
             "desired_goal": self.goal.astype(np.float32),
         }
 
-    def _reward_eq_8(self, collision: bool) -> tuple[float, str | None]:
+    def _reward(self, collision: bool) -> tuple[float, str | None]:
+        """The goal variant's sparse reward (``compute_reward``) and the outcome, if any."""
         achieved = self.pose[0, :2]
         reward = float(self.compute_reward(achieved, self.goal, {"collision": collision}))
         if collision:

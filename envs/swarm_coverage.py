@@ -162,7 +162,6 @@ class SwarmCoverageEnv(StudyParallelEnv):
         self.returns = np.zeros(n)
         self.steps, self.n_covered, self.n_free = 0, 0, 1
         self.paths: list[list] = [[] for _ in range(n)]
-        self._was_reset = False
 
     def observation_space(self, agent: str) -> gymnasium.spaces.Box:
         return self._observation_space
@@ -201,7 +200,8 @@ class SwarmCoverageEnv(StudyParallelEnv):
         self.paths = [[self._xy(i)] for i in range(n)] if self.record_trajectories else []
         if self.render_mode == "human":
             self.render()
-        return dict(zip(self.agents, self._observe(), strict=True)), {a: {} for a in self.agents}
+        obs = self._observe(list(range(len(self.agents))))
+        return dict(zip(self.agents, obs, strict=True)), {a: {} for a in self.agents}
 
     def _draw_map(self, seed: int | None) -> None:
         name = self.params.map_name
@@ -211,34 +211,35 @@ class SwarmCoverageEnv(StudyParallelEnv):
             k = 0 if seed is None else seed % len(TEST_MAPS)
             self.obstacles = load_grid(TEST_MAPS[k]).copy()
 
-    # --- step --------------------------------------------------------------------------------
-    def step(self, actions: dict):
-        if not self._was_reset:
-            raise RuntimeError("swarm_coverage_v0: call reset() before step()")
-        if not self.agents:  # the episode is over: PettingZoo's empty step
-            return {}, {}, {}, {}, {}
-        try:
-            acts = np.array([int(actions[a]) for a in self.agents], dtype=np.int64)
-        except KeyError as exc:
-            raise KeyError(f"no action given for active agent {exc}") from None
+    # --- step: the contract's hooks (envs.core.base) -----------------------------------------
+    def _move(self, live: list[int], actions: list) -> None:
+        """Every robot's move at once, refused into walls, obstacles and robots; the
+        kernel also scores each robot's move (``_reward``)."""
         p = self.params
-        rewards, self.n_covered = coverage_step(
+        acts = np.array([int(a) for a in actions], dtype=np.int64)
+        self._rewards, self.n_covered = coverage_step(
             self.pos, acts, self.obstacles, self.owner, self.n_covered,
             p.r_new, p.c_move, p.c_stay, p.c_illegal,
         )  # fmt: skip
         self.steps += 1
-        complete = self.n_covered == self.n_free
-        if complete:
-            rewards += p.r_complete
-        self.returns += rewards
         if self.record_trajectories:
-            for i in range(len(self.agents)):
+            for i in live:
                 self.paths[i].append(self._xy(i))
-        names = self.agents
+
+    def _reward(self, live: list[int]) -> np.ndarray:
+        """The seed's reward list (module docstring): r_new, c_move, c_stay or c_illegal
+        from ``coverage_step``, plus r_complete to every robot once the grid is covered."""
+        rewards = self._rewards
+        if self.n_covered == self.n_free:
+            rewards += self.params.r_complete
+        self.returns += rewards
+        return rewards
+
+    def _outcomes(self, live: list[int]) -> list[str | None]:
+        complete = self.n_covered == self.n_free
         timeout = not complete and self.steps >= self.max_steps
         outcome = "complete" if complete else "timeout" if timeout else None
-        return self.end_step(names, range(len(names)), self._observe(), rewards,
-                             [outcome] * len(names))  # fmt: skip
+        return [outcome] * len(live)
 
     def action_masks(self) -> dict[str, np.ndarray]:
         """Per live robot, the actions not refused for sure: waiting, and every move that
@@ -275,7 +276,7 @@ class SwarmCoverageEnv(StudyParallelEnv):
         """The grid for figures: ``size`` [cells] and the coverage ``image`` (rows from the top)."""
         return {"size": (self.shape[1], self.shape[0]), "image": self.coverage_image()}
 
-    def _observe(self) -> np.ndarray:
+    def _observe(self, live: list[int]) -> np.ndarray:
         if self.params.view == "egocentric":
             return egocentric_channels(self.pos, self.obstacles, self.owner, self.params.view_size)
         return observation_channels(self.pos, self.obstacles, self.owner)

@@ -146,6 +146,26 @@ def test_single_robot_envs_are_gymnasium_registered():
         assert isinstance(gymnasium.make(env_id).unwrapped, envs.GYM_ENVS[env_id])
 
 
+@pytest.mark.parametrize("env_id", sorted(envs.PARALLEL_CLASSES))
+def test_multi_robot_envs_step_through_the_contracts_hooks(env_id):
+    """The base class's step and the four hooks of envs/core/base.py, in every env."""
+    from envs.core.base import StudyParallelEnv
+
+    cls = envs.PARALLEL_CLASSES[env_id]
+    assert issubclass(cls, StudyParallelEnv) and cls.step is StudyParallelEnv.step
+    for hook in ("_move", "_reward", "_outcomes", "_observe"):
+        assert getattr(cls, hook) is not getattr(StudyParallelEnv, hook), (env_id, hook)
+
+
+def test_a_step_before_reset_or_without_an_action_names_the_problem():
+    env = envs.make("swarm_coverage_v0")
+    with pytest.raises(RuntimeError, match="swarm_coverage_v0: call reset"):
+        env.step({})
+    env.reset(seed=0)
+    with pytest.raises(KeyError, match="no action given for active agent 'robot_1'"):
+        env.step({"robot_0": 0})
+
+
 def _module_for(env_id: str, kwargs: dict):
     """The env's PettingZoo module with this setting's arguments bound (env, parallel_env)."""
     from functools import partial

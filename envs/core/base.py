@@ -11,6 +11,21 @@ arguments are the same for every env:
   its final ``info``, for figures;
 - ``max_cycles``: PettingZoo's name for the episode length in steps;
 - the fields of ``params_class`` as keyword arguments, checked by name.
+
+Every env's ``step`` is :meth:`StudyParallelEnv.step`, which calls the study's four
+hooks in this order, each given ``live``, the indices of the robots acting this step
+(in ``self.agents`` order):
+
+- ``_move(live, actions)``: the physics or motion of one step under the robots' actions;
+- ``_reward(live)``: each acting robot's reward, the paper's equations named there;
+- ``_outcomes(live)``: per acting robot, how its episode ended this step (one of
+  ``outcomes``), or None;
+- ``_observe(live)``: the acting robots' observations (the rows of ``live``), also
+  what ``reset`` returns for every robot.
+
+:meth:`~StudyParallelEnv.end_step` then ends the episodes that ended. A hook may keep
+what a later hook of the same step reads (the lasers the reward and the observation
+share) on ``self``.
 """
 
 from dataclasses import asdict
@@ -68,7 +83,10 @@ class StudyParallelEnv(ParallelEnv, EzPickle):
         self.render_mode, self.record_trajectories = render_mode, record_trajectories
         self.window = HumanWindow(meta["name"], meta["render_fps"])
         self.agents: list[str] = []
+        self._was_reset = False
         self.setup()
+        self.agent_index = {a: i for i, a in enumerate(self.possible_agents)}
+        """The index of each robot's name in ``possible_agents``."""
 
     def setup(self) -> None:
         """Build the env's world, spaces and state from ``self.params``."""
@@ -76,6 +94,42 @@ class StudyParallelEnv(ParallelEnv, EzPickle):
 
     def close(self) -> None:
         self.window.close()
+
+    def step(self, actions: dict):
+        """PettingZoo's step: the four hooks of the module docstring, then ``end_step``.
+
+        :param actions: an action for every robot in ``self.agents``.
+        """
+        if not self._was_reset:
+            raise RuntimeError(f"{self.metadata['name']}: call reset() before step()")
+        if not self.agents:  # the episode is over: PettingZoo's empty step
+            return {}, {}, {}, {}, {}
+        names = self.agents
+        try:
+            acts = [actions[a] for a in names]
+        except KeyError as exc:
+            raise KeyError(f"no action given for active agent {exc}") from None
+        live = [self.agent_index[a] for a in names]
+        self._move(live, acts)
+        rewards = self._reward(live)
+        outcomes = self._outcomes(live)
+        return self.end_step(names, live, self._observe(live), rewards, outcomes)
+
+    def _move(self, live: list[int], actions: list) -> None:
+        """One step of the physics or motion of the robots ``live`` under ``actions``."""
+        raise NotImplementedError
+
+    def _reward(self, live: list[int]):
+        """The robots' ``live`` rewards of this step (one per robot, in order)."""
+        raise NotImplementedError
+
+    def _outcomes(self, live: list[int]) -> list[str | None]:
+        """Per robot of ``live``: its episode's outcome if it ended this step, else None."""
+        raise NotImplementedError
+
+    def _observe(self, live: list[int]):
+        """The observations of the robots ``live`` (rows in order)."""
+        raise NotImplementedError
 
     def end_step(self, names: list[str], indices, obs, rewards, outcomes: list[str | None]):
         """The step's PettingZoo return for the robots ``names`` that acted, and the end of
