@@ -108,6 +108,24 @@ def training_log(run_dir: Path):
     return frame.sort_values("t", kind="stable").reset_index(drop=True)
 
 
+def team_rows(log):
+    """One monitor row per env episode: the row of the robot whose episode ended last,
+    which carries the team's figures (the rule of ``experiments.metrics``). Within one env
+    copy (column ``copy``) every robot ends once per team episode; logs written before that
+    column hold robot 0's rows (the same figures while the team ends together)."""
+    if "copy" not in log or log["copy"].isna().all():
+        return log[log["agent"] == log["agent"].iloc[0]]
+    n_robots, keep = log["agent"].nunique(), []
+    for _, part in log.groupby("copy", sort=False):
+        ended: set = set()
+        for row, agent in zip(part.index, part["agent"], strict=True):
+            ended.add(agent)
+            if len(ended) == n_robots:
+                keep.append(row)
+                ended = set()
+    return log.loc[sorted(keep)]
+
+
 def training_spread(run_dir: Path) -> float:
     """The std of the episode reward over the second half of a run's training episodes
     (one row per robot-episode in the monitor), NaN without a log: how steady learning is."""
@@ -152,7 +170,7 @@ def plot_training_curves(
         if by_agent and "agent" in log:
             groups = [(f"{label}: {a}", part) for a, part in log.groupby("agent", sort=True)]
         elif metric is not None and metric.per_episode and "agent" in log:
-            groups = [(label, log[log["agent"] == log["agent"].iloc[0]])]  # one row per episode
+            groups = [(label, team_rows(log))]
         for name, part in groups:
             if metric is None:
                 values = part["r"]

@@ -227,7 +227,19 @@ class SeededSB3VecEnv(SB3VecEnvWrapper):
 
 
 class AgentVecMonitor(VecMonitor):
-    """VecMonitor that logs each robot's episode and skips padding slots."""
+    """VecMonitor that logs each robot's episode, skips padding slots and records the env
+    copy each robot belongs to (column ``copy``), so that the rows of one team episode can
+    be found (``experiments.figures.team_rows``).
+
+    :param venv: the parameter-shared VecEnv, ``n_robots`` slots a copy.
+    :param n_robots: robots of one env copy.
+    :param filename: the monitor CSV, or None.
+    :param info_keywords: final-``info`` keys recorded.
+    """
+
+    def __init__(self, venv, n_robots: int, filename=None, info_keywords: tuple = ()) -> None:
+        super().__init__(venv, filename=filename, info_keywords=(*info_keywords, "copy"))
+        self.n_robots = n_robots
 
     def step_wait(self):
         obs, rewards, dones, infos = self.venv.step_wait()
@@ -244,6 +256,7 @@ class AgentVecMonitor(VecMonitor):
                 }
                 for key in self.info_keywords:
                     episode[key] = infos[i].get(key)
+                episode["copy"] = int(i // self.n_robots)
                 new_infos[i] = {**infos[i], "episode": episode}
                 self.episode_count += 1
                 if self.results_writer:
@@ -326,7 +339,7 @@ def share_parameters(
         concat = ss.concat_vec_envs_v1(markov, n_envs, num_cpus=num_cpus, base_class="gymnasium")
     monitor_file = None if monitor_dir is None else str(Path(monitor_dir) / "monitor.csv")
     venv = AgentVecMonitor(
-        SeededSB3VecEnv(concat), filename=monitor_file, info_keywords=info_keywords
+        SeededSB3VecEnv(concat), len(env.possible_agents), monitor_file, info_keywords
     )
     if seed is not None:
         venv.seed(seed)

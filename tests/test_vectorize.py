@@ -204,3 +204,27 @@ def test_the_fast_array_path_steps_as_supersuit_does(env_id, kwargs):
                 assert [sorted(i) for i in x] == [sorted(i) for i in y]
             else:
                 np.testing.assert_array_equal(x, y)
+
+
+def test_team_rows_are_the_last_robot_of_each_env_episode(tmp_path):
+    """Robots ending apart (the navigation env: robot 0 hits the wall at once in the first
+    episode) log one row each, with their env copy; team_rows keeps one row per env
+    episode, the last robot's."""
+    from experiments.figures import team_rows, training_log
+
+    venv = make_vec_env(ENV, {"map_name": "fig6_1", "max_steps": 40}, n_envs=2, seed=0,
+                        monitor_dir=tmp_path)  # fmt: skip
+    poses = [[3.0, 3.0 + 0.6 + 0.05, -np.pi / 2], [3.0, 6.0, 0.0], [3.0, 8.0, 0.0]]
+    venv.set_options({"poses": poses, "goals": [[12.0, 6.0], [11, 6], [11, 9]]})
+    venv.reset()
+    for _ in range(80):  # two episodes of 40 steps in each copy
+        venv.step(np.array([1, 0, 0] * 2))
+    venv.close()
+    log = training_log(tmp_path)
+    assert len(log) == 12 and sorted(log["copy"].unique()) == [0, 1]
+    team = team_rows(log)
+    assert len(team) == 4  # two copies, two episodes each
+    assert (team["outcome"] == "timeout").all() and (team["agent"] == "circle_2").all()
+    assert list(log["outcome"][:2]) == ["collision_world"] * 2  # robot 0's, first
+    assert list(team_rows(log)["l"]) == [40] * 4
+    assert len(team_rows(log.drop(columns="copy"))) == 4  # old logs: robot 0's rows
