@@ -45,8 +45,9 @@ def refused(env, actions: np.ndarray) -> np.ndarray:
 
 
 def legal_mask(env) -> np.ndarray:
-    """(n, 5): which actions keep each robot on the grid and out of obstacles."""
-    return np.stack([~refused(env, np.full(len(env.pos), a)) for a in range(len(MOVES))], 1)
+    """(n, 5): which actions keep each robot on the grid and out of obstacles (the env's
+    ``action_masks``, which MaskablePPO reads)."""
+    return np.stack(list(env.action_masks().values()))
 
 
 def choose(model, obs: np.ndarray, mask: np.ndarray | None, deterministic: bool) -> np.ndarray:
