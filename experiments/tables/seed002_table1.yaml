@@ -56,11 +56,11 @@ claims:
   holds_if: a better than b
 - claim: DDQN brings the object home past the V in most episodes (the paper's 2.7% failure)
   metric: failure
-  a: '8. non-convex, DDQN: 3 training seeds'
+  a: '8. non-convex, DDQN: 4 training seeds'
   holds_if: a <= 0.5
 - claim: the non-convex DDQN goes round the V rather than into its pocket
   metric: entered_v
-  a: '8. non-convex, DDQN: 3 training seeds'
+  a: '8. non-convex, DDQN: 4 training seeds'
   holds_if: a <= 0.1
 - claim: horizon learning does not help (baseline; 2 training seeds against 3)
   metric: failure
@@ -82,15 +82,15 @@ claims:
   a: 10. non-convex, DDQN + horizon, directed messages
   b: 9. non-convex, DDQN + horizon
   holds_if: a not better than b
-- claim: undirected messages do not help (non-convex)
+- claim: undirected messages do not help (non-convex; 2 training seeds against 1)
   metric: failure
-  a: 11. non-convex, DDQN + horizon, undirected messages
+  a: '11. non-convex, DDQN + horizon, undirected messages: 2 training seeds'
   b: 9. non-convex, DDQN + horizon
   holds_if: a not better than b
 - claim: 'beyond (the seed''s future work): a mutual-information message reward makes messages help (non-convex)'
   metric: failure
   a: 'beyond: non-convex, undirected messages + mutual-information message reward'
-  b: 11. non-convex, DDQN + horizon, undirected messages
+  b: '11. non-convex, DDQN + horizon, undirected messages: 2 training seeds'
   holds_if: a better than b
 rows:
 - row: 1. baseline, DQN
@@ -297,7 +297,13 @@ rows:
   algo: ddqn
   agent: results/trained_agents/ddqn/ct_ddqn_nonconvex_3/best_model.zip
   trajectories: 0
-- row: '8. non-convex, DDQN: 3 training seeds'
+- row: '8. non-convex, DDQN: training seed 3'
+  curve_label: ct_ddqn_nonconvex, seed 3
+  experiment: ct_ddqn_nonconvex
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_nonconvex_4/best_model.zip
+  trajectories: 0
+- row: '8. non-convex, DDQN: 4 training seeds'
   experiment: ct_ddqn_nonconvex
   algo: ddqn
   agent: results/trained_agents/ddqn/ct_ddqn_nonconvex_1/best_model.zip
@@ -305,6 +311,7 @@ rows:
   - '8. non-convex, DDQN'
   - '8. non-convex, DDQN: training seed 1'
   - '8. non-convex, DDQN: training seed 2'
+  - '8. non-convex, DDQN: training seed 3'
   paper:
     team_reward: -4472.8
     failure: 0.027
@@ -343,6 +350,24 @@ rows:
   paper_std:
     team_reward: 3795.6
   trajectories: 0
+- row: '11. non-convex, DDQN + horizon, undirected messages: training seed 1'
+  n_episodes: 30
+  experiment: ct_msg_undirected_nonconvex
+  algo: message_ddqn
+  agent: results/trained_agents/message_ddqn/ct_msg_undirected_nonconvex_2/best_model.zip
+  trajectories: 0
+- row: '11. non-convex, DDQN + horizon, undirected messages: 2 training seeds'
+  experiment: ct_msg_undirected_nonconvex
+  algo: message_ddqn
+  agent: results/trained_agents/message_ddqn/ct_msg_undirected_nonconvex_1/best_model.zip
+  pool:
+  - 11. non-convex, DDQN + horizon, undirected messages
+  - '11. non-convex, DDQN + horizon, undirected messages: training seed 1'
+  paper:
+    team_reward: -8856.2
+    failure: 0.74
+  paper_std:
+    team_reward: 3795.6
 - row: 'check: 2 obstacles, DQN (the paper: DQN fails to learn here)'
   n_episodes: 30
   experiment: ct_dqn_obstacles
@@ -428,7 +453,10 @@ notes: >-
   claims' differences (seed-to-seed failure 3% to 100% for DDQN on the baseline): read
   them as one draw each. Row 3 (horizon, baseline) has a second training seed (1), trained
   later on a machine about 4 times slower (81.6 minutes for the same 8M agent-steps, beside
-  other runs), so the horizon claim compares its 2 seeds' pooled row with DDQN's 3. Not
+  other runs), so the horizon claim compares its 2 seeds' pooled row with DDQN's 3. Row 8
+  (non-convex, DDQN) has a fourth training seed (3) and row 11 (undirected messages,
+  non-convex) a second (1), trained together in a later session (59.3 and 67.5 minutes for
+  8M agent-steps each); the claims read row 8's 4 seeds pooled and row 11's 2. Not
   retrained (no time left in the session): the beyond rows PPO, V on
   the start-goal line and narrow arena, whose agents are the earlier ones (0.5M
   agent-steps, the old physics and config), which never moved the object. Evaluation: 80 seeded test episodes for each seed row of rows 1, 2, 4 and 8
