@@ -89,10 +89,16 @@ def raw_agent_steps_per_s(env, n_agents: int, seconds: float) -> float:
     return iterations * n_agents / (time.perf_counter() - start)
 
 
+STEP_HOOKS = ("_move", "_reward", "_outcomes", "_observe")
+"""The env contract's hooks (``envs.core.base``), which ``step_split`` looks through."""
+
+
 def step_split(env, multi_agent: bool, seconds: float, top: int = 6) -> dict[str, float]:
-    """Where the env's ``step`` spends its time: the share of each function ``step`` calls
-    (cProfile's cumulative time on that call edge), the largest ``top`` by name, and
-    ``step itself`` for the rest (its own lines: dict building, bookkeeping). cProfile's
+    """Where the env's ``step`` spends its time: the share of each function ``step`` calls,
+    looking through the env contract's hooks (``_move``, ``_reward``, ``_outcomes``,
+    ``_observe``: what they call counts, as if ``step`` called it), by cProfile's
+    cumulative time on that call edge; the largest ``top`` by name, and ``step itself``
+    for the rest (its own lines and the hooks': dict building, bookkeeping). cProfile's
     per-call overhead inflates the many small calls, so read the shares, not the times."""
     profiler = cProfile.Profile()
     profiler.enable()
@@ -105,11 +111,15 @@ def step_split(env, multi_agent: bool, seconds: float, top: int = 6) -> dict[str
         if key[2] == "step" and key[0] == inspect.getsourcefile(step_cls.step)
     )  # fmt: skip
     total = table[step_key][3]
+    hooks = {key for key, row in table.items() if key[2] in STEP_HOOKS and step_key in row[4]}
+    parents = {step_key, *hooks}
     parts: dict[str, float] = {}
     for key, (*_, callers) in table.items():
-        if step_key in callers:
+        if key in hooks:
+            continue
+        for parent in parents & callers.keys():
             name = key[2].strip("<>") if key[0] == "~" else f"{Path(key[0]).stem}.{key[2]}"
-            parts[name] = parts.get(name, 0.0) + callers[step_key][3]
+            parts[name] = parts.get(name, 0.0) + callers[parent][3]
     largest = dict(sorted(parts.items(), key=lambda kv: -kv[1])[:top])
     largest["step itself and smaller calls"] = total - sum(largest.values())
     return {name: round(t / total, 3) for name, t in largest.items()}
