@@ -142,6 +142,12 @@ def test_killed_worker_loses_nothing_and_its_trial_is_requeued(tmp_path):
         except (KeyError, Exception):
             continue
         if TrialState.COMPLETE in states and states[-1] == TrialState.RUNNING:
+            # a trial killed before its heartbeat thread wrote once is never stale (optuna
+            # finds stale trials by their last heartbeat): give it one interval to write
+            running = len(states) - 1
+            time.sleep(1.5)
+            if trials(url, name)[running].state != TrialState.RUNNING:
+                continue
             os.kill(proc.pid, signal.SIGKILL)
             proc.wait()
             killed_at = trials(url, name)
