@@ -94,10 +94,10 @@ enjoy: $(STAMP)
 # the README summary is written once both are done.
 reproduce-table: $(STAMP)
 	@start=$$(date +%s); log=$$(mktemp); \
-	( $(PY) -m experiments.maddpg_check && \
+	( $(PY) -m experiments.analysis.maddpg_check && \
 	  $(MAKE) -s visibility ARGS="--n-episodes 100" && \
 	  $(MAKE) -s time-loss ARGS= && \
-	  $(PY) -m experiments.idrl_switching ) > $$log 2>&1 & extras=$$!; \
+	  $(PY) -m experiments.analysis.idrl_switching ) > $$log 2>&1 & extras=$$!; \
 	$(PY) -m experiments.reproduce --n-episodes $(EPISODES) $(ARGS); tables=$$?; \
 	wait $$extras; extra=$$?; cat $$log; rm -f $$log; \
 	test $$tables -eq 0 -a $$extra -eq 0 && \
@@ -106,19 +106,19 @@ reproduce-table: $(STAMP)
 
 # Do the two cars of Table 6.4 see each other? (results/tables/visibility_nav_car2_random.md)
 visibility: $(STAMP)
-	$(PY) -m experiments.visibility --env nav_car2_random \
+	$(PY) -m experiments.analysis.visibility --env nav_car2_random \
 	  --model results/trained_agents/ppo/nav_car2_random_2/nav_car2_random.zip $(ARGS)
 
 # Where the robots lose their time (speed, detours, crossings, who yields), for the
 # 9.8M Optuna-weights agent, the best three-circle agent (its laser penalty at Table
 # 6.1's) and the two cars with the robot-robot penalty: results/tables/time_loss_<exp>.md
 time-loss: $(STAMP)
-	$(PY) -m experiments.time_loss --env nav_circle3_fig6_1_tuned \
+	$(PY) -m experiments.analysis.time_loss --env nav_circle3_fig6_1_tuned \
 	  -conf results/optuna/nav_circle3_fig6_1_rewards_best.yml \
 	  --model results/trained_agents/ppo/nav_circle3_fig6_1_tuned_2/nav_circle3_fig6_1_tuned.zip $(ARGS)
-	$(PY) -m experiments.time_loss --env nav_circle3_fig6_1_tuned_near \
+	$(PY) -m experiments.analysis.time_loss --env nav_circle3_fig6_1_tuned_near \
 	  --model results/trained_agents/ppo/nav_circle3_fig6_1_tuned_near_1/nav_circle3_fig6_1_tuned_near.zip $(ARGS)
-	$(PY) -m experiments.time_loss --env nav_car2_random_penalty \
+	$(PY) -m experiments.analysis.time_loss --env nav_car2_random_penalty \
 	  --model results/trained_agents/ppo/nav_car2_random_penalty_1/nav_car2_random_penalty.zip $(ARGS)
 
 # Why a seed 002 learner moves the object or not: exploration reach, held actions, the
@@ -139,7 +139,7 @@ transport-diagnosis: $(STAMP)
 # MADDPG on MPE simple_spread against a published figure (seed 000's sanity check):
 # trains into $(FOLDER)/maddpg/simple_spread_<N>; ship it with make ship.
 maddpg-check: $(STAMP)
-	$(PY) -m experiments.maddpg_check --train -f $(FOLDER) $(ARGS)
+	$(PY) -m experiments.analysis.maddpg_check --train -f $(FOLDER) $(ARGS)
 
 tune: $(STAMP)
 	$(PY) -m experiments.tune --exp $(EXP) --n-trials $(TRIALS) $(ARGS)

@@ -34,7 +34,11 @@ Our choices where seed and code are silent or cannot hold:
   the pointwise mutual information between its symbol and the receiver's next motion
   action, from counts that decay with a half-life of 1000 ticks;
 - the assembly starts turned by a random angle in [-45, 45] degrees (the code's start pose
-  is not published), y in [-4, 4] ([-1.6, 1.6] on the narrow arena).
+  is not published), y in [-4, 4] ([-1.6, 1.6] on the narrow arena);
+- ``shaping`` (0: the paper) adds potential-based shaping to the learners' reward, beyond
+  the paper: Phi is minus the object's path to the goal round the V in ticks at v_max
+  (:func:`path_to_goal`), so a team carrying the object home at full speed earns about
+  -1 + 1 = 0 a tick; the infos' ``team_reward`` stays the paper's reward.
 
 Layouts: ``baseline`` (no obstacles), ``obstacles`` (2 cylinders r 0.5 m at x in [-5, 0]),
 ``nonconvex`` (the V: two 2 m walls at (0, +-0.7) turned -+45 degrees, apex towards the
@@ -111,6 +115,13 @@ class TransportParams:
     :param hold: ticks each action is held, its wheel increment applied every tick (1: the
         paper, a decision every tick; k > 1, beyond the paper: a decision every k ticks,
         whose reward is the sum of its ticks' rewards, as frame skipping does in Atari).
+    :param shaping: weight of a potential-based shaping term in the learners' reward
+        (beyond the paper; 0: the paper's reward). The potential is minus the object's
+        path length to the goal round the V (:func:`path_to_goal`), in ticks at ``v_max``,
+        times ``shaping``: carrying the object towards the goal at ``v_max`` earns
+        ``shaping`` a tick. The infos' ``team_reward`` stays the paper's reward.
+    :param shaping_gamma: the discount of the shaping term, per decision; set it to the
+        learner's gamma, so the shaped task has the paper's optimal policies.
     """
 
     layout: str = "baseline"
@@ -125,6 +136,8 @@ class TransportParams:
     w_align: float = 1.0
     message_bonus: float = 0.0
     hold: int = 1
+    shaping: float = 0.0
+    shaping_gamma: float = 0.99997
 
     def __post_init__(self) -> None:
         check_choice("layout", self.layout, LAYOUTS)
@@ -133,7 +146,7 @@ class TransportParams:
             "max_steps": (1, 1_000_000), "goal_radius": (0.1, 10.0), "v_max": (1e-3, 10.0),
             "dv": (1e-5, 1.0), "n_proximity": (1, 360), "proximity_range": (0.01, 10.0),
             "r_tick": (-1e3, 1e3), "w_align": (0.0, 1e3), "message_bonus": (0.0, 1e3),
-            "hold": (1, 100),
+            "hold": (1, 100), "shaping": (0.0, 100.0), "shaping_gamma": (0.0, 1.0),
         }  # fmt: skip
         check_ranges(self, ranges, whole=("max_steps", "n_proximity", "hold"))
 
@@ -224,6 +237,7 @@ class CollectiveTransportEnv(StudyParallelEnv):
         self.mi_counts = np.full((N_SYMBOLS, 9), 1.0)  # (symbol, receiver's next action)
         self.steps, self.team_return, self.contact_ticks = 0, 0.0, 0
         self.pocket: np.ndarray | None = None
+        self.detour = np.zeros((0, 2, 2))
         self.entered_v = False
         self.paths: list[list] = []
         self.proximity = np.ones((n, p.n_proximity))
@@ -251,6 +265,7 @@ class CollectiveTransportEnv(StudyParallelEnv):
         if "start" in options:
             start = np.asarray(options["start"], dtype=float)
         polygons, circles = self._layout(start, options)
+        self.detour = detour_points(self.pocket, self.grip.grip_radius + self.grip.robot_radius)
         # a new pymunk space each episode: the old one's state (its trees, caches and the
         # body's history) would make an episode depend on the one played before it
         self.world = World(None, 0, DT)
@@ -313,11 +328,15 @@ class CollectiveTransportEnv(StudyParallelEnv):
         else:
             motion, symbols = np.array([int(a) for a in actions], dtype=np.int64), None
         reward, self._success, self._timeout = 0.0, False, False
+        potential = self._potential()
         for _ in range(self.params.hold):
             tick_reward, self._success, self._timeout = self._tick(motion)
             reward += tick_reward
             if self._success or self._timeout:
                 break
+        if self.params.shaping:
+            after = 0.0 if self._success else self._potential()
+            reward += shaping_term(potential, after, self.params.shaping_gamma)
         self._team_reward = reward
         if self.n_heard:
             self.heard[:] = heard_messages(symbols, self.n_heard, N_SYMBOLS)
@@ -330,6 +349,14 @@ class CollectiveTransportEnv(StudyParallelEnv):
         if self.n_heard:
             return self._team_reward + self._bonus
         return [self._team_reward] * len(live)
+
+    def _potential(self) -> float:
+        """Phi of the shaping term: minus ``shaping`` times the object's path to the goal
+        round the V, in ticks at ``v_max``."""
+        if not self.params.shaping:
+            return 0.0
+        length = path_to_goal(self.assembly.centre, self.goal, self.detour)
+        return -self.params.shaping * length / (self.params.v_max * DT)
 
     def _outcomes(self, live: list[int]) -> list[str | None]:
         outcome = "success" if self._success else "timeout" if self._timeout else None
@@ -467,6 +494,43 @@ def reward_tick(before, after, goal, r_tick, w_align) -> float:
     if moved < 1e-6 or away < 1e-12:
         return r_tick
     return r_tick + w_align * (dx * gx + dy * gy) / (moved * away)
+
+
+def shaping_term(potential: float, next_potential: float, gamma: float) -> float:
+    """Potential-based shaping, F = gamma Phi(s') - Phi(s) (Ng, Harada and Russell 1999,
+    eq. 2; Phi = 0 at the goal, a terminal state): adding F to every reward leaves the
+    optimal policies unchanged."""
+    return gamma * next_potential - potential
+
+
+def detour_points(pocket: np.ndarray | None, clearance: float) -> np.ndarray:
+    """The V's walls as barriers for :func:`path_to_goal`, (2, 2, 2): each wall from its
+    apex to its open end, both ends moved ``clearance`` (the assembly's reach) further
+    along it, so that the two barriers cross beyond the apex; none without a V."""
+    if pocket is None:
+        return np.zeros((0, 2, 2))
+    apex, ends = pocket[0], pocket[1:]
+    along = (ends - apex) / np.hypot(*(ends - apex).T)[:, None]
+    return np.stack([apex - clearance * along, ends + clearance * along], axis=1)
+
+
+def path_to_goal(point: np.ndarray, goal: np.ndarray, walls: np.ndarray) -> float:
+    """The length of the object's path to the goal: straight when no wall of ``walls``
+    (:func:`detour_points`) crosses the line, else round the nearer open end. The walls
+    reach past their ends by the assembly's reach, so the two lengths agree where the
+    line just grazes an end."""
+    straight = float(np.hypot(*(goal - point)))
+    if not any(segments_cross(point, goal, a, b) for a, b in walls):
+        return straight
+    return min(float(np.hypot(*(end - point)) + np.hypot(*(goal - end))) for _, end in walls)
+
+
+def segments_cross(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray) -> bool:
+    """Whether the segments ab and cd cross (touching ends do not count)."""
+    cross = lambda o, p, q: (p[0] - o[0]) * (q[1] - o[1]) - (p[1] - o[1]) * (q[0] - o[0])  # noqa: E731
+    d1, d2 = cross(c, d, a), cross(c, d, b)
+    d3, d4 = cross(a, b, c), cross(a, b, d)
+    return d1 * d2 < 0 and d3 * d4 < 0
 
 
 @njit(cache=True)

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import envs
-from envs.collective_transport import v_walls
+from envs.collective_transport import detour_points, path_to_goal, v_pocket, v_walls
 
 STAY = 4  # both wheels unchanged
 FORWARD, BACKWARD = 8, 0  # both wheels +dv, both -dv
@@ -243,3 +243,55 @@ def test_a_held_action_is_that_many_ticks_of_the_same_action(max_steps):
 def test_hold_out_of_range_is_refused_by_name():
     with pytest.raises(ValueError, match="hold"):
         envs.make("collective_transport_v0", hold=0)
+
+
+def test_path_to_goal_is_straight_past_the_v_and_round_an_open_end_through_it():
+    walls = detour_points(v_pocket(np.zeros(2), 0.0), clearance=0.685)
+    goal = np.array([4.5, 0.0])
+    beside = np.array([-7.0, 4.0])  # the line to the goal passes above the V
+    assert path_to_goal(beside, goal, walls) == pytest.approx(np.hypot(*(goal - beside)))
+    for blocked in ([-7.0, 0.0], [-0.2, 0.0], [-5.0, -1.0]):  # into the V, inside it
+        point = np.array(blocked)
+        ends = walls[:, 1]
+        via = min(np.hypot(*(e - point)) + np.hypot(*(goal - e)) for e in ends)
+        assert path_to_goal(point, goal, walls) == pytest.approx(via)
+        assert via > np.hypot(*(goal - point)) + 0.3
+    # where the line just grazes an open end, the two lengths agree (no jump in Phi)
+    end = walls[0, 1]
+    direction = (end - goal) / np.hypot(*(end - goal))
+    normal = np.array([-direction[1], direction[0]])
+    lengths = [path_to_goal(end + 6.0 * direction + s * normal, goal, walls) for s in (-1e-6, 1e-6)]
+    assert abs(lengths[0] - lengths[1]) < 1e-4
+
+
+def test_shaping_adds_gamma_phi_next_minus_phi_and_keeps_the_papers_team_reward():
+    """shaping (beyond the paper): success 1.9 m from the goal pays 0 - Phi(s0) =
+    1.9 m / (v_max * DT) = 190 ticks at v_max; the infos keep the paper's reward (0)."""
+    env = envs.make("collective_transport_v0", shaping=1.0, shaping_gamma=0.99)
+    env.reset(seed=0, options={"start": (2.6, 0.0, 0.0)})
+    _, rew, term, _, info = env.step(dict.fromkeys(env.agents, STAY))
+    assert all(term.values()) and rew["robot_0"] == pytest.approx(190.0)
+    assert info["robot_0"]["team_reward"] == 0.0
+    # an ongoing step: the paper's reward plus gamma Phi(s') - Phi(s), Phi = -2 * length/0.01
+    start = {"start": (-7.0, 1.0, 0.2)}
+    shaped = envs.make(
+        "collective_transport_v0", layout="nonconvex", shaping=2.0, shaping_gamma=0.99
+    )
+    plain = envs.make("collective_transport_v0", layout="nonconvex")
+    shaped.reset(seed=0, options=start)
+    plain.reset(seed=0, options=start)
+    goal, walls = shaped.goal, shaped.detour
+    for _ in range(40):
+        action = {"robot_0": BACKWARD, "robot_1": STAY, "robot_2": FORWARD, "robot_3": STAY}
+        before = -2.0 * path_to_goal(shaped.assembly.centre, goal, walls) / 0.01
+        obs_s, rew_s, *_ = shaped.step(action)
+        obs_p, rew_p, *_ = plain.step(action)
+        after = -2.0 * path_to_goal(shaped.assembly.centre, goal, walls) / 0.01
+        np.testing.assert_array_equal(obs_s["robot_1"], obs_p["robot_1"])  # same physics
+        assert rew_s["robot_0"] == pytest.approx(rew_p["robot_0"] + 0.99 * after - before)
+    assert shaped.team_return == plain.team_return
+
+
+def test_shaping_out_of_range_is_refused_by_name():
+    with pytest.raises(ValueError, match="shaping_gamma"):
+        envs.make("collective_transport_v0", shaping=1.0, shaping_gamma=1.5)

@@ -113,7 +113,7 @@ def test_idrl_explores_with_action_noise_on_several_envs():
 
 
 def test_held_switches_are_changes_that_last():
-    from experiments.idrl_switching import switch_steps, switches
+    from experiments.analysis.idrl_switching import switch_steps, switches
 
     pick = np.array([0, 0, 1, 0, 0, 0, 2, 2, 2, 2])
     np.testing.assert_array_equal(switch_steps(pick), [2, 3, 6])

@@ -99,7 +99,7 @@ def test_navigation_maps_only(make_env):
 
 
 def test_robots_next_to_each_other_see_each_other_and_never_themselves():
-    from experiments.visibility import seen_matrix
+    from experiments.analysis.visibility import seen_matrix
 
     env = envs.make("multi_robot_navigation_v0", map_name="fig6_1")
     env.reset(seed=0)

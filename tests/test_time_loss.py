@@ -1,9 +1,9 @@
-"""experiments/time_loss.py on hand-made paths, and its CLI on a shipped agent."""
+"""experiments/analysis/time_loss.py on hand-made paths, and its CLI on a shipped agent."""
 
 import numpy as np
 import pytest
 
-from experiments import time_loss
+from experiments.analysis import time_loss
 from experiments.cli import SHIPPED
 
 

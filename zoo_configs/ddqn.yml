@@ -56,24 +56,58 @@ ct_ddqn_nonconvex_narrow:         # the seed's other proposal: an arena 5 m wide
   <<: *ct_ddqn
   env_kwargs: {layout: nonconvex_narrow}
 
-# Beyond the paper (issue 15's diagnosis): each action held for 5 ticks (a decision every
-# 0.5 s, the env's `hold`). The paper's action and reward per tick are kept; a decision's
-# reward is its 5 ticks' sum. Two things change for the learner: an action's effect on the
-# return is 5x larger against the same noise (the gap between the 9 actions' Q-values was
-# 0.0008 of |Q| ~ 200 per tick), and gamma 0.995 a decision looks 1000 ticks ahead, not 200,
-# far enough to see that speed brings the episode's end nearer (the failing seeds drive
-# the object towards the goal at about -1 a tick, too slowly to arrive). 2.4M decisions =
-# 12M ticks per robot, 1.5x the paper rows' 8M, for a third of their gradient steps.
-ct_ddqn_baseline_hold5: &ct_ddqn_hold5
+# Issue 15's diagnosis of the non-convex failure: the team's return does not depend on
+# its speed, only on where the object ends. Any motion towards the goal pays -1 a tick, at
+# 0.001 m/s as at 0.1, so the one thing speed buys is the episode's end, T >= 1500 ticks
+# away. With gamma 0.995 that end is worth gamma^T / (1 - gamma) = 0.1 against the -200 of
+# drifting forever, and a detour round the V (ticks at -2) never pays; the learned values
+# see even less, as each target copy adds one tick of backup (250 copies in 8M agent-steps:
+# mean Q -160 at the start state, not -200). The paper's gamma (0.99997) looks 33,000
+# ticks ahead. These rows look far enough ahead for the goal to count:
+# - each action held for 10 ticks (the env's `hold`, a decision every 1 s; the paper's
+#   action, +-0.001 m/s a tick, applied on each of its 10 ticks; a decision's reward is
+#   the sum of its ticks' rewards, as frame skipping does in Atari): a backup spans 10
+#   ticks, a random action moves a wheel by 0.01 m/s, and a gradient step costs a tenth;
+# - gamma 0.997 a decision, 0.9997 a tick (3333 ticks ahead: arriving in 2500 ticks is
+#   worth 1570 more than drifting);
+# - the target copied every 500 gradient steps (16,000 decisions): 250 copies of 10
+#   ticks each back up 2500 ticks;
+# - 4M decisions = 40M ticks per robot, about 2200 episodes (the paper's budget: 1000).
+# Result (seed 0, stopped by hand at 23 min): no learning. The baseline row ran 2.3M
+# decisions (about 1300 episodes), the non-convex one 1.9M (1050); no training episode
+# arrived, and from the second tenth on the team stood still (tenths' means -8946 to
+# -9035). Q at the start state of test seed 1000000 (the baseline run's 1.2M checkpoint):
+# -1325, its 9 actions within 0.56 of each other and the same argmax for the four robots.
+# With the values growing by one decision's reward (-20) at each target copy, the TD
+# errors are the values' common growth, far outside the Huber loss's quadratic zone, and
+# the action-dependent part (under 0.05% of |Q|) is not learned: a longer horizon needs
+# the values' scale taken out (ct_ddqn_nonconvex_shaped below).
+ct_ddqn_baseline_hold10: &ct_ddqn_hold10
   <<: *ct_ddqn
-  env_kwargs: {layout: baseline, hold: 5}
-  n_timesteps: !!float 2.4e6
-  exploration_fraction: 0.15
+  env_kwargs: {layout: baseline, hold: 10}
+  n_timesteps: !!float 4e6
+  gamma: 0.997
+  target_update_interval: 16000
 
-ct_ddqn_obstacles_hold5:
-  <<: *ct_ddqn_hold5
-  env_kwargs: {layout: obstacles, hold: 5}
+ct_ddqn_nonconvex_hold10:
+  <<: *ct_ddqn_hold10
+  env_kwargs: {layout: nonconvex, hold: 10}
 
-ct_ddqn_nonconvex_hold5:
-  <<: *ct_ddqn_hold5
-  env_kwargs: {layout: nonconvex, hold: 5}
+# Beyond the paper (issue 15): the paper's gamma (0.99997), with the values' scale taken out
+# by potential-based shaping (the env's `shaping`; Ng, Harada and Russell 1999). Phi is
+# minus the object's path to the goal round the V, in ticks at v_max, so the shaped reward
+# of carrying the object home at full speed is about 0 a tick (-2 + cos + 1), slower is
+# less and standing still -2: the speed that ends the episode sooner is paid each tick,
+# and the good policy's values are near 0 instead of growing to -1/(1 - gamma). Shaping
+# with the learner's own gamma leaves the paper's optimal policies unchanged; the tables
+# report the paper's reward. Epsilon decays over the first 1.2M agent-steps, as in row 8.
+ct_ddqn_nonconvex_shaped: &ct_ddqn_shaped
+  <<: *ct_ddqn
+  gamma: &shaped_gamma 0.99997
+  env_kwargs: {layout: nonconvex, shaping: 1.0, shaping_gamma: *shaped_gamma}
+  n_timesteps: !!float 4e6
+  exploration_fraction: 0.3
+
+ct_ddqn_baseline_shaped:
+  <<: *ct_ddqn_shaped
+  env_kwargs: {layout: baseline, shaping: 1.0, shaping_gamma: *shaped_gamma}

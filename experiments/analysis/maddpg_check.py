@@ -1,8 +1,8 @@
 """Check our MADDPG on MPE's cooperative navigation (mpe2 ``simple_spread_v3``) against a
 published figure, before trusting its row in the seed 000 table.
 
-    python -m experiments.maddpg_check --train      # train (MADDPG's paper settings), ship
-    python -m experiments.maddpg_check              # evaluate the shipped agent, write the table
+    python -m experiments.analysis.maddpg_check --train  # train (MADDPG's paper settings), ship
+    python -m experiments.analysis.maddpg_check          # evaluate the shipped agent, the table
 
 Scales differ (docs/sources/seed000.md, the MADDPG check), so both are printed and compared
 on the original one:
@@ -111,7 +111,7 @@ def table(ours: dict, random: dict, info: dict) -> str:
     return "\n".join([
         "# MADDPG check: MPE cooperative navigation (mpe2 simple_spread_v3, 3 agents)",
         "",
-        "Written by `make reproduce-table` (`python -m experiments.maddpg_check`), "
+        "Written by `make reproduce-table` (`python -m experiments.analysis.maddpg_check`), "
         f"{ours['episodes']} seeded episodes of {EPISODE} steps; our agent "
         f"`{AGENT.relative_to(ROOT)}` trained {info.get('n_timesteps')} agent-steps "
         f"({minutes:.1f} min on this machine).",

@@ -1,6 +1,6 @@
 """Can the robots of a navigation agent see each other? Beam hits on the other robots, measured.
 
-    python -m experiments.visibility --env nav_car2_random \
+    python -m experiments.analysis.visibility --env nav_car2_random \
         --model results/trained_agents/ppo/nav_car2_random_2/nav_car2_random.zip
 
 Issue 11 asks it of the two cars of Table 6.4, most of whose failures are the cars
@@ -89,7 +89,7 @@ def report(result: dict, exp_name: str, agent: Path, n_episodes: int, seed: int 
     lines = [
         f"# Do the robots see each other? `{exp_name}`",
         "",
-        f"Written by `make visibility` (`python -m experiments.visibility`): agent "
+        f"Written by `make visibility` (`python -m experiments.analysis.visibility`): agent "
         f"`{agent.relative_to(ROOT) if agent.is_relative_to(ROOT) else agent}`, "
         f"{n_episodes} test episodes (seeds {seed}...). A robot sees another when one "
         "of its beams ends on the other's outline; its own body never hides a beam.",

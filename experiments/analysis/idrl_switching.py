@@ -1,6 +1,6 @@
 """IDRL and DDPG on the same seeded episode: IDRL's robots switching targets (seed 000).
 
-    python -m experiments.idrl_switching     # writes results/figures/seed000_idrl_switching.png
+    python -m experiments.analysis.idrl_switching  # results/figures/seed000_idrl_switching.png
 
 The shipped IDRL agent plays the first test episode (seeds from ``TEST_SEED`` on) in which
 one of its robots changes its chosen target and keeps the new one for 10 steps or more;

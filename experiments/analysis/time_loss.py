@@ -1,6 +1,6 @@
 """Where do a navigation agent's robots lose their time? Speed, detours and who yields, measured.
 
-    python -m experiments.time_loss --env nav_circle3_fig6_1_tuned \\
+    python -m experiments.analysis.time_loss --env nav_circle3_fig6_1_tuned \\
         -conf results/optuna/nav_circle3_fig6_1_rewards_best.yml \\
         --model results/trained_agents/ppo/nav_circle3_fig6_1_tuned_2/nav_circle3_fig6_1_tuned.zip
 
@@ -148,8 +148,9 @@ def report(result: dict, exp_name: str, agent: Path, n_episodes: int, v_step: fl
     lines = [
         f"# Where the robots lose their time: `{exp_name}`",
         "",
-        f"Written by `make time-loss` (`python -m experiments.time_loss`): agent `{shown}`, "
-        f"{n_episodes} test episodes (seeds {cli.TEST_SEED}...), v_max's step {v_step:.3f} m.",
+        "Written by `make time-loss` (`python -m experiments.analysis.time_loss`): "
+        f"agent `{shown}`, {n_episodes} test episodes (seeds {cli.TEST_SEED}...), "
+        f"v_max's step {v_step:.3f} m.",
         "",
         "| outcome | robots | straight start-goal [m] | path driven [m] | path / straight "
         "| speed / v_max | steps standing | crossings |",
