@@ -108,6 +108,7 @@ ct_ddqn_nonconvex_shaped: &ct_ddqn_shaped
   n_timesteps: !!float 4e6
   exploration_fraction: 0.3
 
-ct_ddqn_baseline_shaped:
+ct_ddqn_baseline_shaped:           # no V to pass: half the budget, epsilon over 0.6M
   <<: *ct_ddqn_shaped
   env_kwargs: {layout: baseline, shaping: 1.0, shaping_gamma: *shaped_gamma}
+  n_timesteps: !!float 2e6

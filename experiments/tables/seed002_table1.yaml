@@ -32,6 +32,14 @@ curves:
   - ct_msg_bonus_nonconvex
   - ct_ppo_nonconvex
   title: Team reward per training episode on the non-convex layout (mean of 20)
+- y: team_reward
+  x: steps
+  window: 20
+  name: team_reward_nonconvex_shaped
+  rows:
+  - ct_ddqn_nonconvex
+  - ct_ddqn_nonconvex_shaped
+  title: 'Non-convex: the paper''s team reward per training episode, row 8 and the shaped row (mean of 20)'
 claims:
 - claim: DDQN learns more stably than DQN (Figs. 4-5)
   metric: team_reward
@@ -92,6 +100,19 @@ claims:
   a: 'beyond: non-convex, undirected messages + mutual-information message reward'
   b: '11. non-convex, DDQN + horizon, undirected messages: 2 training seeds'
   holds_if: a better than b
+- claim: 'beyond: with the paper''s gamma and potential shaping, DDQN brings the object past the V in most episodes'
+  metric: failure
+  a: 'beyond: non-convex, DDQN with the paper''s gamma and potential shaping: 3 training seeds'
+  holds_if: a <= 0.5
+- claim: 'beyond: shaping with the paper''s gamma fails less than the paper''s recipe (row 8, non-convex)'
+  metric: failure
+  a: 'beyond: non-convex, DDQN with the paper''s gamma and potential shaping: 3 training seeds'
+  b: '8. non-convex, DDQN: 4 training seeds'
+  holds_if: a better than b
+- claim: 'the non-convex DDQN goes round the V rather than into its pocket (the shaped agents, which pass it)'
+  metric: entered_v
+  a: 'beyond: non-convex, DDQN with the paper''s gamma and potential shaping: 3 training seeds'
+  holds_if: a <= 0.1
 rows:
 - row: 1. baseline, DQN
   curve_label: ct_dqn_baseline, seed 0
@@ -379,6 +400,36 @@ rows:
   algo: ddqn
   agent: results/trained_agents/ddqn/ct_ddqn_nstep_obstacles_1/best_model.zip
   trajectories: 0
+- row: 'beyond: non-convex, DDQN with the paper''s gamma and potential shaping'
+  curve_label: ct_ddqn_nonconvex_shaped, seed 0
+  experiment: ct_ddqn_nonconvex_shaped
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_nonconvex_shaped_1/best_model.zip
+- row: 'beyond: non-convex, DDQN with the paper''s gamma and potential shaping: training seed 1'
+  curve_label: ct_ddqn_nonconvex_shaped, seed 1
+  experiment: ct_ddqn_nonconvex_shaped
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_nonconvex_shaped_2/best_model.zip
+  trajectories: 0
+- row: 'beyond: non-convex, DDQN with the paper''s gamma and potential shaping: training seed 2'
+  curve_label: ct_ddqn_nonconvex_shaped, seed 2
+  experiment: ct_ddqn_nonconvex_shaped
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_nonconvex_shaped_3/best_model.zip
+  trajectories: 0
+- row: 'beyond: non-convex, DDQN with the paper''s gamma and potential shaping: 3 training seeds'
+  experiment: ct_ddqn_nonconvex_shaped
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_nonconvex_shaped_1/best_model.zip
+  pool:
+  - 'beyond: non-convex, DDQN with the paper''s gamma and potential shaping'
+  - 'beyond: non-convex, DDQN with the paper''s gamma and potential shaping: training seed 1'
+  - 'beyond: non-convex, DDQN with the paper''s gamma and potential shaping: training seed 2'
+- row: 'beyond: baseline, DDQN with the paper''s gamma and potential shaping'
+  experiment: ct_ddqn_baseline_shaped
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_baseline_shaped_1/best_model.zip
+  trajectories: 0
 - row: 'beyond: non-convex, undirected messages + mutual-information message reward'
   n_episodes: 20
   experiment: ct_msg_bonus_nonconvex
@@ -473,3 +524,29 @@ notes: >-
   choosing the symbol; the mutual-information row (beyond) pays the sender the pointwise
   mutual information between its symbol and the receiver's next motion action. The
   scripted potential-field rows show what the physics allows.
+  Why row 8 fails, and rows that pass the V (beyond the paper, a later session). Row 8's
+  agents fail by a slow drift, not at the V: in greedy test episodes of seed 3 the object
+  moves towards the goal at 0.010-0.013 m/s (v_max 0.1) and ends in front of the V, 7.4
+  to 8.2 m from the goal. That is what the paper's reward asks for at gamma 0.995: any
+  motion towards the goal pays -1 a tick whatever its speed, so speed buys only the
+  episode's end, at least 1500 ticks away, worth gamma^T / (1 - gamma) = 0.1 against the
+  -200 of drifting for ever, and a detour round the V (ticks at -2) never pays; with the
+  target copied every 1000 gradient steps the learned values see about 250 ticks (mean Q
+  -160 at the start state after 8M agent-steps). Two tries at a longer horizon, from
+  training seed 0, did not learn: gamma 0.999 alone (2M agent-steps on the baseline, 11.8
+  minutes: the second half of its training episodes averaged -6928 with 16% arriving,
+  against -7481 and 10% at 0.995 over the same steps, but its final greedy policy held
+  the object still), and actions held 10 ticks with gamma 0.9997 a tick and the target
+  copied every 500 gradient steps (zoo_configs/ddqn.yml, ct_ddqn_*_hold10, stopped after
+  1.9M and 2.3M decisions: no training episode arrived; Q at the start state -1325 with
+  its 9 actions within 0.56, the values' common growth swamping the actions'
+  differences). The rows 'with the paper's gamma and potential shaping' take the values'
+  scale out: the paper's gamma 0.99997 and, in the learner's reward only, F = gamma
+  Phi(s') - Phi(s) (Ng, Harada and Russell 1999), Phi minus the object's path to the
+  goal round the V in ticks at v_max (the env's shaping; with the learner's own gamma the
+  shaped task has the paper's optimal policies); the table reports the paper's team
+  reward. 4M agent-steps (half of row 8's), epsilon over the first 1.2M as in row 8, the
+  rest row 8's config; the non-convex row from 3 training seeds (32.3, 33.9 and 33.3
+  minutes, trained two or three at a time), the baseline one from seed 0 with 2M
+  agent-steps (epsilon over 0.6M; 13.5 minutes); each tests its best checkpoint chosen
+  as the other rows' are (best at 2.8M, 1.2M and 3.4M; baseline 1.4M).
