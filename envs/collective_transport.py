@@ -238,6 +238,7 @@ class CollectiveTransportEnv(StudyParallelEnv):
         self.steps, self.team_return, self.contact_ticks = 0, 0.0, 0
         self.pocket: np.ndarray | None = None
         self.detour = np.zeros((0, 2, 2))
+        self._phi = 0.0  # the shaping potential of the current state
         self.entered_v = False
         self.paths: list[list] = []
         self.proximity = np.ones((n, p.n_proximity))
@@ -274,6 +275,7 @@ class CollectiveTransportEnv(StudyParallelEnv):
         # the circles the rays see: obstacles and the object (owner -1), robot i (owner i)
         self._circle_owner = np.concatenate([np.full(len(circles) + 1, -1), self._owner])
         self.assembly.place(*start)
+        self._phi = self._potential()
         self.wheels[:] = 0.0
         self.heard[:] = 0.0
         self.sent[:] = -1
@@ -328,7 +330,6 @@ class CollectiveTransportEnv(StudyParallelEnv):
         else:
             motion, symbols = np.array([int(a) for a in actions], dtype=np.int64), None
         reward, self._success, self._timeout = 0.0, False, False
-        potential = self._potential()
         for _ in range(self.params.hold):
             tick_reward, self._success, self._timeout = self._tick(motion)
             reward += tick_reward
@@ -336,7 +337,8 @@ class CollectiveTransportEnv(StudyParallelEnv):
                 break
         if self.params.shaping:
             after = 0.0 if self._success else self._potential()
-            reward += shaping_term(potential, after, self.params.shaping_gamma)
+            reward += shaping_term(self._phi, after, self.params.shaping_gamma)
+            self._phi = after
         self._team_reward = reward
         if self.n_heard:
             self.heard[:] = heard_messages(symbols, self.n_heard, N_SYMBOLS)
