@@ -207,8 +207,9 @@ class SwarmCoverageEnv(StudyParallelEnv):
         name = self.params.map_name
         if name == "random":
             self.obstacles = random_grid(self.np_random, self.shape, self.params.random_share)
-        elif name == "test":
-            k = 0 if seed is None else seed % len(TEST_MAPS)
+        elif name == "test":  # a seed picks its map; an unseeded reset (a VecEnv's) draws one
+            n = len(TEST_MAPS)
+            k = int(self.np_random.integers(n)) if seed is None else seed % n
             self.obstacles = load_grid(TEST_MAPS[k]).copy()
 
     # --- step: the contract's hooks (envs.core.base) -----------------------------------------

@@ -32,3 +32,5 @@
   peer: mpe2 simple_spread_v3 (N=3)
   train:
     - {algo: ppo, exp: cov_fig4, ceiling: true}
+    - {algo: ppo, exp: cov_fig4_ego, against: ppo}
+    - {algo: ppo_mask, exp: cov_fig4_ego, against: ppo}

@@ -177,3 +177,22 @@ def test_maskable_ppo_gets_each_slots_mask_in_training_and_evaluation():
     assert recorder.calls == 20
     with pytest.raises(ValueError, match="action masks"):
         run_episodes(recorder, "multi_robot_navigation_v0", {"map_name": "empty"}, 1)
+
+
+def test_unseeded_resets_on_the_test_maps_draw_every_map():
+    """A VecEnv resets without a seed after the first episode: each of those resets draws a
+    test map from the env's generator (not test1 every time), reproducibly."""
+
+    def maps_seen(first_seed: int) -> list[int]:
+        env = envs.make("swarm_coverage_v0", map_name="test")
+        env.reset(seed=first_seed)
+        stored = [load_grid(f"test{k}") for k in range(1, 10)]
+        seen = []
+        for _ in range(60):
+            env.reset()
+            seen.append(next(k for k, grid in enumerate(stored) if (env.obstacles == grid).all()))
+        return seen
+
+    seen = maps_seen(0)
+    assert set(seen) == set(range(9))
+    assert seen == maps_seen(0)

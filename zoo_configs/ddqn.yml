@@ -112,3 +112,16 @@ ct_ddqn_baseline_shaped:           # no V to pass: half the budget, epsilon over
   <<: *ct_ddqn_shaped
   env_kwargs: {layout: baseline, shaping: 1.0, shaping_gamma: *shaped_gamma}
   n_timesteps: !!float 2e6
+
+# Issue 15, the shaped rows' values after 4M agent-steps: Q at the start state -60 at 1M and
+# -180 at 4M (seeds 0 and 2), still growing by about one tick's reward at each of the 125
+# target copies, so the values have backed up ~125-250 ticks of the 2680 an arrival takes,
+# and training success rises and falls again (seed 0's tenths: 0.52, 0.64, 0.60, 0.39, 0.24).
+# Two ways to back values up faster, one change each against ct_ddqn_nonconvex_shaped:
+ct_ddqn_nonconvex_shaped_target8k: # the target copied every 1000 gradient steps (500 copies)
+  <<: *ct_ddqn_shaped
+  target_update_interval: 8000
+
+ct_ddqn_nonconvex_shaped_nstep10:  # SB3's 10-step returns: each backup spans 10 ticks
+  <<: *ct_ddqn_shaped
+  n_steps: 10

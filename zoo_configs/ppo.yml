@@ -179,14 +179,18 @@ cov_random:                       # beyond the paper: a new random map every epi
 
 # Beyond the paper (issue 17): the egocentric view (envs/swarm_coverage.py, view) and a
 # network without a weight tied to a place of the map (experiments/policies: EgoGridCNN).
+# A 25 x 25 window (+-12 cells: from the grid's centre it sees the whole 20 x 20 grid):
+# EgoGridCNN's forward and backward pass on it costs about what GridCNN's does on the
+# absolute 20 x 20 view, where the env's default 39 x 39 window (the whole grid from every
+# cell) trained 2.8x slower than cov_fig4 (make bench: swarm_coverage_v0's train_ratio).
 cov_fig4_ego:                     # the paper's recipe: one map, 1500 episodes
   <<: *coverage
-  env_kwargs: {map_name: fig4, view: egocentric}
+  env_kwargs: {map_name: fig4, view: egocentric, view_size: 25}
   policy_kwargs: "dict(features_extractor_class=EgoGridCNN, net_arch=[])"
 
 cov_random_ego:                   # a new random map every episode, a longer budget
   <<: *coverage
-  env_kwargs: {map_name: random, view: egocentric}
+  env_kwargs: {map_name: random, view: egocentric, view_size: 25}
   n_timesteps: !!float 6e6
   policy_kwargs: "dict(features_extractor_class=EgoGridCNN, net_arch=[])"
 
