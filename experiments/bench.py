@@ -268,7 +268,10 @@ def main(argv: list[str] | None = None) -> int:
         "--train-rounds", type=int, default=3,
         help="interleaved measurements of training and its ceiling",
     )  # fmt: skip
-    p.add_argument("--envs", nargs="*", default=None, help="only these env ids")
+    p.add_argument(
+        "--envs", nargs="*", default=None,
+        help="only these env ids (their rows replace theirs in --out, the rest are kept)",
+    )  # fmt: skip
     p.add_argument("--out", default=str(ROOT / "results" / "bench.json"))
     p.add_argument(
         "--rllib", action="store_true",
@@ -291,8 +294,23 @@ def main(argv: list[str] | None = None) -> int:
             f"{row['ratio_to_peer_range'][0]}-{row['ratio_to_peer_range'][1]} x), raw scene "
             f"{row['raw_agent_steps_per_s']:,}; training {row['train']}"
         )
-    write_json_atomic(Path(args.out), rows)
+    write_json_atomic(Path(args.out), merge_rows(Path(args.out), rows))
     return 0
+
+
+def merge_rows(out: Path, rows: list[dict]) -> list[dict]:
+    """The rows just measured, in place of the same envs' rows of an existing ``out``;
+    the other envs' rows (an ``--envs`` run measures only some) are kept, in file order.
+
+    :param out: the bench file (may not exist yet).
+    :param rows: the rows of this run.
+    """
+    if not out.exists():
+        return rows
+    new = {row["env"]: row for row in rows}
+    old = json.loads(out.read_text())
+    merged = [new.pop(row["env"], row) for row in old]
+    return merged + list(new.values())
 
 
 if __name__ == "__main__":

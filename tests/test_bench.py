@@ -1,7 +1,9 @@
+import json
+
 import pytest
 
 import envs
-from experiments.bench import ceiling_venv, step_split
+from experiments.bench import ceiling_venv, merge_rows, step_split
 from experiments.config import get_experiment
 from experiments.vectorize import make_vec_env
 
@@ -28,3 +30,11 @@ def test_the_ceiling_env_has_the_experiments_spaces_and_slots():
     assert zero.action_space == real.action_space
     assert zero.num_envs == real.num_envs
     real.close()
+
+
+def test_a_partial_bench_run_replaces_its_envs_rows_and_keeps_the_others(tmp_path):
+    out = tmp_path / "bench.json"
+    out.write_text(json.dumps([{"env": "a", "x": 1}, {"env": "b", "x": 2}]))
+    merged = merge_rows(out, [{"env": "b", "x": 3}, {"env": "c", "x": 4}])
+    assert merged == [{"env": "a", "x": 1}, {"env": "b", "x": 3}, {"env": "c", "x": 4}]
+    assert merge_rows(tmp_path / "missing.json", [{"env": "c"}]) == [{"env": "c"}]
