@@ -19,6 +19,16 @@ curves:
 - y: completion
   window: 50
   title: 'Seed 003 Fig. 9: completion per training episode (mean of 50)'
+claims:
+- claim: 'the paper''s recipe (one training map) reaches the paper''s 83.08% mean completion on the 9 test maps (ours with the egocentric view)'
+  metric: completion
+  a: 'all 9 test maps (the 100 episodes of each above): PPO, egocentric view, trained on fig4 (beyond the paper)'
+  holds_if: a >= 0.8308
+- claim: 'trained on fig4, the egocentric view completes more of the unseen maps than the absolute view'
+  metric: completion
+  a: 'all 9 test maps (the 100 episodes of each above): PPO, egocentric view, trained on fig4 (beyond the paper)'
+  b: 'all 9 test maps (the 100 episodes of each above): PPO, trained on fig4'
+  holds_if: a better than b
 rows:
 - row: 'test map 1: PPO + CNN, shared policy, trained on fig4'
   experiment: cov_fig4
@@ -273,6 +283,126 @@ rows:
   - 'test map 8: PPO trained on a new random map every episode (beyond the paper)'
   - 'test map 9: PPO trained on a new random map every episode (beyond the paper)'
   trajectories: 0
+- row: 'test map 1: PPO, egocentric view, trained on fig4 (beyond the paper)'
+  experiment: cov_fig4_ego
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_fig4_ego_1/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test1
+  n_episodes: 100
+  paper:
+    completion: 0.915
+  curve_label: PPO, fig4, egocentric (shared)
+  deterministic: false
+  trajectories: 3
+- row: 'test map 2: PPO, egocentric view, trained on fig4 (beyond the paper)'
+  experiment: cov_fig4_ego
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_fig4_ego_1/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test2
+  n_episodes: 100
+  paper:
+    completion: 0.906
+  deterministic: false
+  trajectories: 0
+- row: 'test map 3: PPO, egocentric view, trained on fig4 (beyond the paper)'
+  experiment: cov_fig4_ego
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_fig4_ego_1/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test3
+  n_episodes: 100
+  paper:
+    completion: 0.84
+  deterministic: false
+  trajectories: 0
+- row: 'test map 4: PPO, egocentric view, trained on fig4 (beyond the paper)'
+  experiment: cov_fig4_ego
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_fig4_ego_1/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test4
+  n_episodes: 100
+  paper:
+    completion: 0.773
+  deterministic: false
+  trajectories: 0
+- row: 'test map 5: PPO, egocentric view, trained on fig4 (beyond the paper)'
+  experiment: cov_fig4_ego
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_fig4_ego_1/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test5
+  n_episodes: 100
+  paper:
+    completion: 0.754
+  deterministic: false
+  trajectories: 0
+- row: 'test map 6: PPO, egocentric view, trained on fig4 (beyond the paper)'
+  experiment: cov_fig4_ego
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_fig4_ego_1/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test6
+  n_episodes: 100
+  paper:
+    completion: 0.847
+  deterministic: false
+  trajectories: 0
+- row: 'test map 7: PPO, egocentric view, trained on fig4 (beyond the paper)'
+  experiment: cov_fig4_ego
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_fig4_ego_1/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test7
+  n_episodes: 100
+  paper:
+    completion: 0.832
+  deterministic: false
+  trajectories: 0
+- row: 'test map 8: PPO, egocentric view, trained on fig4 (beyond the paper)'
+  experiment: cov_fig4_ego
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_fig4_ego_1/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test8
+  n_episodes: 100
+  deterministic: false
+  trajectories: 0
+- row: 'test map 9: PPO, egocentric view, trained on fig4 (beyond the paper)'
+  experiment: cov_fig4_ego
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_fig4_ego_1/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test9
+  n_episodes: 100
+  deterministic: false
+  trajectories: 0
+- row: 'all 9 test maps (the 100 episodes of each above): PPO, egocentric view, trained on fig4 (beyond the paper)'
+  experiment: cov_fig4_ego
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_fig4_ego_1/cov_fig4_ego.zip
+  pool:
+  - 'test map 1: PPO, egocentric view, trained on fig4 (beyond the paper)'
+  - 'test map 2: PPO, egocentric view, trained on fig4 (beyond the paper)'
+  - 'test map 3: PPO, egocentric view, trained on fig4 (beyond the paper)'
+  - 'test map 4: PPO, egocentric view, trained on fig4 (beyond the paper)'
+  - 'test map 5: PPO, egocentric view, trained on fig4 (beyond the paper)'
+  - 'test map 6: PPO, egocentric view, trained on fig4 (beyond the paper)'
+  - 'test map 7: PPO, egocentric view, trained on fig4 (beyond the paper)'
+  - 'test map 8: PPO, egocentric view, trained on fig4 (beyond the paper)'
+  - 'test map 9: PPO, egocentric view, trained on fig4 (beyond the paper)'
+  paper:
+    completion: 0.8308
+  trajectories: 0
+- row: 'the training map fig4: PPO, egocentric view, trained on fig4 (beyond the paper)'
+  experiment: cov_fig4_ego
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_fig4_ego_1/cov_fig4_ego.zip
+  n_episodes: 100
+  deterministic: false
+  trajectories: 0
 - row: 'all 9 test maps (100 episodes each): frontier greedy, scripted, no learning'
   experiment: cov_frontier
   algo: frontier_greedy
@@ -304,4 +434,15 @@ notes: 'The paper trains one shared policy (parameter sharing, its section II.B)
 
   uses: time horizon, batch size) does at inference; one row shows the argmax policy, which gets
 
-  stuck in loops on maps it has not seen.'
+  stuck in loops on maps it has not seen.
+
+  The egocentric rows (beyond the paper, issue 17): the absolute-view agent memorises fig4
+  (its obstacle channel never changes there, so it carries nothing) and pushes into walls on
+  maps it has not seen. These rows observe the same 4 channels in a 25 x 25 window centred
+  on the robot, cells beyond the grid marked as obstacle (envs/swarm_coverage.py, view and
+  view_size: +-12 cells, the whole grid from its centre), through EgoGridCNN
+  (experiments/policies/grid_cnn.py: the three convolutions, then the last feature map''s
+  global max and mean, its centre 3 x 3 cells and the raw 3 x 3 cells round the robot; no
+  weight tied to a place of the map). The paper''s recipe otherwise: fig4 alone, 2.25M
+  agent-steps, the PPO settings above; training seed 0 only (137.3 minutes on one core, beside other trainings), so
+  the comparison with the absolute view rests on one training seed.'
