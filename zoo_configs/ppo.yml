@@ -179,10 +179,11 @@ cov_random:                       # beyond the paper: a new random map every epi
 
 # Beyond the paper (issue 17): the egocentric view (envs/swarm_coverage.py, view) and a
 # network without a weight tied to a place of the map (experiments/policies: EgoGridCNN).
-# A 25 x 25 window (+-12 cells: from the grid's centre it sees the whole 20 x 20 grid):
-# EgoGridCNN's forward and backward pass on it costs about what GridCNN's does on the
-# absolute 20 x 20 view, where the env's default 39 x 39 window (the whole grid from every
-# cell) trained 2.8x slower than cov_fig4 (make bench: swarm_coverage_v0's train_ratio).
+# A 25 x 25 window (+-12 cells: from the grid's centre it sees the whole 20 x 20 grid): by
+# hand, beside two trainings, the env's default 39 x 39 window (the whole grid from every
+# cell) took 2.8x cov_fig4's time for 12,288 agent-steps. Even at 25, cov_fig4_ego trained
+# at 273 agent-steps/s against cov_fig4's 1,076 (137 against 35 min, sharing the CPU), a
+# gap a profile (1.5x) does not explain; make bench measures the ratio (train_ratio).
 cov_fig4_ego:                     # the paper's recipe: one map, 1500 episodes
   <<: *coverage
   env_kwargs: {map_name: fig4, view: egocentric, view_size: 25}
