@@ -9,9 +9,11 @@ SB3's run); its PPO settings are mapped to RLlib's names (:data:`SB3_TO_RLLIB`) 
 every robot acts with one shared policy. An experiment with a features extractor
 (GridCNN, LaserCNN) trains it in :class:`~experiments.rllib_module.FeaturesExtractorModule`;
 the others get RLlib's default MLP of the config's ``net_arch`` (or ``--hidden``). Each
-env runner steps ``--envs-per-runner`` env copies (default: the config's ``n_envs``) as
-one batch, in a process of ``--torch-threads`` torch threads; these two settings are
-what ``make bench`` measured to matter (``results/bench.json``).
+env runner (:class:`~experiments.rllib_runner.CountOnceEnvRunner`, RLlib's multi-agent
+runner logging its step counters once per ``sample()``, not at every step) steps
+``--envs-per-runner`` env copies (default: the config's ``n_envs``) as one batch, in a
+process of ``--torch-threads`` torch threads; these settings are what ``make bench``
+measured to matter (``results/bench.json``).
 Checkpoints go to ``logs/rllib/<exp>_<N>/``; the run ends with the seeded evaluation of
 ``experiments.evaluate`` (test seeds, deterministic actions), so an RLlib number and an
 SB3 number mean the same thing.
@@ -69,6 +71,8 @@ def ppo_config(
     """
     from ray.rllib.algorithms.ppo import PPOConfig
 
+    from experiments.rllib_runner import CountOnceEnvRunner
+
     env = envs.make(exp.env_id, **exp.env_kwargs)
     n_agents = len(env.possible_agents)
     training = {
@@ -82,6 +86,7 @@ def ppo_config(
         PPOConfig()
         .environment(env_name, env_config={"env_id": exp.env_id, **exp.env_kwargs})
         .env_runners(
+            env_runner_cls=CountOnceEnvRunner,
             num_env_runners=n_runners,
             num_envs_per_env_runner=envs_per_runner or exp.n_envs,
             num_cpus_per_env_runner=1,

@@ -103,3 +103,33 @@ def test_message_ddqn_takes_sb3_dqns_defaults_and_warns_as_dqn_does():
         assert getattr(model, key) == getattr(reference, key), key
     with pytest.warns(UserWarning, match="target network update interval"):
         MessageDDQN("MlpPolicy", venv, buffer_size=100, target_update_interval=4)
+
+
+def test_the_dueling_network_is_value_plus_centred_advantage_and_trains_in_ddqn(tmp_path):
+    from experiments.algos.dqn_family import DoubleDQN
+    from experiments.config import get_experiment
+    from experiments.policies.dueling import DuelingHead, DuelingQNetwork
+    from experiments.vectorize import make_vec_env
+
+    exp = get_experiment("ddqn", "ct_ddqn_baseline_dueling")
+    venv = make_vec_env(exp.env_id, {**exp.env_kwargs, "max_steps": 50}, 1, 0)
+    model = DoubleDQN(exp.policy, venv, learning_starts=50, buffer_size=1000, seed=0,
+                      device="cpu", policy_kwargs={"net_arch": [16, 32]})  # fmt: skip
+    assert isinstance(model.q_net, DuelingQNetwork)
+    assert isinstance(model.q_net_target, DuelingQNetwork)
+    model.learn(300)
+    head: DuelingHead = model.q_net.q_net
+    features = th.randn(8, venv.observation_space.shape[0])
+    with th.no_grad():
+        q, hidden = head(features), head.trunk(features)
+        value, advantage = head.value(hidden), head.advantage(hidden)
+    assert q.shape == (8, 9)
+    th.testing.assert_close(q.mean(dim=1, keepdim=True), value)  # eq. 9: mean_a Q = V
+    th.testing.assert_close(q - q.mean(dim=1, keepdim=True), advantage - advantage.mean(1, True))
+    model.save(tmp_path / "m.zip")
+    again = DoubleDQN.load(tmp_path / "m.zip", device="cpu")
+    with th.no_grad():
+        th.testing.assert_close(again.q_net(features), model.q_net(features))
+    with pytest.raises(ValueError, match="hidden layer"):
+        DuelingHead(4, 3, [], th.nn.ReLU)
+    venv.close()

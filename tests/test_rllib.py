@@ -93,3 +93,36 @@ def test_bench_puts_rllib_beside_sb3_in_one_unit():
     ratio, (low, high) = row["sampling_rllib_over_sb3"], row["sampling_rllib_over_sb3_range"]
     assert low <= ratio <= high
     assert ratio == pytest.approx(row["sampling"]["rllib"] / row["sampling"]["sb3"], rel=0.05)
+
+
+def test_the_count_once_runner_reports_rllibs_sampling_counts():
+    from ray.rllib.env.multi_agent_env_runner import MultiAgentEnvRunner
+
+    from experiments import rllib_train
+    from experiments.config import get_experiment, with_overrides
+    from experiments.rllib_runner import CountOnceEnvRunner
+
+    exp = with_overrides(get_experiment("ppo", "nav_circle3_fig6_1"), None, ["max_steps:15"])
+    name = f"swarmzoo_{exp.env_id}"
+    rllib_train.register(name)
+    config = rllib_train.ppo_config(exp, name, 0, seed=0, envs_per_runner=2)
+    assert config.env_runner_cls is CountOnceEnvRunner
+
+    def counts(runner_cls) -> dict:
+        runner = runner_cls(config=config)
+        try:
+            steps = sum(e.env_steps() for _ in range(2) for e in runner.sample(num_timesteps=60))
+            metrics = runner.get_metrics()
+        finally:
+            runner.stop()
+
+        def peek(value):
+            if isinstance(value, dict):
+                return {k: peek(v) for k, v in value.items()}
+            return value.peek()
+
+        return {"steps": steps} | {k: peek(v) for k, v in metrics.items() if k.startswith("num_")}
+
+    ours, rllibs = counts(CountOnceEnvRunner), counts(MultiAgentEnvRunner)
+    assert ours["num_episodes"] > 0 and ours["num_env_steps_sampled"] == ours["steps"]
+    assert ours == rllibs

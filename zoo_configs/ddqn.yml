@@ -125,3 +125,22 @@ ct_ddqn_nonconvex_shaped_target8k: # the target copied every 1000 gradient steps
 ct_ddqn_nonconvex_shaped_nstep10:  # SB3's 10-step returns: each backup spans 10 ticks
   <<: *ct_ddqn_shaped
   n_steps: 10
+
+# Issue 15, the baseline rows' seeds (Table I rows 1-2): training success rises and falls
+# again (DDQN seed 0's tenths 0.64, 0.90, 0.96, 0.38, 0.34; DQN seed 2's 1.00 to 0.07) with
+# small TD losses (0.02-0.12: no divergence), and one seed of each never arrives. One change
+# against ct_ddqn_baseline, 3 training seeds: the learning rate decays linearly to 0 (the RL
+# Zoo's lin_ schedule), so late updates cannot undo a policy that arrives.
+ct_ddqn_baseline_lin:
+  <<: *ct_ddqn
+  learning_rate: lin_1e-4
+
+# Issue 15, why the seeds differ: along a greedy test episode the shipped baseline agents'
+# best and second-best Q differ by a median of 0.003-0.004 on values of -140 to -200 (2e-5
+# of |Q|), and the greedy action changes about every other tick: one wheel increment moves
+# the return by less than the network's error in any one action's value. One change
+# against ct_ddqn_baseline: the dueling network (experiments/policies/dueling.py), which
+# learns the shared value and the actions' differences on separate heads.
+ct_ddqn_baseline_dueling:
+  <<: *ct_ddqn
+  policy: DuelingMlpPolicy
