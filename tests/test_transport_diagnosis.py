@@ -61,3 +61,24 @@ def test_a_run_without_checkpoints_is_refused(capsys, tmp_path):
         ]
     )
     assert code == 2 and "rl_model_" in capsys.readouterr().err
+
+
+def test_gap_rows_measure_the_top_two_gap_and_how_often_the_greedy_action_changes():
+    import torch as th
+
+    class Alternating:  # best Q -100, second -100.5; the best action alternates 8, 0, 8, ...
+        calls = 0
+
+        def q_net(self, obs):
+            q = th.full((len(obs), 9), -110.0)
+            q[:, [8, 0][self.calls % 2]], q[:, 4] = -100.0, -100.5
+            self.calls += 1
+            return q
+
+    env = envs.make("collective_transport_v0", max_steps=21)
+    ticks, best, median, p90, ratio, changes = transport.gap_rows(env, Alternating(), 0)[2].split(
+        "|"
+    )[1:-1]
+    assert int(ticks) == 21 and float(best) == -100.0
+    assert float(median) == float(p90) == 0.5 and float(ratio) == 0.005
+    assert changes.strip() == "100%"

@@ -181,9 +181,10 @@ cov_random:                       # beyond the paper: a new random map every epi
 # network without a weight tied to a place of the map (experiments/policies: EgoGridCNN).
 # A 25 x 25 window (+-12 cells: from the grid's centre it sees the whole 20 x 20 grid): by
 # hand, beside two trainings, the env's default 39 x 39 window (the whole grid from every
-# cell) took 2.8x cov_fig4's time for 12,288 agent-steps. Even at 25, cov_fig4_ego trained
-# at 273 agent-steps/s against cov_fig4's 1,076 (137 against 35 min, sharing the CPU), a
-# gap a profile (1.5x) does not explain; make bench measures the ratio (train_ratio).
+# cell) took 2.8x cov_fig4's time for 12,288 agent-steps. At 25, by hand on an idle machine,
+# one after the other: 12,288 agent-steps at 321 agent-steps/s against cov_fig4's 433
+# (1.35x). The shipped runs' 137 against 35 min (273 against 1,076 agent-steps/s) were
+# three days apart, the first beside two other trainings; make bench measures the ratio.
 cov_fig4_ego:                     # the paper's recipe: one map, 1500 episodes
   <<: *coverage
   env_kwargs: {map_name: fig4, view: egocentric, view_size: 25}

@@ -16,6 +16,9 @@ Four measurements on seed 002's env, written to
 - *Q-values at the start state*: per robot, the spread (max - min) of the agent's 9
   Q-values, their mean, and its greedy action; with ``--run``, at every checkpoint of
   that training run (``rl_model_<steps>_steps.zip``) as well;
+- *action gaps*: along the agent's greedy test episode, the gap between each robot's best
+  and second-best Q-value beside the best one's size, and how often the greedy action
+  changes from one tick to the next;
 - *the discount*: per gamma, the horizon ``1 / (1 - gamma)`` and what arriving 100 ticks
   earlier is worth at the start, for an episode of the scripted team's length.
 """
@@ -171,6 +174,31 @@ def q_rows(algo: str, agents: list[tuple[str, object]], start_obs: np.ndarray) -
     return lines
 
 
+def gap_rows(env, model, seed: int) -> list[str]:
+    """The action gaps of ``model``'s greedy episode from ``seed`` (every robot, every tick)."""
+    obs, _ = env.reset(seed=seed)
+    gaps, best, changes, previous = [], [], [], None
+    while env.agents:
+        names = list(env.agents)
+        values = q_values(model, np.stack([obs[a] for a in names]))
+        greedy, q = values.argmax(axis=1), np.sort(values, axis=1)
+        gaps.append(q[:, -1] - q[:, -2])
+        best.append(q[:, -1])
+        if previous is not None and len(previous) == len(greedy):
+            changes.append(greedy != previous)
+        previous = greedy
+        obs, *_ = env.step({a: int(greedy[i]) for i, a in enumerate(names)})
+    gaps, best = np.concatenate(gaps), np.concatenate(best)
+    return [
+        "| ticks | mean best Q | median gap | 90th percentile gap | median gap / abs(best Q) | "
+        "ticks the greedy action changes |",
+        "|---|---|---|---|---|---|",
+        f"| {len(changes) + 1} | {best.mean():.1f} | {np.median(gaps):.4f} | "
+        f"{np.percentile(gaps, 90):.4f} | {np.median(gaps / np.abs(best)):.1e} | "
+        f"{np.mean(changes):.0%} |",
+    ]
+
+
 def discount_rows(arrival_ticks: int) -> list[str]:
     lines = [
         "| gamma | horizon [ticks] | gamma^T | worth of arriving 100 ticks earlier |",
@@ -232,6 +260,10 @@ def main(argv: list[str] | None = None) -> int:
             "## Q-values of the 9 actions at the start state (robots 0-3)",
             "",
             *q_rows(args.algo, [*trained, ("the agent", model)], start_obs),
+            "",
+            "## Action gaps along the agent's greedy episode (every robot and tick)",
+            "",
+            *gap_rows(env, model, args.seed),
             "",
             f"## The discount, for the scripted team's {scripted['ticks']} ticks to the goal",
             "",
