@@ -82,3 +82,12 @@ def test_gap_rows_measure_the_top_two_gap_and_how_often_the_greedy_action_change
     assert int(ticks) == 21 and float(best) == -100.0
     assert float(median) == float(p90) == 0.5 and float(ratio) == 0.005
     assert changes.strip() == "100%"
+
+
+def test_diagnoses_of_other_agents_of_one_experiment_get_their_own_file():
+    from pathlib import Path
+
+    first = Path("results/trained_agents/ddqn/ct_ddqn_baseline_1/ct_ddqn_baseline.zip")
+    assert transport.file_stem("ct_ddqn_baseline", first) == "ct_ddqn_baseline"
+    best = Path("results/trained_agents/ddqn/ct_ddqn_baseline_3/best_model.zip")
+    assert transport.file_stem("ct_ddqn_baseline", best) == "ct_ddqn_baseline_3_best_model"

@@ -4,8 +4,9 @@
         --model results/trained_agents/dqn/ct_dqn_baseline_1/ct_dqn_baseline.zip \\
         [--run logs/dqn/ct_dqn_baseline_1]
 
-Four measurements on seed 002's env, written to
-``results/tables/transport_diagnosis_<experiment>.md``:
+Five measurements on seed 002's env, written to
+``results/tables/transport_diagnosis_<experiment>.md`` (another agent than the first run's
+final model: ``transport_diagnosis_<run folder>_<file>.md``):
 
 - *exploration reach*: how far the object moves in an episode, and how much of that
   towards the goal, under uniform random actions, random actions held 1-100 ticks, and
@@ -214,6 +215,15 @@ def discount_rows(arrival_ticks: int) -> list[str]:
     return lines
 
 
+def file_stem(experiment: str, agent: Path) -> str:
+    """The output's name: the experiment's for its first run's final model (make
+    transport-diagnosis), else the agent's run folder and file, so that diagnoses of
+    other agents of one experiment do not overwrite each other."""
+    if agent.stem == experiment and agent.parent.name == f"{experiment}_1":
+        return experiment
+    return f"{agent.parent.name}_{agent.stem}"
+
+
 def main(argv: list[str] | None = None) -> int:
     p = cli.analysis_parser(__doc__, 5)
     p.add_argument("--run", default=None, help="a training run: Q-values at its checkpoints")
@@ -271,7 +281,9 @@ def main(argv: list[str] | None = None) -> int:
             "",
         ]
     )
-    write_text_atomic(Path(args.out) / "tables" / f"transport_diagnosis_{exp.name}.md", text)
+    write_text_atomic(
+        Path(args.out) / "tables" / f"transport_diagnosis_{file_stem(exp.name, agent)}.md", text
+    )
     print(text)
     return 0
 
