@@ -64,6 +64,32 @@ def test_idrl_never_chooses_a_reached_target(idrl):
     assert target.item() != 1
 
 
+def test_assigned_target_choice_goes_for_the_first_target_whatever_q_ts_says(tmp_path):
+    """The DDPG baseline's reading (target_choice="assigned"): target 0, the env's random
+    assignment, is chosen greedily, under exploration and in the interlaced target."""
+    venv = make_vec_env("idrl_navigation_v0", {"max_time": 2.0, "target_assignment": "random"},
+                        1, 0)  # fmt: skip
+    kwargs = {"n_targets": 3, "n_beams": B, "switch_distance": 0.4}
+    model = IDRL("IDRLPolicy", venv, learning_starts=20, seed=0, batch_size=32,
+                 policy_kwargs={**kwargs, "target_choice": "assigned"})  # fmt: skip
+    model.learn(100)
+    p = model.policy
+    with th.no_grad():
+        p.q_ts[-1].bias[:] = th.tensor([0.0, 100.0, 100.0])
+        p.q_ts_target[-1].weight.zero_()
+        p.q_ts_target[-1].bias[:] = th.tensor([1.0, 50.0, 50.0])
+    obs = th.as_tensor(np.stack([state([(0.1, 0.0), (0.0, 0.1), (0.0, -0.1)], np.ones(B))] * 64))
+    assert p.act(obs)[0].tolist() == [0] * 64
+    assert p.act(obs, epsilon=1.0)[0].tolist() == [0] * 64
+    y = interlaced_target(p, obs[:1], th.tensor([[-1.0]]), th.tensor([[0.0]]), 0.9)
+    assert y.item() == pytest.approx(-1.0 + 0.9 * 1.0)  # Q_ts'(s', target 0), the way free
+    model.save(tmp_path / "assigned.zip")
+    assert IDRL.load(tmp_path / "assigned.zip").policy.target_choice == "assigned"
+    with pytest.raises(ValueError, match="target_choice 'nearest'"):
+        IDRL("IDRLPolicy", venv, policy_kwargs={**kwargs, "target_choice": "nearest"})
+    venv.close()
+
+
 def test_interlaced_target_on_a_hand_built_batch(idrl):
     p = idrl.policy
     free_next = state([(0.1, 0.0), (0.0, 0.1), (0.0, -0.1)], np.ones(B))  # target 0 ahead, free

@@ -50,3 +50,17 @@ idrl_small_switch:
 idrl_large_switch:
   <<: *idrl
   env_kwargs: {obstacle_size: "3-4", switch_cost: 1.0}
+
+# The slides' DDPG baseline read as their convergence slide describes it, "randomly
+# allocate targets in advance; converge fast but gain less rewards than IDRL" (issue 16):
+# IDRL's straight phi and avoidance mu, each robot going for the target the env gave it
+# (target_assignment: random), Q_ts with that one choice (target_choice: assigned).
+# Against the flat DDPG of zoo_configs/ddpg.yml, which learns all the steering itself.
+idrl_small_assigned: &idrl_assigned
+  <<: *idrl
+  env_kwargs: {obstacle_size: "1-2", target_assignment: random}
+  policy_kwargs: "dict(n_targets=3, n_beams=7, switch_distance=0.4, target_choice='assigned')"
+
+idrl_large_assigned:
+  <<: *idrl_assigned
+  env_kwargs: {obstacle_size: "3-4", target_assignment: random}

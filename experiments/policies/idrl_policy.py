@@ -14,6 +14,11 @@ is within ``d_e`` in its direction (the beam nearest its bearing reads more than
 ``a_ca = phi(a_ts)`` = its bearing clipped to [-pi/2, pi/2]; otherwise ``a_ca = mu(o(a_ts))``.
 The state layout is the env's: ``n_beams`` beams / range, then per target
 ``(x, y, reached)``, then the rest.
+
+``target_choice="assigned"`` is the slides' DDPG baseline read as "randomly allocate
+targets in advance" (their convergence slide): the same phi and mu, but each robot goes
+for the target the env gave it (``target_assignment="random"`` lists it first), so
+``Q_ts`` has one choice and learns only its value.
 """
 
 import math
@@ -27,6 +32,7 @@ from torch import nn
 
 CA_BEAMS = 3
 """Beams the avoidance networks see, centred on the chosen target's direction."""
+TARGET_CHOICES = ("learned", "assigned")
 
 
 class IDRLPolicy(BasePolicy):
@@ -41,6 +47,8 @@ class IDRLPolicy(BasePolicy):
         means an obstacle in that direction).
     :param net_arch_ts: hidden layers of the target-selection network.
     :param net_arch_ca: hidden layers of the actor and of the critic.
+    :param target_choice: ``"learned"`` (IDRL: argmax of ``Q_ts``) or ``"assigned"`` (the
+        first target of the state, the env's random assignment; the DDPG baseline).
     """
 
     def __init__(
@@ -53,6 +61,7 @@ class IDRLPolicy(BasePolicy):
         switch_distance: float = 0.4,
         net_arch_ts: list[int] | None = None,
         net_arch_ca: list[int] | None = None,
+        target_choice: str = "learned",
         optimizer_class=th.optim.Adam,
         optimizer_kwargs: dict | None = None,
     ) -> None:
@@ -69,7 +78,12 @@ class IDRLPolicy(BasePolicy):
                 f"IDRLPolicy: a state of {observation_space.shape[0]} values cannot hold "
                 f"{n_beams} beams and {n_targets} targets"
             )
+        if target_choice not in TARGET_CHOICES:
+            raise ValueError(
+                f"IDRLPolicy: target_choice {target_choice!r} is not one of {TARGET_CHOICES}"
+            )
         self.n_targets, self.n_beams, self.switch_distance = n_targets, n_beams, switch_distance
+        self.target_choice = target_choice
         self.net_arch_ts, self.net_arch_ca = net_arch_ts or [64, 64], net_arch_ca or [64, 64]
         ca_dim = CA_BEAMS + 3
         obs_dim = observation_space.shape[0]
@@ -109,6 +123,7 @@ class IDRLPolicy(BasePolicy):
             switch_distance=self.switch_distance,
             net_arch_ts=self.net_arch_ts,
             net_arch_ca=self.net_arch_ca,
+            target_choice=self.target_choice,
             optimizer_class=self.optimizer_class,
             optimizer_kwargs=self.optimizer_kwargs,
             lr_schedule=self._dummy_schedule,
@@ -117,8 +132,11 @@ class IDRLPolicy(BasePolicy):
 
     # --- the state's parts ------------------------------------------------------------------
     def target_q(self, obs: th.Tensor, net: nn.Module | None = None) -> th.Tensor:
-        """Q_ts of every target, reached ones set to -inf (they cannot be chosen)."""
+        """Q_ts of every target, reached ones set to -inf (they cannot be chosen); under
+        ``target_choice="assigned"`` every target but the first."""
         q = (net or self.q_ts)(obs)
+        if self.target_choice == "assigned":
+            return q.masked_fill(th.arange(self.n_targets, device=q.device) > 0, -th.inf)
         reached = obs[:, self.n_beams + 2 : self.n_beams + 3 * self.n_targets : 3] > 0.5
         return q.masked_fill(reached, -th.inf) if not reached.all() else q
 
