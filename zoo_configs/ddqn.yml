@@ -144,3 +144,13 @@ ct_ddqn_baseline_lin:
 ct_ddqn_baseline_dueling:
   <<: *ct_ddqn
   policy: DuelingMlpPolicy
+
+# The dueling network learns (3 training seeds: 13% failure against the plain one's 46%,
+# experiments/tables/seed002_baseline_tries.yaml) and then loses it: seeds 1 and 2 succeed
+# in 97-100% of their training episodes from about 2M agent-steps and fall to 0% and 69%
+# in the last tenth. One change against ct_ddqn_baseline_dueling: the learning rate
+# decaying linearly to 0, so that late updates move the network less.
+ct_ddqn_baseline_dueling_lin:
+  <<: *ct_ddqn
+  policy: DuelingMlpPolicy
+  learning_rate: lin_1e-4
