@@ -88,6 +88,9 @@ METRICS = (
     Metric("collision", kind="mean", higher_is_better=False,
            description="share of episodes with a collision", key="collided",
            per_episode=True, percent=True),
+    Metric("arrival_collision_free", kind="mean", higher_is_better=True,
+           description="arrival in the episodes without a collision, 0 in the others",
+           key="arrival_collision_free", per_episode=True),
 )  # fmt: skip
 
 
@@ -169,7 +172,8 @@ class IDRLNavigationEnv(StudyParallelEnv):
 
     Every robot's final ``info`` holds the episode's ``outcome`` (``complete`` or
     ``timeout``), ``targets_reached``, ``arrival_rate``, ``max_navigation_time`` [s] (the
-    time limit when not every target was reached), ``collisions`` and ``collided``.
+    time limit when not every target was reached), ``collisions``, ``collided`` and
+    ``arrival_collision_free`` (the arrival rate, 0 when the episode had a collision).
 
     Constructor arguments: :class:`~envs.core.base.StudyParallelEnv`'s, and the fields
     of :class:`IDRLParams`.
@@ -454,6 +458,7 @@ class IDRLNavigationEnv(StudyParallelEnv):
             else self.params.max_time,
             "collisions": self.collisions,
             "collided": float(self.collisions > 0),
+            "arrival_collision_free": float(self.reached.mean()) * (self.collisions == 0),
         }
         if self.record_trajectories:
             info.update(trajectory=np.array(self.paths[i]), scene=self.scene())

@@ -98,6 +98,20 @@ def test_timeout_reports_the_limit_as_maximum_navigation_time():
     assert info["robot_1"]["outcome"] == "timeout"
 
 
+def test_collision_free_arrival_is_the_arrival_of_episodes_without_a_collision():
+    """One target reached in a 0.3 s episode: arrival 1/3, collision-free arrival 1/3 in the
+    open and 0 when another robot drives into an obstacle."""
+    targets = [[5.5, 5.0], [25.0, 25.0], [28.0, 25.0]]
+    for obstacles, free in (((), 1 / 3), ([("square", 6.35, 10.0, 1.0, 0.0)], 0.0)):
+        env = hand_made([[5, 5, 0], [5.5, 10, 0], [5, 15, 0]], targets=targets,
+                        obstacles=obstacles, max_time=0.3)  # fmt: skip
+        for _ in range(3):
+            *_, info = env.step({a: np.zeros(1) for a in env.agents})
+        assert info["robot_0"]["arrival_rate"] == pytest.approx(1 / 3)
+        assert info["robot_0"]["collided"] == float(free == 0.0)
+        assert info["robot_0"]["arrival_collision_free"] == pytest.approx(free)
+
+
 def test_state_is_every_observation_in_agent_order():
     env = envs.make(ENV)
     obs, _ = env.reset(seed=3)

@@ -6,6 +6,7 @@ metrics:
 - arrival
 - max_time
 - collision
+- arrival_collision_free
 - complete
 - max_time_complete
 n_episodes: 500
@@ -50,6 +51,26 @@ claims:
   a: 'U(3, 4) m: IDRL'
   b: 'U(3, 4) m: DDPG, targets assigned at random'
   holds_if: a <= 0.85 * b
+- claim: IDRL's arrival rate is at least 16% above DDPG's, U(1, 2) m, DDPG read as targets allocated in advance
+  metric: arrival
+  a: 'U(1, 2) m: IDRL'
+  b: 'U(1, 2) m: DDPG as the slides'' convergence slide reads, targets allocated in advance (IDRL''s phi and mu)'
+  holds_if: a >= 1.16 * b
+- claim: IDRL's maximum navigation time is at least 15% below DDPG's, U(1, 2) m, DDPG read as targets allocated in advance
+  metric: max_time
+  a: 'U(1, 2) m: IDRL'
+  b: 'U(1, 2) m: DDPG as the slides'' convergence slide reads, targets allocated in advance (IDRL''s phi and mu)'
+  holds_if: a <= 0.85 * b
+- claim: IDRL's arrival rate is at least 16% above DDPG's, U(3, 4) m, DDPG read as targets allocated in advance
+  metric: arrival
+  a: 'U(3, 4) m: IDRL'
+  b: 'U(3, 4) m: DDPG as the slides'' convergence slide reads, targets allocated in advance (IDRL''s phi and mu)'
+  holds_if: a >= 1.16 * b
+- claim: IDRL's maximum navigation time is at least 15% below DDPG's, U(3, 4) m, DDPG read as targets allocated in advance
+  metric: max_time
+  a: 'U(3, 4) m: IDRL'
+  b: 'U(3, 4) m: DDPG as the slides'' convergence slide reads, targets allocated in advance (IDRL''s phi and mu)'
+  holds_if: a <= 0.85 * b
 rows:
 - row: 'U(1, 2) m: IDRL'
   experiment: idrl_small
@@ -65,6 +86,14 @@ rows:
   paper:
     arrival: 0.82
     max_time: 48.62
+- row: 'U(1, 2) m: DDPG as the slides'' convergence slide reads, targets allocated in advance (IDRL''s phi and mu)'
+  experiment: idrl_small_assigned
+  algo: idrl
+  agent: results/trained_agents/idrl/idrl_small_assigned_1/idrl_small_assigned.zip
+  paper:
+    arrival: 0.82
+    max_time: 48.62
+  trajectories: 0
 - row: 'U(1, 2) m: MADDPG, steering only'
   experiment: maddpg_small
   algo: maddpg
@@ -92,6 +121,14 @@ rows:
   paper:
     arrival: 0.76
     max_time: 49.05
+- row: 'U(3, 4) m: DDPG as the slides'' convergence slide reads, targets allocated in advance (IDRL''s phi and mu)'
+  experiment: idrl_large_assigned
+  algo: idrl
+  agent: results/trained_agents/idrl/idrl_large_assigned_1/idrl_large_assigned.zip
+  paper:
+    arrival: 0.76
+    max_time: 49.05
+  trajectories: 0
 - row: 'U(3, 4) m: MADDPG, steering only'
   experiment: maddpg_large
   algo: maddpg
@@ -130,7 +167,27 @@ rows:
   algo: idrl
   agent: results/trained_agents/idrl/idrl_small_shared_2/idrl_small_shared.zip
   trajectories: 0
-notes: 'max_time is the time the last target was reached, and the 60 s limit in episodes
+notes: 'Two readings of the slides'' DDPG baseline. The flat one (rows "DDPG, targets assigned at
+  random", zoo_configs/ddpg.yml) learns all the steering from the slides'' reward and reaches 0.097 /
+  0.115 of the targets; under the per-robot episode end (a robot''s episode, and its time cost, ends at
+  its target: idrl_ddpg_small_robot, 1.5M agent-steps, not a row) it reaches 0.173 (python -m
+  experiments.evaluate --algo ddpg --env idrl_ddpg_small_robot --n-episodes 100 --seed 2000000), so the
+  episode''s bookkeeping is not what holds it back. The
+  slides'' convergence slide describes their DDPG as "randomly allocate targets in advance; converge
+  fast but gain less rewards than IDRL", which reads as IDRL''s own structure without the learned
+  choice: straight for the target when its way is free, mu when an obstacle is within d_e, each robot
+  going for the target the env assigned it (zoo_configs/idrl.yml idrl_*_assigned, IDRLPolicy
+  target_choice=assigned, 1.5M agent-steps, training seed 0). That reading reaches 0.747 / 0.639
+  (slides 0.82 / 0.76) where the flat one reaches a tenth of it, so the claims are checked against it
+  too: IDRL''s arrival is 1.22x its arrival on U(1, 2) m (holds) and 1.16x on U(3, 4) m (0.7393 / 0.6393
+  = 1.156, just under the bound: does not hold); IDRL''s time is 0.77x (holds) and 0.86x (does not
+  hold). One training seed a row: a claim across training seeds needs 3 (issue 16). arrival_collision_free
+  is the arrival of an episode with no collision, 0 for one with any: the scripted greedy, which ignores
+  obstacles and the other robots, falls from 0.916 / 0.869 to 0.370 / 0.232 there, below IDRL''s 0.460 /
+  0.300. The rows kept from before moved in the second or third digit (flat DDPG 0.092 -> 0.097) since
+  this table was last written, at 936f76c, before later changes to the harness.
+
+  max_time is the time the last target was reached, and the 60 s limit in episodes
 
   that did not reach every target (as the slides'' mean maximum navigation time must have counted
 
