@@ -131,6 +131,10 @@ def test_killed_worker_loses_nothing_and_its_trial_is_requeued(tmp_path):
         "2",
         "--pruner",
         "none",
+        # a trial must outlast the 1.5 s wait below: with FAST's 256 steps one took 1.0 s on
+        # an idle 2-core machine and the test never caught one running; 4096 take about 5 s
+        "--n-timesteps",
+        "4096",
     ]
     proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     deadline = time.time() + 240
