@@ -68,6 +68,29 @@ rows:
   - 'the dueling network, training seed 0'
   - 'the dueling network, training seed 1'
   - 'the dueling network, training seed 2'
+- row: 'the dueling network, the learning rate decaying linearly to 0, training seed 0'
+  curve_label: 'dueling, rate to 0, seed 0'
+  experiment: ct_ddqn_baseline_dueling_lin
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_baseline_dueling_lin_1/best_model.zip
+- row: 'the dueling network, the learning rate decaying linearly to 0, training seed 1'
+  curve_label: 'dueling, rate to 0, seed 1'
+  experiment: ct_ddqn_baseline_dueling_lin
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_baseline_dueling_lin_2/best_model.zip
+- row: 'the dueling network, the learning rate decaying linearly to 0, training seed 2'
+  curve_label: 'dueling, rate to 0, seed 2'
+  experiment: ct_ddqn_baseline_dueling_lin
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_baseline_dueling_lin_3/best_model.zip
+- row: 'the dueling network, the learning rate decaying linearly to 0: 3 training seeds'
+  experiment: ct_ddqn_baseline_dueling_lin
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_baseline_dueling_lin_1/best_model.zip
+  pool:
+  - 'the dueling network, the learning rate decaying linearly to 0, training seed 0'
+  - 'the dueling network, the learning rate decaying linearly to 0, training seed 1'
+  - 'the dueling network, the learning rate decaying linearly to 0, training seed 2'
 claims:
 - claim: the dueling network fails less often than the plain one (3 training seeds each)
   metric: failure
@@ -78,6 +101,16 @@ claims:
   metric: team_reward
   a: 'the dueling network: 3 training seeds'
   b: 'DDQN (Table I row 2): 3 training seeds'
+  holds_if: a better than b
+- claim: the decaying learning rate lets the dueling network fail less often (3 training seeds each)
+  metric: failure
+  a: 'the dueling network, the learning rate decaying linearly to 0: 3 training seeds'
+  b: 'the dueling network: 3 training seeds'
+  holds_if: a better than b
+- claim: the decaying learning rate gives the dueling network a higher team reward (3 training seeds each)
+  metric: team_reward
+  a: 'the dueling network, the learning rate decaying linearly to 0: 3 training seeds'
+  b: 'the dueling network: 3 training seeds'
   holds_if: a better than b
 notes: 'Issue 15''s tries at making the baseline DDQN of Table I (row 2) learn on every training
   seed: each row changes one thing against zoo_configs/ddqn.yml''s ct_ddqn_baseline (8 env copies, 8M
@@ -105,6 +138,12 @@ notes: 'Issue 15''s tries at making the baseline DDQN of Table I (row 2) learn o
   (seed 0 beside other trainings on a slower day; seeds 1 and 2 two at a time on this machine).
   What is left: every run, plain or dueling, learns and then loses it. Dueling seeds 1 and 2 succeed in
   97-100% of their training episodes from about 2M agent-steps and fall to 0% (seed 1) and 69% (seed 2)
-  in the last tenth, so the checkpoint chosen from the last 20 decides much of a row. Seeds 1 and 2
+  in the last tenth, so the checkpoint chosen from the last 20 decides much of a row. The
+  dueling network with the learning rate decaying linearly to 0 (ct_ddqn_baseline_dueling_lin, 1541,
+  1520 and 1478 s, two at a time) does not stop that: seed 1 succeeds in 98-100% of its training
+  episodes from the second to the sixth tenth and falls to 9% in the ninth, with its rate already below
+  a third of the start. Its test failures are 13.75%, 0% and 5% (pooled 6.25%) against the dueling
+  network''s 40%, 0%, 0% (13.3%), with team reward -3421 against -3123: neither claim holds on the
+  pooled intervals, so the decaying rate is not shown to help. Seeds 1 and 2
   trained in logs/ddqn/ct_ddqn_baseline_dueling_1 and _2 of a fresh checkout (their
   checkpoint_selection.yml names those folders) and were shipped as _2 and _3 (make ship SHIP_AS=...).'
