@@ -91,3 +91,18 @@ def test_diagnoses_of_other_agents_of_one_experiment_get_their_own_file():
     assert transport.file_stem("ct_ddqn_baseline", first) == "ct_ddqn_baseline"
     best = Path("results/trained_agents/ddqn/ct_ddqn_baseline_3/best_model.zip")
     assert transport.file_stem("ct_ddqn_baseline", best) == "ct_ddqn_baseline_3_best_model"
+
+
+def test_tenth_rows_read_arrivals_and_the_timeouts_reward_a_tick(tmp_path):
+    # ten team episodes of 4 robots in one env copy: 5 arrivals in 2000 ticks, then 5
+    # timeouts still carrying the object towards the goal at -1.1 a tick
+    rows = ['#{"t_start": 0.0, "env_id": "None"}', "r,l,t,outcome,team_reward,agent,copy"]
+    for ep in range(10):
+        ticks, outcome = (2000, "success") if ep < 5 else (4500, "timeout")
+        for robot in range(4):
+            rows.append(f"0,{ticks},{ep + robot / 10},{outcome},{-1.1 * ticks},robot_{robot},0")
+    (tmp_path / "monitor.csv").write_text("\n".join(rows) + "\n")
+    table = transport.tenth_rows(tmp_path, parts=2)
+    first, second = (line.split("|")[1:-1] for line in table[2:])
+    assert [c.strip() for c in first] == ["1", "5", "100%", "2000", "-1.10", "none"]
+    assert [c.strip() for c in second] == ["2", "5", "0%", "4500", "-1.10", "-1.10"]

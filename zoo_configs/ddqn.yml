@@ -154,3 +154,73 @@ ct_ddqn_baseline_dueling_lin:
   <<: *ct_ddqn
   policy: DuelingMlpPolicy
   learning_rate: lin_1e-4
+
+# The dueling network's collapse (above), a second one-change try: SB3's replay buffer is
+# FIFO, and 1M agent-steps hold the last ~55-120 episodes, so once the team arrives in
+# every episode the transitions of failing (drifting, pushing the wrong way) states leave
+# the buffer and their values are no longer trained. One change against
+# ct_ddqn_baseline_dueling: a buffer of 8M agent-steps, the whole run.
+ct_ddqn_baseline_dueling_buf8m:
+  <<: *ct_ddqn
+  policy: DuelingMlpPolicy
+  buffer_size: 8000000
+
+# Why the dueling runs lose what they learned (their monitor.csv, tenths of training): the
+# episodes of the collapse time out at 4500 ticks while the object still moves towards the
+# goal (seed 1's last tenth: mean -2 + cos = -1.19 a tick, cos 0.81; dueling_lin seed 1:
+# cos 0.96), so the team did not turn away, it slowed down. The reward (-2 + cos a tick)
+# pays direction and not speed; speed pays only through the episode's end, and at gamma
+# 0.995 arriving 100 ticks earlier is worth 0.4 at the start state
+# (transport_diagnosis_*: the discount), below the network's error: the policy drifts to
+# slower pushes until it times out. One idea against ct_ddqn_baseline_dueling: look far
+# enough ahead for speed to count, gamma 0.999 (arriving 100 ticks earlier worth 32.7),
+# with backups that reach that far: each target copy is one Bellman backup, and the run's
+# 250 copies back a 1-step return up 250 ticks of the ~2000 an arrival takes; 10-step
+# returns (SB3's n_steps) back it up 2500.
+ct_ddqn_baseline_dueling_g999_n10:
+  <<: *ct_ddqn
+  policy: DuelingMlpPolicy
+  gamma: 0.999
+  n_steps: 10
+# Result (seed 1, stopped by hand at 4.4M agent-steps, 11 min): no learning, no training
+# episode arrived (tenths' team reward -8884 to -9111: standing still). Q at the start state
+# of test seed 1000000 (checkpoints 1M / 2.8M / 4.4M): -550 / -1172 / -1500, falling
+# towards standing still's -2000, the 9 actions within 0.35-1.08 of each other and the
+# same greedy action for the four robots (the forces cancel): at gamma 0.999 the values
+# grow 10x and the direction term the dueling network learns from at 0.995 drowns again.
+
+# The dueling network on the V (issue 15: dueling on the rows a claim compares), one change
+# each: against Table I row 8 (ct_ddqn_nonconvex) and against the shaped row (the paper's
+# gamma with potential shaping, ct_ddqn_nonconvex_shaped, which passes the V in 45% of its
+# test episodes from 3 seeds).
+ct_ddqn_nonconvex_dueling:
+  <<: *ct_ddqn
+  env_kwargs: {layout: nonconvex}
+  policy: DuelingMlpPolicy
+
+ct_ddqn_nonconvex_shaped_dueling:
+  <<: *ct_ddqn_shaped
+  policy: DuelingMlpPolicy
+
+# Result of ct_ddqn_baseline_dueling_buf8m (seed 1, 8M agent-steps): the whole-run buffer
+# delays the loss, it does not prevent it. Training tenths (experiments.analysis.transport's
+# table): 100% arrivals in tenths 2-7 with mean episodes of 2353-2950 ticks, then 97%, 84%,
+# 70%, the episodes growing to 3604 ticks and the timeouts still carrying the object towards
+# the goal (-1.02 to -1.04 a tick): the slowdown again, as with the 1M buffer (seed 1 there:
+# 100% in tenths 4-7, 0% in 9-10). Seed 0 stopped by hand at 2M: the try was answered.
+#
+# Speed paid on every tick (issue 15, beyond the paper): the env's potential shaping with the
+# paper's gamma, learned at gamma 0.995. F = 0.99997 Phi(s') - Phi(s), Phi minus the path to
+# the goal in ticks at v_max, pays about +1 a tick carrying at full speed and 0 standing
+# still; shaping with gamma near 1 leaves the paper's (nearly undiscounted, 0.99997) optimal
+# policies unchanged, while the learner's 0.995 keeps the values small (the good policy's
+# near 0): speed is then worth up to 1 a tick to every decision, not 0.4 per 100 ticks at the
+# start. One change against ct_ddqn_baseline_dueling; the tables report the paper's reward.
+ct_ddqn_baseline_dueling_progress: &ct_ddqn_dueling_progress
+  <<: *ct_ddqn
+  policy: DuelingMlpPolicy
+  env_kwargs: {layout: baseline, shaping: 1.0, shaping_gamma: 0.99997}
+
+ct_ddqn_nonconvex_dueling_progress: # Phi round the V: one change against ct_ddqn_nonconvex_dueling
+  <<: *ct_ddqn_dueling_progress
+  env_kwargs: {layout: nonconvex, shaping: 1.0, shaping_gamma: 0.99997}

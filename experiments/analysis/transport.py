@@ -21,7 +21,12 @@ final model: ``transport_diagnosis_<run folder>_<file>.md``):
   and second-best Q-value beside the best one's size, and how often the greedy action
   changes from one tick to the next;
 - *the discount*: per gamma, the horizon ``1 / (1 - gamma)`` and what arriving 100 ticks
-  earlier is worth at the start, for an episode of the scripted team's length.
+  earlier is worth at the start, for an episode of the scripted team's length;
+- *training by tenths*: with the agent's training log (``monitor.csv`` in its folder or in
+  ``--run``), per tenth of the training episodes the share that arrived, their length and
+  the team's reward a tick. Under the paper's reward (``-2 + cos(alpha)`` a tick) a timeout
+  whose reward a tick is well above -2 still carried the object towards the goal, too
+  slowly: the mark of a policy that lost its speed, not its direction.
 """
 
 import re
@@ -36,6 +41,7 @@ from envs.collective_transport import GOAL_ANGLE, WHEEL_LEFT, WHEEL_RIGHT
 from experiments import cli
 from experiments.agents import load_model, write_text_atomic
 from experiments.config import ConfigError
+from experiments.figures import team_rows, training_log
 
 HOLD_TICKS = 100
 """Ticks a held action lasts in the held-actions measurement."""
@@ -215,6 +221,26 @@ def discount_rows(arrival_ticks: int) -> list[str]:
     return lines
 
 
+def tenth_rows(run: Path, parts: int = 10) -> list[str]:
+    """The run's training episodes (one row per team episode) in ``parts`` equal parts."""
+    log = team_rows(training_log(run))
+    lines = [
+        "| tenth | episodes | arrived | mean ticks | team reward a tick | "
+        "timeouts' team reward a tick |",
+        "|---|---|---|---|---|---|",
+    ]
+    for k, rows in enumerate(np.array_split(np.arange(len(log)), parts), start=1):
+        part = log.iloc[rows]
+        per_tick = part["team_reward"] / part["l"]
+        timeouts = per_tick[part["outcome"] == "timeout"]
+        lines.append(
+            f"| {k} | {len(part)} | {(part['outcome'] == 'success').mean():.0%} | "
+            f"{part['l'].mean():.0f} | {per_tick.mean():.2f} | "
+            + (f"{timeouts.mean():.2f} |" if len(timeouts) else "none |")
+        )
+    return lines
+
+
 def file_stem(experiment: str, agent: Path) -> str:
     """The output's name: the experiment's for its first run's final model (make
     transport-diagnosis), else the agent's run folder and file, so that diagnoses of
@@ -242,6 +268,7 @@ def main(argv: list[str] | None = None) -> int:
     except (ConfigError, ValueError, FileNotFoundError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
+    logged = next((d for d in (run, agent.parent) if d and any(d.glob("*monitor.csv"))), None)
     env = envs.make(exp.env_id, **exp.env_kwargs)
     obs, _ = env.reset(seed=args.seed)
     start_obs = np.stack([obs[a] for a in env.possible_agents])
@@ -279,6 +306,16 @@ def main(argv: list[str] | None = None) -> int:
             "",
             *discount_rows(scripted["ticks"]),
             "",
+            *(
+                [
+                    f"## Training episodes by tenths ({logged}/monitor.csv)",
+                    "",
+                    *tenth_rows(logged),
+                    "",
+                ]
+                if logged
+                else []
+            ),
         ]
     )
     write_text_atomic(

@@ -91,6 +91,11 @@ rows:
   - 'the dueling network, the learning rate decaying linearly to 0, training seed 0'
   - 'the dueling network, the learning rate decaying linearly to 0, training seed 1'
   - 'the dueling network, the learning rate decaying linearly to 0, training seed 2'
+- row: 'the dueling network, a replay buffer of the whole run (8M), training seed 1'
+  curve_label: 'dueling, 8M buffer, seed 1'
+  experiment: ct_ddqn_baseline_dueling_buf8m
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_baseline_dueling_buf8m_1/best_model.zip
 claims:
 - claim: the dueling network fails less often than the plain one (3 training seeds each)
   metric: failure
