@@ -151,7 +151,7 @@ SAMPLED := ppo:cov_fig4 ppo:cov_random
 # checkpoint of training seed 0 (make select-checkpoint)
 LONG := transport_field:ct_field_nonconvex
 BEST := dqn:ct_dqn_baseline ddqn:ct_ddqn_obstacles ddqn:ct_ddqn_nonconvex message_ddqn:ct_msg_undirected_nonconvex \
-	ddqn:ct_ddqn_nonconvex_shaped
+	ddqn:ct_ddqn_nonconvex_shaped ddqn:ct_ddqn_baseline_dueling_progress
 gifs: $(STAMP)
 	for e in $(SHIPPED); do $(PY) -m experiments.enjoy --algo $${e%%:*} --env $${e#*:} || exit 1; done
 	for e in $(SAMPLED); do $(PY) -m experiments.enjoy --algo $${e%%:*} --env $${e#*:} --stochastic || exit 1; done

@@ -56,3 +56,17 @@ ct_dqn_baseline_1env:             # the first config (1 env copy, a gradient ste
 ct_dqn_baseline_dv10:             # beyond the paper, a diagnostic: wheel increments of 0.01 m/s
   <<: *ct_dqn                     # (10 to full speed, the paper's 100), the rest unchanged
   env_kwargs: {layout: baseline, dv: 0.01}
+
+# Issue 15: Table I's DQN rows (1 and the obstacles check) with the recipe that made the
+# baseline DDQN learn and keep it (zoo_configs/ddqn.yml, ct_ddqn_baseline_dueling_progress):
+# the dueling network and potential shaping of the paper's gamma, learned at gamma 0.995.
+# The same two changes against ct_dqn_baseline, so DQN and DDQN are compared as the paper
+# compares them: one recipe, the target the only difference.
+ct_dqn_baseline_dueling_progress: &ct_dqn_dueling_progress
+  <<: *ct_dqn
+  policy: DuelingMlpPolicy
+  env_kwargs: {layout: baseline, shaping: 1.0, shaping_gamma: 0.99997}
+
+ct_dqn_obstacles_dueling_progress:
+  <<: *ct_dqn_dueling_progress
+  env_kwargs: {layout: obstacles, shaping: 1.0, shaping_gamma: 0.99997}

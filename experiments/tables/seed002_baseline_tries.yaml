@@ -96,7 +96,40 @@ rows:
   experiment: ct_ddqn_baseline_dueling_buf8m
   algo: ddqn
   agent: results/trained_agents/ddqn/ct_ddqn_baseline_dueling_buf8m_1/best_model.zip
+- row: 'the dueling network and potential shaping of the paper''s gamma, training seed 0'
+  curve_label: 'dueling + shaping, seed 0'
+  experiment: ct_ddqn_baseline_dueling_progress
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_baseline_dueling_progress_1/best_model.zip
+- row: 'the dueling network and potential shaping of the paper''s gamma, training seed 1'
+  curve_label: 'dueling + shaping, seed 1'
+  experiment: ct_ddqn_baseline_dueling_progress
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_baseline_dueling_progress_2/best_model.zip
+- row: 'the dueling network and potential shaping of the paper''s gamma, training seed 2'
+  curve_label: 'dueling + shaping, seed 2'
+  experiment: ct_ddqn_baseline_dueling_progress
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_baseline_dueling_progress_3/best_model.zip
+- row: 'the dueling network and potential shaping of the paper''s gamma: 3 training seeds'
+  experiment: ct_ddqn_baseline_dueling_progress
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_baseline_dueling_progress_1/best_model.zip
+  pool:
+  - 'the dueling network and potential shaping of the paper''s gamma, training seed 0'
+  - 'the dueling network and potential shaping of the paper''s gamma, training seed 1'
+  - 'the dueling network and potential shaping of the paper''s gamma, training seed 2'
 claims:
+- claim: potential shaping lets the dueling network fail less often (3 training seeds each)
+  metric: failure
+  a: 'the dueling network and potential shaping of the paper''s gamma: 3 training seeds'
+  b: 'the dueling network: 3 training seeds'
+  holds_if: a better than b
+- claim: potential shaping gives the dueling network a higher team reward, the paper's (3 training seeds each)
+  metric: team_reward
+  a: 'the dueling network and potential shaping of the paper''s gamma: 3 training seeds'
+  b: 'the dueling network: 3 training seeds'
+  holds_if: a better than b
 - claim: the dueling network fails less often than the plain one (3 training seeds each)
   metric: failure
   a: 'the dueling network: 3 training seeds'
@@ -151,4 +184,25 @@ notes: 'Issue 15''s tries at making the baseline DDQN of Table I (row 2) learn o
   network''s 40%, 0%, 0% (13.3%), with team reward -3421 against -3123: neither claim holds on the
   pooled intervals, so the decaying rate is not shown to help. Seeds 1 and 2
   trained in logs/ddqn/ct_ddqn_baseline_dueling_1 and _2 of a fresh checkout (their
-  checkpoint_selection.yml names those folders) and were shipped as _2 and _3 (make ship SHIP_AS=...).'
+  checkpoint_selection.yml names those folders) and were shipped as _2 and _3 (make ship SHIP_AS=...).
+  Why every run loses it (the training log by tenths, python -m experiments.analysis.transport ...
+  --run <run>; for dueling seed 1 in results/tables/transport_diagnosis_ct_ddqn_baseline_dueling_2_best_model.md):
+  100% arrivals in tenths 4-7 at 2373-2792 ticks, then 70%, 0%, 0%, and the timeouts of the last
+  tenths still carry the object towards the goal at -1.12 to -1.19 a tick (standing still: -2), so
+  the team slows down, it does not turn away. The paper''s reward, -2 + cos(alpha) a tick, pays
+  direction and not speed, and at gamma 0.995 arriving 100 ticks earlier is worth 0.4 at the start
+  state. Two tries against that, one change each against the dueling network: a replay buffer of the
+  whole run (ct_ddqn_baseline_dueling_buf8m, seed 1 only, 1199 s) delays the slowdown (100% arrivals
+  in tenths 2-7, then 97%, 84%, 70% with episodes growing to 3604 ticks) and does not stop it; its
+  checkpoint from 4.2M fails no test episode at -2392. Gamma 0.999 with 10-step returns
+  (ct_ddqn_baseline_dueling_g999_n10, seed 1, stopped by hand at 4.4M agent-steps, not shipped) does
+  not learn: no training episode arrived, Q at the start state fell to -1500 with the 9 actions within
+  0.5-1.1 of each other and one greedy action for all four robots. The env''s potential shaping with
+  the paper''s gamma, learned at 0.995 (ct_ddqn_baseline_dueling_progress: F = 0.99997 Phi(s'') -
+  Phi(s), Phi minus the path to the goal in ticks at v_max, about +1 a tick at full speed; the
+  paper''s near-undiscounted optimal policies unchanged), pays speed on every tick: seed 1 arrives in
+  100% of its training episodes from the seventh tenth to the end at 1162-1355 ticks. From 3 training
+  seeds (1243, 1245, 1285 s, two at a time) it fails 6.25%, 0% and 8.75% of the test episodes (pooled
+  5.0%) with the paper''s team reward -2706, -1298, -1919 (pooled -1974; the paper''s DDQN -2219, DQN
+  -1788): both claims against the dueling network hold. Seeds 0 and 2 still lose some episodes late
+  in training (their last tenths 91-92% arrivals), so the chosen checkpoint still matters.'
