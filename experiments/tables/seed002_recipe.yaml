@@ -1,0 +1,154 @@
+table: seed002_recipe
+title: 'Seed 002, Table I''s rows on learners that learned: the dueling network and potential shaping of the paper''s gamma'
+source: 'seed 002, Table I (1000 test episodes a row): average team reward, its standard deviation and the share
+  of failed episodes; our rows train with two changes beyond the paper (issue 15)'
+metrics:
+- team_reward
+- failure
+- success
+- ticks
+- entered_v
+headline: [team_reward, failure]
+n_episodes: 80
+n_parallel: 100
+trajectories: 0
+curves:
+- y: team_reward
+  x: steps
+  window: 20
+  name: team_reward
+  title: 'Table I''s rows with the recipe: the paper''s team reward per training episode (mean of 20)'
+rows:
+- row: '1. baseline, DQN + recipe'
+  curve_label: 'DQN, seed 0'
+  experiment: ct_dqn_baseline_dueling_progress
+  algo: dqn
+  agent: results/trained_agents/dqn/ct_dqn_baseline_dueling_progress_1/best_model.zip
+- row: '1. baseline, DQN + recipe: training seed 1'
+  curve_label: 'DQN, seed 1'
+  experiment: ct_dqn_baseline_dueling_progress
+  algo: dqn
+  agent: results/trained_agents/dqn/ct_dqn_baseline_dueling_progress_2/best_model.zip
+- row: '1. baseline, DQN + recipe: training seed 2'
+  curve_label: 'DQN, seed 2'
+  experiment: ct_dqn_baseline_dueling_progress
+  algo: dqn
+  agent: results/trained_agents/dqn/ct_dqn_baseline_dueling_progress_3/best_model.zip
+- row: '1. baseline, DQN + recipe: 3 training seeds'
+  experiment: ct_dqn_baseline_dueling_progress
+  algo: dqn
+  agent: results/trained_agents/dqn/ct_dqn_baseline_dueling_progress_1/best_model.zip
+  pool:
+  - '1. baseline, DQN + recipe'
+  - '1. baseline, DQN + recipe: training seed 1'
+  - '1. baseline, DQN + recipe: training seed 2'
+  paper:
+    team_reward: -1787.7
+    failure: 0.0
+  paper_std:
+    team_reward: 158.1
+- row: '2. baseline, DDQN + recipe'
+  curve_label: 'DDQN, seed 0'
+  experiment: ct_ddqn_baseline_dueling_progress
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_baseline_dueling_progress_1/best_model.zip
+  trajectories: 3
+- row: '2. baseline, DDQN + recipe: training seed 1'
+  curve_label: 'DDQN, seed 1'
+  experiment: ct_ddqn_baseline_dueling_progress
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_baseline_dueling_progress_2/best_model.zip
+- row: '2. baseline, DDQN + recipe: training seed 2'
+  curve_label: 'DDQN, seed 2'
+  experiment: ct_ddqn_baseline_dueling_progress
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_baseline_dueling_progress_3/best_model.zip
+- row: '2. baseline, DDQN + recipe: 3 training seeds'
+  experiment: ct_ddqn_baseline_dueling_progress
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_baseline_dueling_progress_1/best_model.zip
+  pool:
+  - '2. baseline, DDQN + recipe'
+  - '2. baseline, DDQN + recipe: training seed 1'
+  - '2. baseline, DDQN + recipe: training seed 2'
+  paper:
+    team_reward: -2219
+    failure: 0.0
+  paper_std:
+    team_reward: 404.0
+- row: '4. 2 obstacles, DDQN + recipe'
+  curve_label: '2 obstacles DDQN, seed 0'
+  experiment: ct_ddqn_obstacles_dueling_progress
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_obstacles_dueling_progress_1/best_model.zip
+  paper:
+    team_reward: -2187.8
+    failure: 0.032
+  paper_std:
+    team_reward: 1522.3
+- row: '8. non-convex, DDQN + recipe'
+  curve_label: 'non-convex DDQN, seed 0'
+  experiment: ct_ddqn_nonconvex_dueling_progress
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_nonconvex_dueling_progress_1/best_model.zip
+  trajectories: 3
+  paper:
+    team_reward: -4472.8
+    failure: 0.027
+  paper_std:
+    team_reward: 1180.0
+claims:
+- claim: DDQN learns more stably than DQN (Figs. 4-5)
+  metric: team_reward
+  a: '2. baseline, DDQN + recipe: 3 training seeds'
+  b: '1. baseline, DQN + recipe: 3 training seeds'
+  holds_if: a <= b
+  stat: training_std
+- claim: at test, DQN's team reward varies less than DDQN's on the baseline (the paper's surprise)
+  metric: team_reward
+  a: '1. baseline, DQN + recipe: 3 training seeds'
+  b: '2. baseline, DDQN + recipe: 3 training seeds'
+  holds_if: a <= b
+  stat: std
+- claim: DDQN brings the object home past the V in most episodes (the paper's 2.7% failure)
+  metric: failure
+  a: '8. non-convex, DDQN + recipe'
+  holds_if: a <= 0.5
+- claim: the non-convex DDQN goes round the V rather than into its pocket
+  metric: entered_v
+  a: '8. non-convex, DDQN + recipe'
+  holds_if: a <= 0.1
+notes: >-
+  Issue 15's recipe for the transport learners, found by diagnosis (zoo_configs/ddqn.yml
+  says each step): the baseline DDQN of Table I (row 2) learns and then loses it, and the
+  dueling network (experiments/policies/dueling.py, Wang et al. 2016 eq. 9) does too; the
+  training log by tenths (python -m experiments.analysis.transport ... --run <run>) shows
+  how: the episodes of the loss time out at 4500 ticks while the object still moves
+  towards the goal (-1.12 to -1.19 a tick against standing still's -2), so the team slowed
+  down. The paper's reward, -2 + cos(alpha) a tick, pays direction, not speed, and with our
+  gamma of 0.995 arriving 100 ticks earlier is worth 0.4 at the start state, below the
+  network's error. The recipe adds the env's potential shaping with the paper's gamma
+  (F = 0.99997 Phi(s') - Phi(s), Phi minus the object's path to the goal in ticks at
+  v_max, round the V where there is one; Ng, Harada and Russell 1999 eq. 2), learned at
+  gamma 0.995: carrying at full speed earns about +1 a tick, so speed is paid on every
+  decision, and the optimal policies of the paper's nearly undiscounted objective are
+  unchanged. Everything else is Table I's config (8 env copies, 8M agent-steps, lr 1e-4
+  RMSprop, the best of the last 20 checkpoints on validation episodes by the paper's team
+  reward); the table reports the paper's reward, not the shaped one. Test episodes: Table
+  I's seeds (1000000...1000079). Beyond the paper in two ways, so these rows sit beside
+  Table I's, not in it. What each row's training did (tenths of its training episodes, the
+  transport diagnosis's table): the baseline DDQN seeds arrive in 91%, 100% and 92% of the
+  last tenth's episodes (1243, 1245, 1285 s, two at a time), the DQN seeds in 100%, 98% and
+  79% (1367, 1510, 1468 s; seed 2 still learning at the end: 42-51% in tenths 7-9); the one change a row behind the recipe, and the dueling
+  network's own rows, are in seed002_baseline_tries. Not yet learned with the recipe: with
+  2 obstacles (row 4, seed 0, 1500 s) no training episode arrived, and the chosen checkpoint
+  moves the object 0.05 m in 4500 test ticks, so it never learned to carry (it does not get
+  stuck at a cylinder; seed 0 is also the slow seed on the baseline, first arrivals in its
+  fifth tenth); on the V (row 8, seed 0) the team learns to carry fast and into the trap:
+  training arrivals 12% around 4M agent-steps, 0% in the last three tenths, and the share of
+  episodes entering the V's pocket growing from 0 to 41-59%, although Phi (the path round
+  the V's open ends) falls as the object goes deeper into the pocket; the shaped row of
+  Table I (learned at the paper's gamma with the plain network) passes the V in 45% of its
+  test episodes. Rows 4 and 8 have one training seed each, so the claims on them say
+  no more than one run does; the paper's claim that DQN fails with obstacles is not checked
+  here (no DQN obstacles row with the recipe yet).
