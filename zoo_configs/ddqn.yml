@@ -192,7 +192,7 @@ ct_ddqn_baseline_dueling_g999_n10:
 # The dueling network on the V (issue 15: dueling on the rows a claim compares), one change
 # each: against Table I row 8 (ct_ddqn_nonconvex) and against the shaped row (the paper's
 # gamma with potential shaping, ct_ddqn_nonconvex_shaped, which passes the V in 45% of its
-# test episodes from 3 seeds).
+# test episodes from 3 seeds). Neither trained yet: the runs went to the recipe below.
 ct_ddqn_nonconvex_dueling:
   <<: *ct_ddqn
   env_kwargs: {layout: nonconvex}
@@ -222,18 +222,19 @@ ct_ddqn_baseline_dueling_progress: &ct_ddqn_dueling_progress
   env_kwargs: {layout: baseline, shaping: 1.0, shaping_gamma: 0.99997}
 
 # Result (3 training seeds, 1243 / 1245 / 1285 s; experiments/tables/seed002_baseline_tries.yaml):
-# test failure 6.25% / 0% / 8.75% (pooled 5.0%), the paper's team reward -1974 pooled
-# (the paper's DDQN -2219, DQN -1788). Seed 1: it learns and keeps it. Training tenths: 100% arrivals in tenths
-# 7-10 (99% in the eighth), episodes shortening to 1162-1355 ticks (the dueling network
-# without shaping: 2373 ticks at its best, then 4500); best of the last 20 checkpoints
-# (6M) -1315 on validation episodes, the last one -2749.
-ct_ddqn_nonconvex_dueling_progress: # Phi round the V: one change against ct_ddqn_nonconvex_dueling
+# test failure 6.25% / 0% / 8.75% (pooled 5.0%), the paper's team reward -1974 pooled (the
+# paper's DDQN -2219, DQN -1788). Seed 1 learns and keeps it: 100% arrivals in tenths 7-10
+# (99% in the eighth), episodes shortening to 1162-1355 ticks (the dueling network without
+# shaping: 2373 ticks at its best, then 4500); its best of the last 20 checkpoints (6M) earns
+# -1315 on validation episodes, the last one -2749.
+ct_ddqn_nonconvex_dueling_progress: # Phi round the V: the recipe on Table I row 8
   <<: *ct_ddqn_dueling_progress
   env_kwargs: {layout: nonconvex, shaping: 1.0, shaping_gamma: 0.99997}
-# Result (seed 0, 8M agent-steps): no team passes the V late in training. Arrivals by tenths
-# 0, 0, 0, 0, 0, 0, 5%, 0, 0, 0 (12% in the running tenths around 4.4M), while the share of
-# episodes whose object entered the V's pocket grows from 0 to 41-59% in the last three
-# tenths: the team learns to carry the object towards the goal, fast, and into the trap.
+# Result (seed 0, 8M agent-steps): few teams pass the V. Training arrivals by tenths 0, 0, 0,
+# 0, 0, 0, 5%, 0, 0, 0, while the share of episodes whose object entered the V's pocket grows
+# from 0 to 41-59% in the last three tenths: the team learns to carry the object towards the
+# goal, fast, and into the trap. Its checkpoint from 5.8M passes the V in 11.25% of the test
+# episodes (experiments/tables/seed002_recipe.yaml; row 8's plain DDQN: none).
 
 ct_ddqn_obstacles_dueling_progress: # Table I row 4 with the recipe (Phi: straight to the goal)
   <<: *ct_ddqn_dueling_progress
@@ -241,4 +242,4 @@ ct_ddqn_obstacles_dueling_progress: # Table I row 4 with the recipe (Phi: straig
 # Result (seed 0, 1500 s): no training episode arrived (tenths' team reward -1.65 to -2.00 a
 # tick); the chosen checkpoint (7.2M) moves the object 0.05 m in the 4500 ticks of test seeds
 # 1000000 and 1000001: it never learned to carry, it did not get stuck at a cylinder. Seed 0
-# is the slow one on the baseline too (its first arrivals in the fifth tenth).
+# is the slow one on the baseline too (3-5% arrivals in tenths 2-4, 31% in the fifth).

@@ -139,12 +139,14 @@ notes: >-
   Table I's, not in it. What each row's training did (tenths of its training episodes, the
   transport diagnosis's table): the baseline DDQN seeds arrive in 91%, 100% and 92% of the
   last tenth's episodes (1243, 1245, 1285 s, two at a time), the DQN seeds in 100%, 98% and
-  79% (1367, 1510, 1468 s; seed 2 still learning at the end: 42-51% in tenths 7-9); the one change a row behind the recipe, and the dueling
+  79% (1367, 1510, 1468 s; seed 2 still learning at the end: 42-51% in tenths 7-9, and the
+  pooled DQN row misses issue 15's target of 5% failure, where the DDQN row just meets it,
+  not on every seed); the one change a row behind the recipe, and the dueling
   network's own rows, are in seed002_baseline_tries. Not yet learned with the recipe: with
   2 obstacles (row 4, seed 0, 1500 s) no training episode arrived, and the chosen checkpoint
   moves the object 0.05 m in 4500 test ticks, so it never learned to carry (it does not get
-  stuck at a cylinder; seed 0 is also the slow seed on the baseline, first arrivals in its
-  fifth tenth); on the V (row 8, seed 0) the team learns to carry fast and into the trap:
+  stuck at a cylinder; seed 0 is also the slow seed on the baseline: 3-5% arrivals in tenths
+  2-4, 31% in the fifth); on the V (row 8, seed 0) the team learns to carry fast and into the trap:
   training arrivals 12% around 4M agent-steps, 0% in the last three tenths, and the share of
   episodes entering the V's pocket growing from 0 to 41-59%, although Phi (the path round
   the V's open ends) falls as the object goes deeper into the pocket; the shaped row of
