@@ -281,7 +281,12 @@ def parse_entry(algo: str, name: str, raw: dict, where: str) -> Experiment:
     if n_timesteps < 0:
         raise ConfigError(f"{where}: n_timesteps={n_timesteps} must be >= 0")
     policy = entry["policy"]
-    if isinstance(policy, str) and (policy in POLICY_CLASSES or "." in policy):
+    own_names = getattr(algo_class, "policy_aliases", {})  # SB3: the algorithm's names win
+    if (
+        isinstance(policy, str)
+        and policy not in own_names
+        and (policy in POLICY_CLASSES or "." in policy)
+    ):
         policy = resolve_name(policy, f"{where}:policy")
     algo_kwargs = {
         k: _parse_value(k, v, where)

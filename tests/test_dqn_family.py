@@ -133,3 +133,33 @@ def test_the_dueling_network_is_value_plus_centred_advantage_and_trains_in_ddqn(
     with pytest.raises(ValueError, match="hidden layer"):
         DuelingHead(4, 3, [], th.nn.ReLU)
     venv.close()
+
+
+def test_the_dueling_message_network_has_one_value_and_centred_advantages_per_head(tmp_path):
+    from experiments.algos.dqn_family import FactoredDuelingDQNPolicy, MessageDDQN
+    from experiments.config import get_experiment
+    from experiments.policies.dueling import DuelingHead
+    from experiments.vectorize import make_vec_env
+
+    exp = get_experiment("message_ddqn", "ct_msg_directed_obstacles_dueling_progress")
+    assert exp.policy == "DuelingMlpPolicy"  # MessageDDQN's own name, not the single-head one
+    venv = make_vec_env(exp.env_id, {**exp.env_kwargs, "max_steps": 50}, 1, 0)
+    model = MessageDDQN(exp.policy, venv, learning_starts=50, buffer_size=1000, seed=0,
+                        device="cpu", policy_kwargs={"net_arch": [16, 32]})  # fmt: skip
+    assert isinstance(model.policy, FactoredDuelingDQNPolicy)
+    model.learn(300)
+    head: DuelingHead = model.q_net.q_net
+    assert head.parts == [int(n) for n in venv.action_space.nvec]
+    features = th.randn(8, venv.observation_space.shape[0])
+    with th.no_grad():
+        parts, value = model.q_net.heads(head(features)), head.value(head.trunk(features))
+    for q in parts:  # eq. 9 per head, one shared V
+        th.testing.assert_close(q.mean(dim=1, keepdim=True), value)
+    assert not th.allclose(parts[0][:, :1], parts[1][:, :1])  # each head its own advantages
+    model.save(tmp_path / "m.zip")
+    again = MessageDDQN.load(tmp_path / "m.zip", device="cpu")
+    obs = features.numpy()
+    np.testing.assert_array_equal(
+        again.predict(obs, deterministic=True)[0], model.predict(obs, deterministic=True)[0]
+    )
+    venv.close()

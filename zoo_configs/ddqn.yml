@@ -227,6 +227,17 @@ ct_ddqn_baseline_dueling_progress: &ct_ddqn_dueling_progress
 # (99% in the eighth), episodes shortening to 1162-1355 ticks (the dueling network without
 # shaping: 2373 ticks at its best, then 4500); its best of the last 20 checkpoints (6M) earns
 # -1315 on validation episodes, the last one -2749.
+ct_ddqn_horizon_baseline_dueling_progress: # Table I row 3 with the recipe
+  <<: *ct_ddqn_dueling_progress
+  replay_buffer_class: HorizonReplayBuffer
+  replay_buffer_kwargs: "dict(horizon=10)"
+
+ct_ddqn_horizon_obstacles_dueling_progress: # Table I row 5 with the recipe
+  <<: *ct_ddqn_dueling_progress
+  env_kwargs: {layout: obstacles, shaping: 1.0, shaping_gamma: 0.99997}
+  replay_buffer_class: HorizonReplayBuffer
+  replay_buffer_kwargs: "dict(horizon=10)"
+
 ct_ddqn_nonconvex_dueling_progress: # Phi round the V: the recipe on Table I row 8
   <<: *ct_ddqn_dueling_progress
   env_kwargs: {layout: nonconvex, shaping: 1.0, shaping_gamma: 0.99997}

@@ -39,3 +39,15 @@ ct_msg_undirected_nonconvex:
 ct_msg_bonus_nonconvex:           # beyond the paper: the mutual-information message reward
   <<: *ct_msg
   env_kwargs: {layout: nonconvex, comm: undirected, message_bonus: 0.1}
+
+# Issue 15: the message rows with the recipe of zoo_configs/ddqn.yml's
+# ct_ddqn_baseline_dueling_progress (one V, each head its own advantages; the env's potential
+# shaping of the paper's gamma, learned at 0.995), against ct_ddqn_horizon_obstacles_dueling_progress
+ct_msg_directed_obstacles_dueling_progress: &ct_msg_dueling_progress
+  <<: *ct_msg
+  policy: DuelingMlpPolicy
+  env_kwargs: {layout: obstacles, comm: directed, shaping: 1.0, shaping_gamma: 0.99997}
+
+ct_msg_undirected_obstacles_dueling_progress:
+  <<: *ct_msg_dueling_progress
+  env_kwargs: {layout: obstacles, comm: undirected, shaping: 1.0, shaping_gamma: 0.99997}

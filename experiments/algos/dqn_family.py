@@ -26,6 +26,8 @@ from stable_baselines3.common.off_policy_algorithm import OffPolicyAlgorithm
 from stable_baselines3.common.type_aliases import ReplayBufferSamples
 from stable_baselines3.dqn.policies import DQNPolicy, QNetwork
 
+from experiments.policies.dueling import DuelingHead
+
 LOSSES = {"huber": F.smooth_l1_loss, "mse": F.mse_loss}
 DQN_DEFAULTS = {
     name: p.default
@@ -214,6 +216,18 @@ class FactoredDQNPolicy(DQNPolicy):
         return FactoredQNetwork(**net_args).to(self.device)
 
 
+class FactoredDuelingDQNPolicy(FactoredDQNPolicy):
+    """:class:`FactoredDQNPolicy` whose trunk feeds one V and each part's advantages (eq. 9
+    of the dueling paper, per part: ``experiments/policies/dueling.py``)."""
+
+    def make_q_net(self) -> FactoredQNetwork:
+        q_net = super().make_q_net()
+        q_net.q_net = DuelingHead(
+            q_net.features_dim, q_net.nvec, q_net.net_arch, q_net.activation_fn
+        ).to(self.device)
+        return q_net
+
+
 class MessageDDQN(DoubleDQN):
     """Double DQN with a motion head and a message head (seed 002's message policy).
 
@@ -222,11 +236,14 @@ class MessageDDQN(DoubleDQN):
     are summed. Exploration draws both parts at random.
 
     :param kwargs: :class:`DoubleDQN`'s arguments (``exploration_hold`` holds both parts);
-        ``policy`` is always :class:`FactoredDQNPolicy`.
+        ``policy`` is :class:`FactoredDQNPolicy` (``MlpPolicy``) or
+        :class:`FactoredDuelingDQNPolicy` (``DuelingMlpPolicy``).
     """
 
     supported_action_spaces = (spaces.MultiDiscrete,)
-    policy_aliases = {"MlpPolicy": FactoredDQNPolicy}  # noqa: RUF012
+    policy_aliases = {  # noqa: RUF012
+        "MlpPolicy": FactoredDQNPolicy, "DuelingMlpPolicy": FactoredDuelingDQNPolicy,
+    }  # fmt: skip
 
     def __init__(
         self, policy, env, loss: str = "huber", exploration_hold: int = 1, **kwargs: Any

@@ -14,6 +14,8 @@ difference inside each action's full value loses it in the value's own error; th
 dueling form learns the shared value once and the differences on their own head.
 """
 
+from collections.abc import Sequence
+
 import torch as th
 from stable_baselines3.common.torch_layers import create_mlp
 from stable_baselines3.dqn.policies import DQNPolicy, QNetwork
@@ -24,25 +26,38 @@ class DuelingHead(nn.Module):
     """V and A heads on one MLP trunk, combined by eq. 9.
 
     :param features_dim: width of the features the trunk reads.
-    :param n_actions: the discrete actions.
+    :param n_actions: the discrete actions, or for a ``MultiDiscrete`` action the number of
+        choices of each part: every part gets its own advantages, combined by eq. 9 with the
+        one shared V, and the parts' Q values come out side by side.
     :param net_arch: the trunk's hidden layers (at least one).
     :param activation_fn: the trunk's activation.
     """
 
     def __init__(
-        self, features_dim: int, n_actions: int, net_arch: list[int], activation_fn: type[nn.Module]
+        self,
+        features_dim: int,
+        n_actions: int | Sequence[int],
+        net_arch: list[int],
+        activation_fn: type[nn.Module],
     ) -> None:
         super().__init__()
         if not net_arch:
             raise ValueError("a dueling network needs at least one hidden layer (net_arch)")
+        self.parts = [int(n_actions)] if isinstance(n_actions, int) else [int(n) for n in n_actions]
         self.trunk = nn.Sequential(*create_mlp(features_dim, -1, net_arch, activation_fn))
         self.value = nn.Linear(net_arch[-1], 1)
-        self.advantage = nn.Linear(net_arch[-1], n_actions)
+        self.advantage = nn.Linear(net_arch[-1], sum(self.parts))
 
     def forward(self, features: th.Tensor) -> th.Tensor:
         hidden = self.trunk(features)
-        advantage = self.advantage(hidden)
-        return self.value(hidden) + advantage - advantage.mean(dim=1, keepdim=True)
+        value = self.value(hidden)
+        return th.cat(
+            [
+                value + a - a.mean(dim=1, keepdim=True)
+                for a in th.split(self.advantage(hidden), self.parts, dim=1)
+            ],
+            dim=1,
+        )
 
 
 class DuelingQNetwork(QNetwork):
