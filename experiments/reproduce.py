@@ -26,7 +26,7 @@ import yaml
 import envs
 from experiments import cli
 from experiments.agents import load_agent, write_text_atomic
-from experiments.config import ConfigError
+from experiments.config import ConfigError, Experiment
 from experiments.evaluate import TEST_SEED, run_episodes
 from experiments.figures import plot_training_curves, plot_trajectories
 from experiments.metrics import lookup, summarize
@@ -55,13 +55,26 @@ def train_chain(agent: Path) -> dict:
     return {**info, "total_wall_time_s": total}
 
 
+def row_experiment(row: RowSpec, max_steps: int | None = None) -> Experiment:
+    """The row's experiment; ``max_steps`` (a smoke run's cap) replaces its env's own, for
+    the envs whose limit is that argument (seed 000's ``max_time`` is kept)."""
+    exp = row.experiment_config()
+    if max_steps is not None and "max_steps" in envs.default_arguments(exp.env_id):
+        exp.env_kwargs = {**exp.env_kwargs, "max_steps": max_steps}
+    return exp
+
+
 def evaluate_row(
-    row: RowSpec, metrics: list[str], n_episodes: int, n_parallel: int
+    row: RowSpec,
+    metrics: list[str],
+    n_episodes: int,
+    n_parallel: int,
+    max_steps: int | None = None,
 ) -> tuple[RowResult, object, object]:
     """Evaluate one row's shipped agent on its test episodes (``n_parallel`` env copies
     stepped together: a spec of long episodes sets more, so that the policy sees fewer,
-    larger batches)."""
-    exp = row.experiment_config()
+    larger batches; ``max_steps`` caps every episode, for smoke runs)."""
+    exp = row_experiment(row, max_steps)
     agent = ROOT / row.agent
     model, normalizer = load_agent(
         row.algo, agent, exp.normalize is not None, exp.env_id, exp.env_kwargs
@@ -75,9 +88,11 @@ def evaluate_row(
     return RowResult(row, exp, summaries, n, train_chain(agent), episodes), model, normalizer
 
 
-def pooled_row(row: RowSpec, parts: list[RowResult], metrics: list[str]) -> RowResult:
+def pooled_row(
+    row: RowSpec, parts: list[RowResult], metrics: list[str], max_steps: int | None = None
+) -> RowResult:
     """A ``pool`` row: the episodes of earlier rows summarized together."""
-    exp = row.experiment_config()
+    exp = row_experiment(row, max_steps)
     episodes = [e for part in parts for e in part.episodes]
     summaries = {name: summarize(exp.env_id, name, episodes) for name in metrics}
     return RowResult(row, exp, summaries, len(episodes), parts[0].train_info, episodes, parts)
@@ -121,11 +136,13 @@ def training_curves(spec: TableSpec, results: list[RowResult], out: Path) -> lis
     return written
 
 
-def _row_job(spec: TableSpec, row: RowSpec, count: int, out: str) -> tuple[RowResult, list[Path]]:
+def _row_job(
+    spec: TableSpec, row: RowSpec, count: int, out: str, max_steps: int | None
+) -> tuple[RowResult, list[Path]]:
     """One row in a worker process: its evaluation and its trajectory figure. The
     experiment is left out of the result (schedules do not pickle); the caller re-reads it."""
     start = time.perf_counter()
-    res, model, normalizer = evaluate_row(row, spec.metrics, count, spec.n_parallel)
+    res, model, normalizer = evaluate_row(row, spec.metrics, count, spec.n_parallel, max_steps)
     figures = row_trajectories(spec, res, model, normalizer, Path(out))
     res.exp = None
     print(
@@ -136,11 +153,23 @@ def _row_job(spec: TableSpec, row: RowSpec, count: int, out: str) -> tuple[RowRe
     return res, figures
 
 
-def reproduce(names: list[str] | None, n_episodes: int, out: Path, jobs: int = 1) -> list[Path]:
+def reproduce(
+    names: list[str] | None,
+    n_episodes: int,
+    out: Path,
+    jobs: int = 1,
+    max_steps: int | None = None,
+) -> list[Path]:
     """Evaluate every row of the chosen tables; write Markdown, CSV and figures under ``out``.
 
+    :param names: the tables (``experiments/tables/<name>.yaml``); None for all.
+    :param n_episodes: test episodes a row at most (a spec or row may ask for fewer).
+    :param out: the results folder.
     :param jobs: rows evaluated at once, each in its own process (every row is seeded on
         its own, so the files do not depend on it).
+    :param max_steps: for smoke runs of the pipeline: the ``max_steps`` of every env that
+        has one set to this (the tables' parameters say so); None keeps each env's own
+        limit, as the published tables need.
     """
     specs = load_specs(names)
     for spec in specs:  # every spec is checked before anything is evaluated or written
@@ -160,19 +189,20 @@ def reproduce(names: list[str] | None, n_episodes: int, out: Path, jobs: int = 1
     ):
         submit = pool.submit if pool else lambda f, *a: _Done(f(*a))
         futures = {
-            (k, j): submit(_row_job, specs[k], specs[k].rows[j], count, str(out))
+            (k, j): submit(_row_job, specs[k], specs[k].rows[j], count, str(out), max_steps)
             for k, j, count in tasks
         }
         for key, future in futures.items():
             res, figures = future.result()
-            res.exp = res.spec.experiment_config()
+            res.exp = row_experiment(res.spec, max_steps)
             done[key] = res
             written += figures
     for k, spec in enumerate(specs):
         results, by_name = [], {}
         for j, row in enumerate(spec.rows):
             if row.pool:
-                res = pooled_row(row, [by_name[name] for name in row.pool], spec.metrics)
+                parts = [by_name[name] for name in row.pool]
+                res = pooled_row(row, parts, spec.metrics, max_steps)
             else:
                 res = done[(k, j)]
             by_name[row.row] = res
@@ -208,11 +238,18 @@ def main(argv: list[str] | None = None) -> int:
         "-j", "--jobs", type=int, default=os.cpu_count() or 1,
         help="rows evaluated at once, one process each (default: the CPU count)",
     )  # fmt: skip
+    p.add_argument(
+        "--max-steps", type=int, default=None,
+        help="smoke runs only: set the max_steps of every env that has one to this (the "
+        "published tables keep each env's own limit)",
+    )  # fmt: skip
     args = p.parse_args(argv)
     cli.check_positive(p, args, "n_episodes")
     cli.check_positive(p, args, "jobs")
+    if args.max_steps is not None:
+        cli.check_positive(p, args, "max_steps")
     try:
-        reproduce(args.tables, args.n_episodes, Path(args.out), args.jobs)
+        reproduce(args.tables, args.n_episodes, Path(args.out), args.jobs, args.max_steps)
     except (ConfigError, ValueError, FileNotFoundError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

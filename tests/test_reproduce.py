@@ -24,10 +24,15 @@ def test_every_spec_names_a_shipped_agent_a_config_and_declared_metrics():
             assert (ROOT / row.agent).is_file(), row.agent
 
 
+SMOKE_STEPS = 300
+"""The smoke run's cap on episodes (seed 002's 4500 ticks would take most of its time)."""
+
+
 @pytest.fixture(scope="module")
 def tiny_tables(tmp_path_factory):
     out = tmp_path_factory.mktemp("results")
-    assert reproduce.main(["--n-episodes", "2", "--out", str(out), "-j", "2"]) == 0
+    args = ["--n-episodes", "2", "--out", str(out), "-j", "2", "--max-steps", str(SMOKE_STEPS)]
+    assert reproduce.main(args) == 0
     return out
 
 
@@ -79,12 +84,28 @@ def test_reproduce_is_deterministic_in_one_process_or_several(tiny_tables, tmp_p
     """The tiny tables ran with a process per CPU; again in one process, the same bytes
     (seed003_coverage samples its PPO actions)."""
     tables = ["table_6_3", "seed003_coverage"]
-    out = ["--n-episodes", "2", "--out", str(tmp_path), "--tables", *tables, "-j", "1"]
+    out = ["--n-episodes", "2", "--out", str(tmp_path), "--tables", *tables, "-j", "1",
+           "--max-steps", str(SMOKE_STEPS)]  # fmt: skip
     assert reproduce.main(out) == 0
     for table in tables:
         for suffix in (".csv", ".md"):
             a = (tiny_tables / "tables" / f"{table}{suffix}").read_bytes()
             assert a == (tmp_path / "tables" / f"{table}{suffix}").read_bytes()
+
+
+def test_the_smoke_cap_ends_every_episode_and_the_tables_say_so(tiny_tables):
+    row = load_specs(["seed002_recipe"])[0].rows[0]  # the env's own limit: 4500 ticks
+    res, _, _ = reproduce.evaluate_row(row, ["team_reward"], 2, 2, max_steps=40)
+    assert [r["steps"] for e in res.episodes for r in e["robots"].values()] == [40] * 8
+    assert res.exp.env_kwargs["max_steps"] == 40
+    md = (tiny_tables / "tables" / "seed002_table1.md").read_text()
+    assert f"max_steps={SMOKE_STEPS}" in md
+
+
+def test_a_smoke_cap_below_one_is_refused(tmp_path, capsys):
+    with pytest.raises(SystemExit):
+        reproduce.main(["--out", str(tmp_path), "--max-steps", "0"])
+    assert "--max-steps" in capsys.readouterr().err
 
 
 def test_unknown_table_is_an_error(tmp_path, capsys):

@@ -86,6 +86,11 @@ rows:
     failure: 0.032
   paper_std:
     team_reward: 1522.3
+- row: '4. 2 obstacles, DDQN + recipe: training seed 1'
+  curve_label: '2 obstacles DDQN, seed 1'
+  experiment: ct_ddqn_obstacles_dueling_progress
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_obstacles_dueling_progress_2/best_model.zip
 - row: '8. non-convex, DDQN + recipe'
   curve_label: 'non-convex DDQN, seed 0'
   experiment: ct_ddqn_nonconvex_dueling_progress
@@ -97,6 +102,12 @@ rows:
     failure: 0.027
   paper_std:
     team_reward: 1180.0
+- row: '8. non-convex, DDQN + recipe: training seed 1'
+  curve_label: 'non-convex DDQN, seed 1'
+  experiment: ct_ddqn_nonconvex_dueling_progress
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_nonconvex_dueling_progress_2/best_model.zip
+  trajectories: 3
 claims:
 - claim: DDQN learns more stably than DQN (Figs. 4-5)
   metric: team_reward
