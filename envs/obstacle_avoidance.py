@@ -40,9 +40,16 @@ so over an episode it pays about the distance covered towards the goal / dt.
 observation (``observation``: sonars, heading as cos/sin, v, w and the robot's
 position; ``achieved_goal``: the position; ``desired_goal``: the goal), the sparse
 reward 0 at the goal and -1 otherwise, and :meth:`compute_reward` over batches.
-A collision still ends the episode; it pays -c_collision, whose default 50 is
--1 a step for ever at gamma 0.98: with -1, crashing at once would pay more than
-any detour of more than one step, and HER would learn to crash.
+A collision pays -c_collision, whose default 50 is -1 a step for ever at gamma 0.98:
+with -1, crashing at once would pay more than any detour of more than one step, and
+HER would learn to crash. At 50 crashing costs exactly what never arriving costs, so
+``collision`` (both variants, beyond the paper) says what a collision does:
+
+- ``"end"`` (the paper's): the episode ends, outcome ``collision``;
+- ``"stop"``: the robot's move is refused, a bumper stop: it stays where it was
+  before the step, at rest, the step pays -c_collision (and nothing else), and the
+  episode goes on. The episode then ends at the goal or at the timeout, and the final
+  ``info``'s ``collisions`` counts the steps that hit something (under ``"end"``: 0 or 1).
 """
 
 import math
@@ -73,6 +80,7 @@ METRICS = (
 )  # fmt: skip
 PAIRS = ("fixed", "random")
 OUTCOME_OF_CODE = (None, "success", "collision")
+COLLISION_RULES = ("end", "stop")
 
 
 @dataclass(frozen=True)
@@ -92,6 +100,8 @@ class ObstacleAvoidanceParams:
     :param c_prox: penalty for being within d_prox of an obstacle (eq. 8).
     :param clearance: random pairs keep this far from every obstacle [m].
     :param min_separation: random pairs lie at least this far apart [m].
+    :param collision: what a collision does, one of :data:`COLLISION_RULES`: ``end`` the
+        episode (the paper's) or ``stop`` the robot where it was, the episode going on.
     """
 
     map_name: str = "p3dx_arena"
@@ -106,9 +116,11 @@ class ObstacleAvoidanceParams:
     c_prox: float = 0.1
     clearance: float = 0.45
     min_separation: float = 2.0
+    collision: str = "end"
 
     def __post_init__(self) -> None:
         check_choice("pairs", self.pairs, PAIRS)
+        check_choice("collision", self.collision, COLLISION_RULES)
         check_choice("map_name", self.map_name, available_maps(("p3dx",)))
         ranges = {
             "max_steps": (1, 100_000),
@@ -154,7 +166,7 @@ class ObstacleAvoidanceEnv(gymnasium.Env, EzPickle):
     @classmethod
     def variants(cls) -> list[dict]:
         """One constructor argument set per distinct setting, for conformance tests."""
-        return [{"pairs": p} for p in PAIRS]
+        return [{"pairs": p} for p in PAIRS] + [{"collision": "stop"}]
 
     def __init__(
         self, render_mode: str | None = None, record_trajectories: bool = False, **kwargs
@@ -193,6 +205,7 @@ class ObstacleAvoidanceEnv(gymnasium.Env, EzPickle):
         self.velocity = np.zeros(2)  # v [m/s], w [rad/s] of the last step
         self.sonar = np.full(self.scanner.n_beams, self.params.sonar_range)
         self.steps = 0
+        self.collisions = 0
         self.path: list[np.ndarray] = []
         self._owner = np.zeros(1, dtype=np.int64)
         self._robot = [0]
@@ -225,6 +238,7 @@ class ObstacleAvoidanceEnv(gymnasium.Env, EzPickle):
         self.goal = np.asarray(goal, dtype=float)
         self.velocity[:] = 0.0
         self.steps = 0
+        self.collisions = 0
         self.sonar = self._scan()
         self.path = [self.pose[0, :2].copy()]
         return self._observe(), {}
@@ -276,9 +290,14 @@ class ObstacleAvoidanceEnv(gymnasium.Env, EzPickle):
         u = np.asarray(action, dtype=float).reshape(2)
         if not np.isfinite(u).all():
             raise ValueError(f"action {u} is not finite")
+        before = self.pose[0].copy()
         self._move(u)
         hit_world, _ = self.world.contacts(0)
         reward, outcome = self._reward(hit_world)
+        self.collisions += hit_world
+        if hit_world and self.params.collision == "stop":
+            self._stop_at(before)
+            outcome = None
         truncated = outcome is None and self.steps >= self.max_steps
         if truncated:
             outcome = "timeout"
@@ -301,6 +320,15 @@ class ObstacleAvoidanceEnv(gymnasium.Env, EzPickle):
         if self.record_trajectories:
             self.path.append(self.pose[0, :2].copy())
 
+    def _stop_at(self, pose: np.ndarray) -> None:
+        """The ``stop`` rule: the robot back at ``pose`` (where the step began), at rest."""
+        self.pose[0] = pose
+        self.world.move(self._robot, [pose.tolist()])
+        self.velocity[:] = 0.0
+        self.sonar = self._scan()
+        if self.record_trajectories:
+            self.path[-1] = pose[:2].copy()
+
     def _reward(self, collision: bool) -> tuple[float, str | None]:
         """Eq. 8 (our reading, module docstring): the reward and the outcome, if any (the
         one-robot form of the contract's ``_reward`` and ``_outcomes``: eq. 8 decides both)."""
@@ -317,6 +345,7 @@ class ObstacleAvoidanceEnv(gymnasium.Env, EzPickle):
             "is_success": outcome == "success",
             "steps": self.steps,
             "navigation_time": self.steps * self.dt,
+            "collisions": self.collisions,
         }
         if self.record_trajectories:
             info.update(trajectory=np.array(self.path), goal=self.goal.copy(), scene=self.scene())

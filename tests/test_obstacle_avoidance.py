@@ -65,7 +65,33 @@ def test_collision_ends_the_episode():
     env = hand_made((0.25, 3.0, np.pi), (4.0, 3.0))  # the nose 2 cm from the wall, driving at it
     _, reward, term, trunc, info = env.step(FULL)
     assert reward == -1.0 and term and not trunc
-    assert info["outcome"] == "collision" and info["collision"]
+    assert info["outcome"] == "collision" and info["collision"] and info["collisions"] == 1
+
+
+@pytest.mark.parametrize(("env_id", "penalty"), [(ENV, -1.0), (GOAL_ENV, -50.0)])
+def test_the_stop_rule_refuses_the_move_and_the_episode_goes_on(env_id, penalty):
+    start = (0.25, 3.0, np.pi)  # the nose 2 cm from the wall, driving at it
+    env = hand_made(start, (4.0, 3.0), env_id, collision="stop", max_steps=3)
+    sonar = env.sonar.copy()
+    for step in range(3):
+        obs, reward, term, trunc, info = env.step(FULL)
+        assert reward == penalty and not term and info["collision"]
+        np.testing.assert_array_equal(env.pose[0], start)  # back where the step began
+        assert (env.velocity == 0).all() and env.sonar == pytest.approx(sonar)
+        assert not env.world.contacts(0)[0]
+    assert trunc and info["outcome"] == "timeout" and info["collisions"] == 3
+    if env_id == GOAL_ENV:
+        np.testing.assert_allclose(obs["achieved_goal"], start[:2])
+        assert env.compute_reward(obs["achieved_goal"], obs["desired_goal"], info) == penalty
+    _, reward, term, _, info = env.reset(
+        seed=0, options={"start": (1.0, 3.0, 0.0), "goal": (1.2, 3.0)}
+    ) and env.step(STOP)
+    assert term and info["outcome"] == "success" and info["collisions"] == 0
+
+
+def test_an_unknown_collision_rule_is_refused_by_name():
+    with pytest.raises(ValueError, match="collision"):
+        gymnasium.make(ENV, collision="bounce")
 
 
 def test_goal_ends_the_episode():

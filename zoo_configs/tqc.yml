@@ -25,3 +25,15 @@ oa_tqc_her_fixed: &oa_tqc_her
 oa_tqc_her_random:
   <<: *oa_tqc_her
   env_kwargs: {pairs: random}
+
+# A collision that stops the robot instead of ending the episode (the env's collision='stop',
+# beyond the paper): with collision='end' and the penalty of 50 (= 1 / (1 - gamma) at 0.98),
+# crashing is worth what never arriving is, so ending an episode early costs nothing; under
+# 'stop' the episode runs on from where the robot was, every hit paying 50.
+oa_tqc_her_fixed_stop:
+  <<: *oa_tqc_her
+  env_kwargs: {pairs: fixed, collision: stop}
+
+oa_tqc_her_random_stop:
+  <<: *oa_tqc_her
+  env_kwargs: {pairs: random, collision: stop}
