@@ -83,6 +83,10 @@ METRICS = (
     Metric("entered_v", kind="mean", higher_is_better=False,
            description="share of episodes whose object entered the V's "
            "pocket (the triangle of its walls)", key="entered_v", per_episode=True, percent=True),
+    Metric("entered_v_arrivals", kind="mean", higher_is_better=False,
+           description="share of the arriving episodes whose object entered the V's pocket "
+           "(went in and out, not round)", key="entered_v", per_episode=True, percent=True,
+           outcomes=("success",)),
 )  # fmt: skip
 DT = 0.1
 """One tick [s] (10 ticks/s, the authors' ARGoS setup)."""

@@ -8,6 +8,7 @@ metrics:
 - success
 - ticks
 - entered_v
+- entered_v_arrivals
 headline: [team_reward, failure]
 n_episodes: 80
 n_parallel: 100
@@ -81,33 +82,60 @@ rows:
   experiment: ct_ddqn_obstacles_dueling_progress
   algo: ddqn
   agent: results/trained_agents/ddqn/ct_ddqn_obstacles_dueling_progress_1/best_model.zip
-  paper:
-    team_reward: -2187.8
-    failure: 0.032
-  paper_std:
-    team_reward: 1522.3
 - row: '4. 2 obstacles, DDQN + recipe: training seed 1'
   curve_label: '2 obstacles DDQN, seed 1'
   experiment: ct_ddqn_obstacles_dueling_progress
   algo: ddqn
   agent: results/trained_agents/ddqn/ct_ddqn_obstacles_dueling_progress_2/best_model.zip
+- row: '4. 2 obstacles, DDQN + recipe: training seed 2'
+  curve_label: '2 obstacles DDQN, seed 2'
+  experiment: ct_ddqn_obstacles_dueling_progress
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_obstacles_dueling_progress_3/best_model.zip
+- row: '4. 2 obstacles, DDQN + recipe: 3 training seeds'
+  experiment: ct_ddqn_obstacles_dueling_progress
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_obstacles_dueling_progress_1/best_model.zip
+  pool:
+  - '4. 2 obstacles, DDQN + recipe'
+  - '4. 2 obstacles, DDQN + recipe: training seed 1'
+  - '4. 2 obstacles, DDQN + recipe: training seed 2'
+  paper:
+    team_reward: -2187.8
+    failure: 0.032
+  paper_std:
+    team_reward: 1522.3
 - row: '8. non-convex, DDQN + recipe'
   curve_label: 'non-convex DDQN, seed 0'
   experiment: ct_ddqn_nonconvex_dueling_progress
   algo: ddqn
   agent: results/trained_agents/ddqn/ct_ddqn_nonconvex_dueling_progress_1/best_model.zip
   trajectories: 3
-  paper:
-    team_reward: -4472.8
-    failure: 0.027
-  paper_std:
-    team_reward: 1180.0
 - row: '8. non-convex, DDQN + recipe: training seed 1'
   curve_label: 'non-convex DDQN, seed 1'
   experiment: ct_ddqn_nonconvex_dueling_progress
   algo: ddqn
   agent: results/trained_agents/ddqn/ct_ddqn_nonconvex_dueling_progress_2/best_model.zip
   trajectories: 3
+- row: '8. non-convex, DDQN + recipe: training seed 2'
+  curve_label: 'non-convex DDQN, seed 2'
+  experiment: ct_ddqn_nonconvex_dueling_progress
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_nonconvex_dueling_progress_3/best_model.zip
+  trajectories: 3
+- row: '8. non-convex, DDQN + recipe: 3 training seeds'
+  experiment: ct_ddqn_nonconvex_dueling_progress
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_nonconvex_dueling_progress_1/best_model.zip
+  pool:
+  - '8. non-convex, DDQN + recipe'
+  - '8. non-convex, DDQN + recipe: training seed 1'
+  - '8. non-convex, DDQN + recipe: training seed 2'
+  paper:
+    team_reward: -4472.8
+    failure: 0.027
+  paper_std:
+    team_reward: 1180.0
 claims:
 - claim: DDQN learns more stably than DQN (Figs. 4-5)
   metric: team_reward
@@ -123,11 +151,15 @@ claims:
   stat: std
 - claim: DDQN brings the object home past the V in most episodes (the paper's 2.7% failure)
   metric: failure
-  a: '8. non-convex, DDQN + recipe'
+  a: '8. non-convex, DDQN + recipe: 3 training seeds'
   holds_if: a <= 0.5
 - claim: the non-convex DDQN goes round the V rather than into its pocket
   metric: entered_v
-  a: '8. non-convex, DDQN + recipe'
+  a: '8. non-convex, DDQN + recipe: 3 training seeds'
+  holds_if: a <= 0.1
+- claim: the non-convex DDQN's arrivals go round the V rather than escaping its pocket
+  metric: entered_v_arrivals
+  a: '8. non-convex, DDQN + recipe: 3 training seeds'
   holds_if: a <= 0.1
 notes: >-
   Issue 15's recipe for the transport learners, found by diagnosis (zoo_configs/ddqn.yml
@@ -153,15 +185,27 @@ notes: >-
   79% (1367, 1510, 1468 s; seed 2 still learning at the end: 42-51% in tenths 7-9, and the
   pooled DQN row misses issue 15's target of 5% failure, where the DDQN row just meets it,
   not on every seed); the one change a row behind the recipe, and the dueling
-  network's own rows, are in seed002_baseline_tries. Not yet learned with the recipe: with
-  2 obstacles (row 4, seed 0, 1500 s) no training episode arrived, and the chosen checkpoint
-  moves the object 0.05 m in 4500 test ticks, so it never learned to carry (it does not get
-  stuck at a cylinder; seed 0 is also the slow seed on the baseline: 3-5% arrivals in tenths
-  2-4, 31% in the fifth); on the V (row 8, seed 0) the team learns to carry fast and into the trap:
-  training arrivals 12% around 4M agent-steps, 0% in the last three tenths, and the share of
-  episodes entering the V's pocket growing from 0 to 41-59%, although Phi (the path round
-  the V's open ends) falls as the object goes deeper into the pocket; the shaped row of
-  Table I (learned at the paper's gamma with the plain network) passes the V in 45% of its
-  test episodes. Rows 4 and 8 have one training seed each, so the claims on them say
-  no more than one run does; the paper's claim that DQN fails with obstacles is not checked
-  here (no DQN obstacles row with the recipe yet).
+  network's own rows, are in seed002_baseline_tries. With 2 obstacles (row 4) two
+  training seeds of three learn: seeds 1 and 2 arrive in 73% and 92% of their last
+  tenth's training episodes (1680 and 1899 s) and fail 1.25% and 10% of the test
+  episodes (issue 15's target: 10%), while seed 0 (1500 s) never had a training episode
+  arrive, and its chosen checkpoint moves the object 0.05 m in 4500 test ticks: it never
+  learned to carry (it does not get stuck at a cylinder; Q at the start state -194 at 8M
+  agent-steps against -104 for the baseline's seed 0; seed 0 is also the slow seed on the
+  baseline: 3-5% arrivals in tenths 2-4, 31% in the fifth). So the pooled row (37.1%) is
+  one failed training in three, not a third of each agent's episodes. On the V (row 8)
+  the recipe passes the V in 2 trainings of 3 (the paper: once in 10; Table I's row 8
+  without the recipe: 0 in 4): seeds 1 and 2 arrive in 42-58% and 51-76% of their
+  training episodes from the fourth and the second tenth (1820 and 1988 s) and fail
+  46.25% and 65% of the test episodes; seed 0 learns to carry fast and into the trap
+  (training arrivals 12% around 4M agent-steps, 0% in the last three tenths, the share
+  of episodes entering the V's pocket growing from 0 to 41-59%, although Phi, the path
+  round the V's open ends, falls as the object goes deeper into the pocket) and fails
+  88.75%. Every seed's object enters the pocket in 26-38% of the test episodes, so the
+  claim that the team goes round the V rather than into it does not hold as the table
+  counts it (entered_v: every episode); the episodes that arrive went round it
+  (entered_v_arrivals, the share of the arrivals that entered the pocket), so the paper's
+  reading, a solution going round the V rather than escaping it, is the second claim. The shaped row of Table I
+  (learned at the paper's gamma with the plain network) passes the V in 45% of its test
+  episodes. The paper's claim that DQN fails with obstacles is not checked here (no DQN
+  obstacles row with the recipe yet).
