@@ -77,6 +77,34 @@ rows:
     failure: 0.0
   paper_std:
     team_reward: 404.0
+- row: '3. baseline, DDQN + horizon + recipe'
+  curve_label: 'DDQN + horizon, seed 0'
+  experiment: ct_ddqn_horizon_baseline_dueling_progress
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_horizon_baseline_dueling_progress_1/best_model.zip
+- row: '3. baseline, DDQN + horizon + recipe: training seed 1'
+  curve_label: 'DDQN + horizon, seed 1'
+  experiment: ct_ddqn_horizon_baseline_dueling_progress
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_horizon_baseline_dueling_progress_2/best_model.zip
+- row: '3. baseline, DDQN + horizon + recipe: training seed 2'
+  curve_label: 'DDQN + horizon, seed 2'
+  experiment: ct_ddqn_horizon_baseline_dueling_progress
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_horizon_baseline_dueling_progress_3/best_model.zip
+- row: '3. baseline, DDQN + horizon + recipe: 3 training seeds'
+  experiment: ct_ddqn_horizon_baseline_dueling_progress
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_horizon_baseline_dueling_progress_1/best_model.zip
+  pool:
+  - '3. baseline, DDQN + horizon + recipe'
+  - '3. baseline, DDQN + horizon + recipe: training seed 1'
+  - '3. baseline, DDQN + horizon + recipe: training seed 2'
+  paper:
+    team_reward: -2162
+    failure: 0.0
+  paper_std:
+    team_reward: 163.9
 - row: '4. 2 obstacles, DDQN + recipe'
   curve_label: '2 obstacles DDQN, seed 0'
   experiment: ct_ddqn_obstacles_dueling_progress
@@ -149,6 +177,16 @@ claims:
   b: '2. baseline, DDQN + recipe: 3 training seeds'
   holds_if: a <= b
   stat: std
+- claim: horizon learning does not help (baseline)
+  metric: failure
+  a: '3. baseline, DDQN + horizon + recipe: 3 training seeds'
+  b: '2. baseline, DDQN + recipe: 3 training seeds'
+  holds_if: a not better than b
+- claim: horizon learning does not help (baseline, the team reward)
+  metric: team_reward
+  a: '3. baseline, DDQN + horizon + recipe: 3 training seeds'
+  b: '2. baseline, DDQN + recipe: 3 training seeds'
+  holds_if: a not better than b
 - claim: DDQN brings the object home past the V in most episodes (the paper's 2.7% failure)
   metric: failure
   a: '8. non-convex, DDQN + recipe: 3 training seeds'
@@ -207,5 +245,13 @@ notes: >-
   (entered_v_arrivals, the share of the arrivals that entered the pocket), so the paper's
   reading, a solution going round the V rather than escaping it, is the second claim. The shaped row of Table I
   (learned at the paper's gamma with the plain network) passes the V in 45% of its test
-  episodes. The paper's claim that DQN fails with obstacles is not checked here (no DQN
-  obstacles row with the recipe yet).
+  episodes. Horizon learning with the recipe (row 3, the baseline; runs of 10 consecutive
+  transitions, 2629, 2700 and 2059 s beside other trainings): seeds 0 and 1 learn (96% and
+  99% arrivals in the last tenth) and fail 8.75% and 1.25% of the test episodes, seed 2
+  never does (at most 5% arrivals in a tenth) and fails 97.5%; so horizon learning does
+  not help, as the paper says, and the pooled rows' gap (35.8% against 5.0%) is one
+  training that never started carrying, as with seed 0 of row 4: with the recipe, 2 of the
+  12 trainings here never learned to carry. The paper's claim that DQN fails with
+  obstacles is not checked here (no DQN obstacles row with the recipe yet; its config,
+  ct_dqn_obstacles_dueling_progress, is untrained), nor are the message rows on learned
+  agents (configs ct_msg_*_obstacles_dueling_progress, untrained).
