@@ -133,6 +133,11 @@ rows:
     failure: 0.032
   paper_std:
     team_reward: 1522.3
+- row: 'check: 2 obstacles, DQN + recipe (the paper: DQN fails to learn here)'
+  curve_label: '2 obstacles DQN, seed 0'
+  experiment: ct_dqn_obstacles_dueling_progress
+  algo: dqn
+  agent: results/trained_agents/dqn/ct_dqn_obstacles_dueling_progress_1/best_model.zip
 - row: '8. non-convex, DDQN + recipe'
   curve_label: 'non-convex DDQN, seed 0'
   experiment: ct_ddqn_nonconvex_dueling_progress
@@ -187,6 +192,10 @@ claims:
   a: '3. baseline, DDQN + horizon + recipe: 3 training seeds'
   b: '2. baseline, DDQN + recipe: 3 training seeds'
   holds_if: a not better than b
+- claim: DQN fails to learn with 2 obstacles (half of its test episodes or more fail; one training seed)
+  metric: failure
+  a: 'check: 2 obstacles, DQN + recipe (the paper: DQN fails to learn here)'
+  holds_if: a >= 0.5
 - claim: DDQN brings the object home past the V in most episodes (the paper's 2.7% failure)
   metric: failure
   a: '8. non-convex, DDQN + recipe: 3 training seeds'
@@ -252,6 +261,6 @@ notes: >-
   not help, as the paper says, and the pooled rows' gap (35.8% against 5.0%) is one
   training that never started carrying, as with seed 0 of row 4: with the recipe, 2 of the
   12 trainings here never learned to carry. The paper's claim that DQN fails with
-  obstacles is not checked here (no DQN obstacles row with the recipe yet; its config,
-  ct_dqn_obstacles_dueling_progress, is untrained), nor are the message rows on learned
-  agents (configs ct_msg_*_obstacles_dueling_progress, untrained).
+  obstacles is checked on one DQN training with the recipe (seed 0, 1130 s), so it
+  says what one run does; the message rows on learned agents are not here (configs
+  ct_msg_*_obstacles_dueling_progress, untrained).
