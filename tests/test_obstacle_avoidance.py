@@ -73,7 +73,7 @@ def test_the_stop_rule_refuses_the_move_and_the_episode_goes_on(env_id, penalty)
     start = (0.25, 3.0, np.pi)  # the nose 2 cm from the wall, driving at it
     env = hand_made(start, (4.0, 3.0), env_id, collision="stop", max_steps=3)
     sonar = env.sonar.copy()
-    for step in range(3):
+    for _ in range(3):
         obs, reward, term, trunc, info = env.step(FULL)
         assert reward == penalty and not term and info["collision"]
         np.testing.assert_array_equal(env.pose[0], start)  # back where the step began
