@@ -39,7 +39,9 @@ so over an episode it pays about the distance covered towards the goal / dt.
 ``swarmzoo/ObstacleAvoidanceGoal-v0`` is the goal variant for HER: a ``Dict``
 observation (``observation``: sonars, heading as cos/sin, v, w and the robot's
 position; ``achieved_goal``: the position; ``desired_goal``: the goal), the sparse
-reward 0 at the goal and -1 otherwise, and :meth:`compute_reward` over batches.
+reward 0 at the goal and -1 otherwise, and :meth:`compute_reward` and
+:meth:`compute_terminated` over batches (a relabelled goal reached ends the episode
+there; ``experiments.algos.her.TerminalHerReplayBuffer`` reads it).
 A collision pays -c_collision, whose default 50 is -1 a step for ever at gamma 0.98:
 with -1, crashing at once would pay more than any detour of more than one step, and
 HER would learn to crash. At 50 crashing costs exactly what never arriving costs, so
@@ -446,6 +448,21 @@ class ObstacleAvoidanceGoalEnv(ObstacleAvoidanceEnv):
             collided, -self.params.c_collision, np.where(d < self.params.d_th, 0.0, -1.0)
         )
         return reward.astype(np.float32) if reward.ndim else float(reward)
+
+    def compute_terminated(self, achieved_goal, desired_goal, info) -> np.ndarray | bool:
+        """Whether the step ended the episode (Gymnasium-Robotics' ``GoalEnv`` method): the
+        goal reached (within d_th), or a collision under ``collision="end"``; batched.
+
+        :param achieved_goal: positions reached, shape (2,) or (batch, 2) [m].
+        :param desired_goal: goals, the same shape [m].
+        :param info: the step's info dict, or one per batch entry.
+        """
+        gap = np.asarray(achieved_goal, dtype=float) - np.asarray(desired_goal, dtype=float)
+        d = np.linalg.norm(gap, axis=-1)
+        infos = np.ravel([info] if isinstance(info, dict) else info)
+        collided = np.array([i.get("collision", False) for i in infos], dtype=bool).reshape(d.shape)
+        ended = (d < self.params.d_th) | (collided & (self.params.collision == "end"))
+        return ended if ended.ndim else bool(ended)
 
 
 @njit(cache=True)

@@ -124,7 +124,7 @@ def test_fixed_pairs_are_the_fifteen_of_the_map():
 def test_goal_variant_compute_reward_matches_the_rewards_given():
     env = gymnasium.make(GOAL_ENV).unwrapped
     env.action_space.seed(0)
-    achieved, desired, infos, rewards = [], [], [], []
+    achieved, desired, infos, rewards, terms = [], [], [], [], []
     for seed in range(20):
         obs, _ = env.reset(seed=seed)
         done = False
@@ -134,6 +134,7 @@ def test_goal_variant_compute_reward_matches_the_rewards_given():
             desired.append(obs["desired_goal"])
             infos.append(info)
             rewards.append(reward)
+            terms.append(term)
             done = term or trunc
     rewards = np.array(rewards)
     assert {-1.0, -50.0} <= set(rewards)  # steps and collisions both occur
@@ -141,6 +142,10 @@ def test_goal_variant_compute_reward_matches_the_rewards_given():
     np.testing.assert_array_equal(batch, rewards.astype(np.float32))
     relabelled = env.compute_reward(np.array(achieved), np.array(achieved), [{}] * len(infos))
     assert (relabelled == 0).all()  # every reached position is a goal reached
+    ended = env.compute_terminated(np.array(achieved), np.array(desired), np.array(infos))
+    np.testing.assert_array_equal(ended, terms)
+    assert any(terms)
+    assert env.compute_terminated(np.array(achieved), np.array(achieved), [{}] * len(infos)).all()
 
 
 def test_goal_variant_observation():

@@ -1,6 +1,8 @@
 # SB3's SAC with HerReplayBuffer on seed 004's goal variant (issue 18), the peer of
 # zoo_configs/tqc.yml with the same settings (TQC is SAC with a distributional critic that
 # drops the top quantiles): the RL Zoo's goal-conditioned recipe beside DDPG+HER.
+# The buffer is HerReplayBuffer with each relabelled transition's done flag recomputed
+# by the env's compute_terminated (experiments/algos/her.py; SB3 keeps the stored flag).
 
 oa_sac_her_fixed: &oa_sac_her
   env: swarmzoo/ObstacleAvoidanceGoal-v0
@@ -16,7 +18,7 @@ oa_sac_her_fixed: &oa_sac_her
   tau: 0.05
   train_freq: 1
   gradient_steps: 2
-  replay_buffer_class: HerReplayBuffer
+  replay_buffer_class: TerminalHerReplayBuffer
   replay_buffer_kwargs: "dict(n_sampled_goal=4, goal_selection_strategy='future', copy_info_dict=True)"
   policy_kwargs: "dict(net_arch=[256, 256])"
 

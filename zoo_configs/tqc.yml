@@ -3,6 +3,8 @@
 # `future` strategy, 4 sampled goals, gamma 0.95, tau 0.05, lr 1e-3, 2 critics), with
 # networks of 256-256 and batch 256 instead of its 512-512-512 and 1024 (2 CPU cores), and
 # the budget of the DDPG+HER rows (zoo_configs/ddpg.yml), 2e5 steps.
+# The buffer is HerReplayBuffer with each relabelled transition's done flag recomputed
+# by the env's compute_terminated (experiments/algos/her.py; SB3 keeps the stored flag).
 
 oa_tqc_her_fixed: &oa_tqc_her
   env: swarmzoo/ObstacleAvoidanceGoal-v0
@@ -18,7 +20,7 @@ oa_tqc_her_fixed: &oa_tqc_her
   tau: 0.05
   train_freq: 1
   gradient_steps: 2
-  replay_buffer_class: HerReplayBuffer
+  replay_buffer_class: TerminalHerReplayBuffer
   replay_buffer_kwargs: "dict(n_sampled_goal=4, goal_selection_strategy='future', copy_info_dict=True)"
   policy_kwargs: "dict(net_arch=[256, 256], n_critics=2)"
 

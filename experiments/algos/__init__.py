@@ -3,6 +3,7 @@
 from gymnasium import spaces
 
 from experiments.algos.dqn_family import DoubleDQN, HorizonReplayBuffer, MessageDDQN
+from experiments.algos.her import TerminalHerReplayBuffer
 from experiments.algos.idrl import IDRL
 from experiments.algos.maddpg import MADDPG
 from experiments.algos.masked_ppo import MaskedPPO
@@ -30,5 +31,8 @@ ACTION_SPACES = {
     "masked_ppo": (spaces.Box, spaces.Discrete, spaces.MultiDiscrete, spaces.MultiBinary),
 }
 """Action spaces of classes that do not declare ``supported_action_spaces`` themselves."""
-NAMED = {"HorizonReplayBuffer": HorizonReplayBuffer}
+NAMED = {
+    "HorizonReplayBuffer": HorizonReplayBuffer,
+    "TerminalHerReplayBuffer": TerminalHerReplayBuffer,
+}
 """Short names configs may use for these classes."""
