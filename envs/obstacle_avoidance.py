@@ -79,6 +79,23 @@ METRICS = (
         description="time to the goal of the episodes that arrive",
         outcomes=("success",), key="navigation_time",
     ),
+    Metric(
+        "time_to_collision", kind="time", higher_is_better=True,
+        description="time to the collision of the episodes a collision ends",
+        outcomes=("collision",), key="navigation_time",
+    ),
+    Metric(
+        "reach_at_collision", kind="mean", higher_is_better=True, unit_name="m",
+        description="the robot's straight-line distance from its start when a collision "
+        "ends the episode",
+        outcomes=("collision",), key="distance_from_start",
+    ),
+    Metric(
+        "progress_at_collision", kind="mean", higher_is_better=True, percent=True,
+        description="the share of the start's distance to the goal closed when a "
+        "collision ends the episode",
+        outcomes=("collision",), key="goal_progress",
+    ),
 )  # fmt: skip
 PAIRS = ("fixed", "random")
 OUTCOME_OF_CODE = (None, "success", "collision")
@@ -152,7 +169,9 @@ class ObstacleAvoidanceEnv(gymnasium.Env, EzPickle):
     """One P3-DX driving from a start to a goal among static obstacles (seed 004).
 
     The final ``info`` holds ``outcome`` (one of :data:`OUTCOMES`), ``is_success``,
-    ``steps`` and ``navigation_time`` [s].
+    ``steps``, ``navigation_time`` [s], ``collisions``, ``distance_from_start`` [m] (a
+    straight line) and ``goal_progress`` (the share of the start's distance to the goal
+    closed; 1 at the goal, negative further away than the start).
 
     :param render_mode: None or ``"rgb_array"``.
     :param record_trajectories: put the path (k, 2) [m], the goal and the arena
@@ -237,6 +256,7 @@ class ObstacleAvoidanceEnv(gymnasium.Env, EzPickle):
             start, goal = self._random_pair()
         self.pose[0] = start
         self.world.place(0, *start)
+        self.start = self.pose[0, :2].copy()
         self.goal = np.asarray(goal, dtype=float)
         self.velocity[:] = 0.0
         self.steps = 0
@@ -342,12 +362,15 @@ class ObstacleAvoidanceEnv(gymnasium.Env, EzPickle):
         return reward, OUTCOME_OF_CODE[code]
 
     def _final_info(self, outcome: str) -> dict:
+        here, start_gap = self.pose[0, :2], np.hypot(*(self.goal - self.start))
         info = {
             "outcome": outcome,
             "is_success": outcome == "success",
             "steps": self.steps,
             "navigation_time": self.steps * self.dt,
             "collisions": self.collisions,
+            "distance_from_start": float(np.hypot(*(here - self.start))),
+            "goal_progress": 1.0 - float(np.hypot(*(self.goal - here)) / max(start_gap, 1e-9)),
         }
         if self.record_trajectories:
             info.update(trajectory=np.array(self.path), goal=self.goal.copy(), scene=self.scene())

@@ -161,3 +161,18 @@ def test_declared_metrics():
     m = envs.metrics(ENV)
     assert m["success"].higher_is_better and not m["collision"].higher_is_better
     assert m["time_to_goal"].kind == "time" and m["time_to_goal"].outcomes == ("success",)
+
+
+def test_how_far_an_episode_got_when_a_collision_ended_it():
+    env = hand_made((1.0, 3.0, np.pi), (4.0, 3.0))  # driving away from the goal, at the wall
+    for _ in range(400):
+        *_, term, trunc, info = env.step(FULL)
+        if term or trunc:
+            break
+    assert info["outcome"] == "collision"
+    x, y = env.pose[0, :2]
+    assert 0.3 < info["distance_from_start"] == pytest.approx(np.hypot(x - 1.0, y - 3.0))
+    assert info["goal_progress"] == pytest.approx(1 - np.hypot(4.0 - x, 3.0 - y) / 3.0)
+    assert info["goal_progress"] < 0  # further from the goal than the start
+    m = envs.metrics(ENV)
+    assert m["time_to_collision"].outcomes == m["reach_at_collision"].outcomes == ("collision",)

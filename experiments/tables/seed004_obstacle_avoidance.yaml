@@ -7,6 +7,9 @@ metrics:
 - collision
 - timeout
 - time_to_goal
+- time_to_collision
+- reach_at_collision
+- progress_at_collision
 - success@100
 n_episodes: 500
 curves:
@@ -74,4 +77,9 @@ notes: 'Success@100 is success over the first 100 test episodes, as the seed cou
   The scripted potential field steers from the same 16 sonars and the goal''s bearing. oa_ddpg_fixed_slow
   (beyond) is DDPG with the learning rate of its own paper (1e-4) and 3e5 steps. Test episodes: 500 a
   row (the issue asked for 1000) so that all tables of make reproduce-table fit in 15 minutes on 2 cores;
-  success@100, the seed''s count, is the first 100 of them.'
+  success@100, the seed''s count, is the first 100 of them. How far an episode got when a collision
+  ended it (issue 18): time_to_collision, reach_at_collision (the straight-line distance from the start)
+  and progress_at_collision (the share of the start''s distance to the goal closed; negative: further
+  away than the start), over the episodes a collision ended. The HER rows'' relabelled goals are the
+  positions their episodes reached, so reach_at_collision bounds how far from the start a relabelled
+  goal lies in an episode that crashes.'
