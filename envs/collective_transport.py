@@ -551,13 +551,18 @@ def heard_messages(symbols, n_heard, n_symbols):
     return out
 
 
+@njit(cache=True)
 def in_triangle(point: np.ndarray, triangle: np.ndarray) -> bool:
-    """Whether ``point`` lies inside ``triangle`` (3, 2), either orientation."""
-    signs = []
+    """Whether ``point`` lies inside ``triangle`` (3, 2), either orientation (its edges
+    count as inside), compiled: it runs every tick on the V's layouts."""
+    left = right = False
     for k in range(3):
-        (ax, ay), (bx, by) = triangle[(k + 1) % 3] - triangle[k], point - triangle[k]
-        signs.append(np.sign(ax * by - ay * bx))
-    return bool(all(x >= 0 for x in signs) or all(x <= 0 for x in signs))
+        j = (k + 1) % 3
+        ax, ay = triangle[j, 0] - triangle[k, 0], triangle[j, 1] - triangle[k, 1]
+        bx, by = point[0] - triangle[k, 0], point[1] - triangle[k, 1]
+        cross = ax * by - ay * bx
+        left, right = left or cross > 0, right or cross < 0
+    return not (left and right)
 
 
 @njit(cache=True)

@@ -6,7 +6,13 @@ import numpy as np
 import pytest
 
 import envs
-from envs.collective_transport import detour_points, path_to_goal, v_pocket, v_walls
+from envs.collective_transport import (
+    detour_points,
+    in_triangle,
+    path_to_goal,
+    v_pocket,
+    v_walls,
+)
 
 STAY = 4  # both wheels unchanged
 FORWARD, BACKWARD = 8, 0  # both wheels +dv, both -dv
@@ -295,3 +301,18 @@ def test_shaping_adds_gamma_phi_next_minus_phi_and_keeps_the_papers_team_reward(
 def test_shaping_out_of_range_is_refused_by_name():
     with pytest.raises(ValueError, match="shaping_gamma"):
         envs.make("collective_transport_v0", shaping=1.0, shaping_gamma=1.5)
+
+
+def test_in_triangle_agrees_with_barycentric_coordinates_either_orientation():
+    rng = np.random.default_rng(0)
+    triangle = v_pocket(np.array([0.3, -0.2]), 0.7)
+    for tri in (triangle, triangle[::-1]):
+        (ax, ay), (bx, by), (cx, cy) = tri
+        det = (by - cy) * (ax - cx) + (cx - bx) * (ay - cy)
+        for point in rng.uniform(-2.5, 2.5, (2000, 2)):
+            px, py = point
+            l1 = ((by - cy) * (px - cx) + (cx - bx) * (py - cy)) / det
+            l2 = ((cy - ay) * (px - cx) + (ax - cx) * (py - cy)) / det
+            inside = min(l1, l2, 1 - l1 - l2) >= 0
+            assert in_triangle(point, tri) == inside
+    assert in_triangle(triangle[0], triangle)  # a corner counts as inside
