@@ -5,6 +5,9 @@
 # the budget of the DDPG+HER rows (zoo_configs/ddpg.yml), 2e5 steps.
 # The buffer is HerReplayBuffer with each relabelled transition's done flag recomputed
 # by the env's compute_terminated (experiments/algos/her.py; SB3 keeps the stored flag).
+# Cost, measured (a 3000-step profile on 2 loaded cores, five trainings at once): 96 ms a
+# gradient step (backward 38%, the quantile Huber loss 13%, HER's info deepcopy 6%), so the
+# 1e5 gradient steps of 2e5 agent-steps take hours here; untrained (SAC's peer row first).
 
 oa_tqc_her_fixed: &oa_tqc_her
   env: swarmzoo/ObstacleAvoidanceGoal-v0
