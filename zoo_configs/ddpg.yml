@@ -34,6 +34,14 @@ oa_ddpg_fixed_slow:                # beyond the paper: DDPG's own actor rate (Li
   learning_rate: !!float 1e-4      # 1e-3 run parks near the goal in half its episodes
   n_timesteps: !!float 3e5
 
+# Beyond the paper (issue 18): arriving worth about what the approach pays. Eq. 8 leaves
+# r_goal to us; at 1 it is a hundredth of an episode's progress term (v cos(theta) a step,
+# about 100 an episode), and the 1e-3 run's timeouts park within 0.6 m of the goal (all 19
+# of 40 probed; median 0.34 m against d_th 0.25 m). One change against oa_ddpg_fixed.
+oa_ddpg_fixed_goal100:
+  <<: *oa_ddpg
+  env_kwargs: {pairs: fixed, r_goal: 100.0}
+
 swarmzoo/ObstacleAvoidance-v0:     # the RL Zoo's own key: the same as oa_ddpg_fixed
   n_timesteps: !!float 2e5
   policy: MlpPolicy
