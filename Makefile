@@ -11,7 +11,7 @@ TRIALS ?= 40
 FOLDER ?= logs
 ARGS ?=
 
-.PHONY: help venv test test-all test-rllib maddpg-check lint format train train-table ship enjoy reproduce-table select-checkpoint visibility time-loss transport-diagnosis coverage-diagnosis gifs bench tune clean
+.PHONY: help venv test test-all test-rllib maddpg-check lint format train train-table ship enjoy reproduce-table select-checkpoint visibility time-loss her-goals transport-diagnosis coverage-diagnosis gifs bench tune clean
 
 help:
 	@echo "make test              run the test suite (fast; slow training checks: make test-all)"
@@ -25,6 +25,7 @@ help:
 	@echo "make bench             env and training speed, written to results/bench.json"
 	@echo "make visibility        do the two cars see each other? (beam hits, by distance)"
 	@echo "make time-loss         where the navigation robots lose their time (three circles, two cars)"
+	@echo "make her-goals         how much of seed 004's arena the HER agents' episodes reach"
 	@echo "make transport-diagnosis [RUN=logs/dqn/ct_dqn_baseline_N]   why a transport learner moves or not"
 	@echo "make coverage-diagnosis   the coverage agent per map: train/test gap, refused moves"
 	@echo "make tune EXP=... TRIALS=N   Optuna study of the experiment's reward weights"
@@ -97,12 +98,20 @@ reproduce-table: $(STAMP)
 	( $(PY) -m experiments.analysis.maddpg_check && \
 	  $(MAKE) -s visibility ARGS="--n-episodes 100" && \
 	  $(MAKE) -s time-loss ARGS= && \
+	  $(MAKE) -s her-goals ARGS= && \
 	  $(PY) -m experiments.analysis.idrl_switching ) > $$log 2>&1 & extras=$$!; \
 	$(PY) -m experiments.reproduce --n-episodes $(EPISODES) $(ARGS); tables=$$?; \
 	wait $$extras; extra=$$?; cat $$log; rm -f $$log; \
 	test $$tables -eq 0 -a $$extra -eq 0 && \
 	$(PY) -m experiments.summary && \
 	echo "make reproduce-table took $$(( $$(date +%s) - start )) s"
+
+# Where can the HER agents' relabelled goals lie? (results/tables/her_goals_<exp>.md)
+her-goals: $(STAMP)
+	@for run in ddpg/oa_ddpg_her_fixed ddpg/oa_ddpg_her_random td3/oa_td3_her_fixed td3/oa_td3_her_random; do \
+	  algo=$${run%%/*}; exp=$${run#*/}; \
+	  $(PY) -m experiments.analysis.her_goals --algo $$algo --env $$exp \
+	    --model results/trained_agents/$$algo/$${exp}_1/$$exp.zip $(ARGS) || exit 1; done
 
 # Do the two cars of Table 6.4 see each other? (results/tables/visibility_nav_car2_random.md)
 visibility: $(STAMP)

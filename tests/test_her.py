@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 from stable_baselines3 import SAC, HerReplayBuffer
 
+import envs
 from experiments.algos.her import TerminalHerReplayBuffer
 from experiments.vectorize import make_vec_env
 
@@ -62,3 +63,22 @@ def test_the_buffer_needs_the_infos():
             "MultiInputPolicy", venv, replay_buffer_class=TerminalHerReplayBuffer,
             replay_buffer_kwargs={**HER_KWARGS, "copy_info_dict": False}, device="cpu",
         )  # fmt: skip
+
+
+class _Straight:
+    """Full speed ahead on both wheels, whatever the observation."""
+
+    def predict(self, obs, state=None, episode_start=None, deterministic=True):
+        return np.ones((len(obs["observation"]), 2), dtype=np.float32), None
+
+
+def test_her_goals_counts_the_cells_its_episodes_visit():
+    from experiments.analysis import her_goals
+
+    env = envs.make(GOAL_ENV)
+    free = her_goals.free_cells(env)
+    assert 0 < free.sum() < free.size  # obstacles and walls take cells
+    assert not free[0, 0]  # the corner cell's centre is 0.18 m from two walls: the robot
+    result = her_goals.measure(_Straight(), GOAL_ENV, {"max_steps": 40}, 5)
+    assert 0 < result["visited_free"] <= result["free_cells"] == free.sum()
+    assert (result["reach"] > 0).all() and len(result["outcomes"]) == 5

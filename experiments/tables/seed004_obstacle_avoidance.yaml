@@ -82,4 +82,8 @@ notes: 'Success@100 is success over the first 100 test episodes, as the seed cou
   and progress_at_collision (the share of the start''s distance to the goal closed; negative: further
   away than the start), over the episodes a collision ended. The HER rows'' relabelled goals are the
   positions their episodes reached, so reach_at_collision bounds how far from the start a relabelled
-  goal lies in an episode that crashes.'
+  goal lies in an episode that crashes. make her-goals (results/tables/her_goals_*.md, 100 test episodes of
+  each shipped DDPG/TD3+HER agent, greedy actions) measures the same for all of their episodes: the
+  median episode gets 0.51-1.03 m from its start, where random pairs start at least 2 m from their goal,
+  so HER''s future goals teach hops of about a metre; the union of 100 episodes visits 39% of the free
+  0.25 m cells on the fixed pairs and 77% on the random ones.'
