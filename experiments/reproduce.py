@@ -138,19 +138,19 @@ def training_curves(spec: TableSpec, results: list[RowResult], out: Path) -> lis
 
 def _row_job(
     spec: TableSpec, row: RowSpec, count: int, out: str, max_steps: int | None
-) -> tuple[RowResult, list[Path]]:
-    """One row in a worker process: its evaluation and its trajectory figure. The
+) -> tuple[RowResult, list[Path], float]:
+    """One row in a worker process: its evaluation, its trajectory figure and its seconds. The
     experiment is left out of the result (schedules do not pickle); the caller re-reads it."""
     start = time.perf_counter()
     res, model, normalizer = evaluate_row(row, spec.metrics, count, spec.n_parallel, max_steps)
     figures = row_trajectories(spec, res, model, normalizer, Path(out))
     res.exp = None
+    seconds = time.perf_counter() - start
     print(
-        f"{spec.table}: {row.row}: {res.n_episodes} episodes in "
-        f"{time.perf_counter() - start:.0f} s",
+        f"{spec.table}: {row.row}: {res.n_episodes} episodes in {seconds:.0f} s",
         file=sys.stderr, flush=True,
     )  # fmt: skip
-    return res, figures
+    return res, figures, seconds
 
 
 def reproduce(
@@ -192,11 +192,15 @@ def reproduce(
             (k, j): submit(_row_job, specs[k], specs[k].rows[j], count, str(out), max_steps)
             for k, j, count in tasks
         }
+        row_seconds = dict.fromkeys(range(len(specs)), 0.0)
         for key, future in futures.items():
-            res, figures = future.result()
+            res, figures, seconds = future.result()
             res.exp = row_experiment(res.spec, max_steps)
             done[key] = res
             written += figures
+            row_seconds[key[0]] += seconds
+    for k, seconds in row_seconds.items():  # where a run's time goes, table by table
+        print(f"{specs[k].table}: its rows took {seconds:.0f} s in all", file=sys.stderr)
     for k, spec in enumerate(specs):
         results, by_name = [], {}
         for j, row in enumerate(spec.rows):
