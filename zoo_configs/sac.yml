@@ -4,6 +4,12 @@
 # The buffer is HerReplayBuffer with each relabelled transition's done flag recomputed
 # by the env's compute_terminated (experiments/algos/her.py; SB3 keeps the stored flag).
 
+# Result (seed 0, stopped by hand at 103k of 2e5 agent-steps, 2756 s on loaded cores): no
+# arrival. Training episodes grow from 38 to 358 steps (of 400: it learns not to crash) and
+# training success stays 0; at 100k its evaluation plays 20 episodes of 389 steps on average,
+# none arriving. The discount, 0.95 (about 20 steps at 0.05 s a step), is far shorter than
+# most pairs' straight paths (issue 18: 88% need more than 50 steps), so Q is flat in the
+# distance of a far goal: the next try is a higher gamma with the collision penalty rescaled.
 oa_sac_her_fixed: &oa_sac_her
   env: swarmzoo/ObstacleAvoidanceGoal-v0
   env_kwargs: {pairs: fixed}
