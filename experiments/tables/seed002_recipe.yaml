@@ -138,6 +138,36 @@ rows:
   experiment: ct_dqn_obstacles_dueling_progress
   algo: dqn
   agent: results/trained_agents/dqn/ct_dqn_obstacles_dueling_progress_1/best_model.zip
+- row: '5. 2 obstacles, DDQN + horizon + recipe'
+  curve_label: '2 obstacles horizon, seed 0'
+  experiment: ct_ddqn_horizon_obstacles_dueling_progress
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_horizon_obstacles_dueling_progress_1/best_model.zip
+  paper:
+    team_reward: -2563.1
+    failure: 0.045
+  paper_std:
+    team_reward: 1890.9
+- row: '6. 2 obstacles, DDQN + horizon + recipe, directed (right) messages'
+  curve_label: 'directed messages, seed 0'
+  experiment: ct_msg_directed_obstacles_dueling_progress
+  algo: message_ddqn
+  agent: results/trained_agents/message_ddqn/ct_msg_directed_obstacles_dueling_progress_1/best_model.zip
+  paper:
+    team_reward: -2496.3
+    failure: 0.033
+  paper_std:
+    team_reward: 2665.9
+- row: '7. 2 obstacles, DDQN + horizon + recipe, undirected (neighbour) messages'
+  curve_label: 'undirected messages, seed 0'
+  experiment: ct_msg_undirected_obstacles_dueling_progress
+  algo: message_ddqn
+  agent: results/trained_agents/message_ddqn/ct_msg_undirected_obstacles_dueling_progress_1/best_model.zip
+  paper:
+    team_reward: -3786.1
+    failure: 0.054
+  paper_std:
+    team_reward: 1842.5
 - row: '8. non-convex, DDQN + recipe'
   curve_label: 'non-convex DDQN, seed 0'
   experiment: ct_ddqn_nonconvex_dueling_progress
@@ -208,6 +238,31 @@ claims:
   metric: entered_v_arrivals
   a: '8. non-convex, DDQN + recipe: 3 training seeds'
   holds_if: a <= 0.1
+- claim: horizon learning does not help (2 obstacles; one training seed against 3)
+  metric: failure
+  a: '5. 2 obstacles, DDQN + horizon + recipe'
+  b: '4. 2 obstacles, DDQN + recipe: 3 training seeds'
+  holds_if: a not better than b
+- claim: directed messages do not help (2 obstacles; one training seed each)
+  metric: failure
+  a: '6. 2 obstacles, DDQN + horizon + recipe, directed (right) messages'
+  b: '5. 2 obstacles, DDQN + horizon + recipe'
+  holds_if: a not better than b
+- claim: directed messages do not help (2 obstacles, the team reward; one training seed each)
+  metric: team_reward
+  a: '6. 2 obstacles, DDQN + horizon + recipe, directed (right) messages'
+  b: '5. 2 obstacles, DDQN + horizon + recipe'
+  holds_if: a not better than b
+- claim: undirected messages do not help (2 obstacles; one training seed each)
+  metric: failure
+  a: '7. 2 obstacles, DDQN + horizon + recipe, undirected (neighbour) messages'
+  b: '5. 2 obstacles, DDQN + horizon + recipe'
+  holds_if: a not better than b
+- claim: undirected messages do not help (2 obstacles, the team reward; one training seed each)
+  metric: team_reward
+  a: '7. 2 obstacles, DDQN + horizon + recipe, undirected (neighbour) messages'
+  b: '5. 2 obstacles, DDQN + horizon + recipe'
+  holds_if: a not better than b
 notes: >-
   Issue 15's recipe for the transport learners, found by diagnosis (zoo_configs/ddqn.yml
   says each step): the baseline DDQN of Table I (row 2) learns and then loses it, and the
@@ -262,5 +317,11 @@ notes: >-
   training that never started carrying, as with seed 0 of row 4: with the recipe, 2 of the
   12 trainings here never learned to carry. The paper's claim that DQN fails with
   obstacles is checked on one DQN training with the recipe (seed 0, 1130 s), so it
-  says what one run does; the message rows on learned agents are not here (configs
-  ct_msg_*_obstacles_dueling_progress, untrained).
+  says what one run does. Rows 5-7 with the recipe (2 obstacles: horizon learning, then
+  directed and undirected messages; MessageDDQN with the dueling network, one V and each
+  head's advantages centred) have one training seed each so far (seed 0; 3215, 3664 and
+  3728 s beside four to six other processes), so their claims say what one run of each
+  does, not a comparison across seeds. Training arrivals by tenths: horizon 0, 5, 13, 30,
+  33, 41, 54, 65, 83, 89%; directed messages 0% in every tenth (the team's reward a tick
+  rising from -1.96 to -1.29: it carries towards the goal and never arrives); undirected
+  messages 0, 18, 9, 55, 55, 30, 34, 38, 54, 48%.
