@@ -77,6 +77,35 @@ rows:
   agent: results/trained_agents/ddpg/oa_ddpg_fixed_goal100_1/oa_ddpg_fixed_goal100.zip
   paper:
     success@100: '> 0.5'
+- row: 'beyond: DDPG with r_goal 100 (arriving worth about what the approach pays), the 15 fixed pairs: training seed 1'
+  experiment: oa_ddpg_fixed_goal100
+  algo: ddpg
+  agent: results/trained_agents/ddpg/oa_ddpg_fixed_goal100_2/oa_ddpg_fixed_goal100.zip
+  trajectories: 0
+- row: 'beyond: DDPG with r_goal 100 (arriving worth about what the approach pays), the 15 fixed pairs: training seed 2'
+  experiment: oa_ddpg_fixed_goal100
+  algo: ddpg
+  agent: results/trained_agents/ddpg/oa_ddpg_fixed_goal100_3/oa_ddpg_fixed_goal100.zip
+  trajectories: 0
+- row: 'beyond: DDPG with r_goal 100 (arriving worth about what the approach pays), the 15 fixed pairs: 3 training seeds'
+  experiment: oa_ddpg_fixed_goal100
+  algo: ddpg
+  agent: results/trained_agents/ddpg/oa_ddpg_fixed_goal100_1/oa_ddpg_fixed_goal100.zip
+  pool:
+  - 'beyond: DDPG with r_goal 100 (arriving worth about what the approach pays), the 15 fixed pairs'
+  - 'beyond: DDPG with r_goal 100 (arriving worth about what the approach pays), the 15 fixed pairs: training seed 1'
+  - 'beyond: DDPG with r_goal 100 (arriving worth about what the approach pays), the 15 fixed pairs: training seed 2'
+  paper:
+    success@100: '> 0.5'
+claims:
+- claim: 'DDPG succeeds in more than half of its episodes (the seed''s Results, Figs. 8-9; ours with r_goal 100, 3 training seeds)'
+  metric: success
+  a: 'beyond: DDPG with r_goal 100 (arriving worth about what the approach pays), the 15 fixed pairs: 3 training seeds'
+  holds_if: a >= 0.5
+- claim: 'DDPG succeeds in more than half of its episodes (the seed''s Results; ours with the r_goal 1 of oa_ddpg_fixed, one training seed)'
+  metric: success
+  a: DDPG, the 15 fixed pairs
+  holds_if: a >= 0.5
 notes: 'Success@100 is success over the first 100 test episodes, as the seed counts it (its Figs. 8-9:
   above 50% for DDPG). Every learning row trains 2e5 steps (PPO 1e6) with seed 0; the goal variant (HER
   rows) pays the sparse reward 0 at the goal and -1 a step, and a collision costs 50 and ends the episode.
@@ -84,7 +113,7 @@ notes: 'Success@100 is success over the first 100 test episodes, as the seed cou
   (beyond) is DDPG with the learning rate of its own paper (1e-4) and 3e5 steps; oa_ddpg_fixed_goal100
   (beyond, issue 18) is oa_ddpg_fixed with one change, r_goal 100 instead of 1 (eq. 8 leaves r_goal to
   us; at 1 arriving is a hundredth of what the approach pays, and oa_ddpg_fixed''s timeouts park next to
-  the goal): 1824 s on loaded cores, training success 0.71-0.93 from 30k steps on. Test episodes: 500 a
+  the goal): training seeds 0, 1, 2 in 1824, 2399 and 2389 s on loaded cores (training success 0.71-0.93 from 30k steps on for seed 0). Test episodes: 500 a
   row (the issue asked for 1000) so that all tables of make reproduce-table fit in 15 minutes on 2 cores;
   success@100, the seed''s count, is the first 100 of them. How far an episode got when a collision
   ended it (issue 18): time_to_collision, reach_at_collision (the straight-line distance from the start)
