@@ -143,6 +143,18 @@ rows:
   experiment: ct_ddqn_horizon_obstacles_dueling_progress
   algo: ddqn
   agent: results/trained_agents/ddqn/ct_ddqn_horizon_obstacles_dueling_progress_1/best_model.zip
+- row: '5. 2 obstacles, DDQN + horizon + recipe: training seed 1'
+  curve_label: '2 obstacles horizon, seed 1'
+  experiment: ct_ddqn_horizon_obstacles_dueling_progress
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_horizon_obstacles_dueling_progress_2/best_model.zip
+- row: '5. 2 obstacles, DDQN + horizon + recipe: 2 training seeds'
+  experiment: ct_ddqn_horizon_obstacles_dueling_progress
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_horizon_obstacles_dueling_progress_1/best_model.zip
+  pool:
+  - '5. 2 obstacles, DDQN + horizon + recipe'
+  - '5. 2 obstacles, DDQN + horizon + recipe: training seed 1'
   paper:
     team_reward: -2563.1
     failure: 0.045
@@ -153,6 +165,18 @@ rows:
   experiment: ct_msg_directed_obstacles_dueling_progress
   algo: message_ddqn
   agent: results/trained_agents/message_ddqn/ct_msg_directed_obstacles_dueling_progress_1/best_model.zip
+- row: '6. 2 obstacles, DDQN + horizon + recipe, directed (right) messages: training seed 1'
+  curve_label: 'directed messages, seed 1'
+  experiment: ct_msg_directed_obstacles_dueling_progress
+  algo: message_ddqn
+  agent: results/trained_agents/message_ddqn/ct_msg_directed_obstacles_dueling_progress_2/best_model.zip
+- row: '6. 2 obstacles, DDQN + horizon + recipe, directed (right) messages: 2 training seeds'
+  experiment: ct_msg_directed_obstacles_dueling_progress
+  algo: message_ddqn
+  agent: results/trained_agents/message_ddqn/ct_msg_directed_obstacles_dueling_progress_1/best_model.zip
+  pool:
+  - '6. 2 obstacles, DDQN + horizon + recipe, directed (right) messages'
+  - '6. 2 obstacles, DDQN + horizon + recipe, directed (right) messages: training seed 1'
   paper:
     team_reward: -2496.3
     failure: 0.033
@@ -163,6 +187,18 @@ rows:
   experiment: ct_msg_undirected_obstacles_dueling_progress
   algo: message_ddqn
   agent: results/trained_agents/message_ddqn/ct_msg_undirected_obstacles_dueling_progress_1/best_model.zip
+- row: '7. 2 obstacles, DDQN + horizon + recipe, undirected (neighbour) messages: training seed 1'
+  curve_label: 'undirected messages, seed 1'
+  experiment: ct_msg_undirected_obstacles_dueling_progress
+  algo: message_ddqn
+  agent: results/trained_agents/message_ddqn/ct_msg_undirected_obstacles_dueling_progress_2/best_model.zip
+- row: '7. 2 obstacles, DDQN + horizon + recipe, undirected (neighbour) messages: 2 training seeds'
+  experiment: ct_msg_undirected_obstacles_dueling_progress
+  algo: message_ddqn
+  agent: results/trained_agents/message_ddqn/ct_msg_undirected_obstacles_dueling_progress_1/best_model.zip
+  pool:
+  - '7. 2 obstacles, DDQN + horizon + recipe, undirected (neighbour) messages'
+  - '7. 2 obstacles, DDQN + horizon + recipe, undirected (neighbour) messages: training seed 1'
   paper:
     team_reward: -3786.1
     failure: 0.054
@@ -238,30 +274,30 @@ claims:
   metric: entered_v_arrivals
   a: '8. non-convex, DDQN + recipe: 3 training seeds'
   holds_if: a <= 0.1
-- claim: horizon learning does not help (2 obstacles; one training seed against 3)
+- claim: horizon learning does not help (2 obstacles; 2 training seeds against 3)
   metric: failure
-  a: '5. 2 obstacles, DDQN + horizon + recipe'
+  a: '5. 2 obstacles, DDQN + horizon + recipe: 2 training seeds'
   b: '4. 2 obstacles, DDQN + recipe: 3 training seeds'
   holds_if: a not better than b
-- claim: directed messages do not help (2 obstacles; one training seed each)
+- claim: directed messages do not help (2 obstacles; 2 training seeds against 2)
   metric: failure
-  a: '6. 2 obstacles, DDQN + horizon + recipe, directed (right) messages'
-  b: '5. 2 obstacles, DDQN + horizon + recipe'
+  a: '6. 2 obstacles, DDQN + horizon + recipe, directed (right) messages: 2 training seeds'
+  b: '5. 2 obstacles, DDQN + horizon + recipe: 2 training seeds'
   holds_if: a not better than b
-- claim: directed messages do not help (2 obstacles, the team reward; one training seed each)
+- claim: directed messages do not help (2 obstacles, the team reward; 2 training seeds against 2)
   metric: team_reward
-  a: '6. 2 obstacles, DDQN + horizon + recipe, directed (right) messages'
-  b: '5. 2 obstacles, DDQN + horizon + recipe'
+  a: '6. 2 obstacles, DDQN + horizon + recipe, directed (right) messages: 2 training seeds'
+  b: '5. 2 obstacles, DDQN + horizon + recipe: 2 training seeds'
   holds_if: a not better than b
-- claim: undirected messages do not help (2 obstacles; one training seed each)
+- claim: undirected messages do not help (2 obstacles; 2 training seeds against 2)
   metric: failure
-  a: '7. 2 obstacles, DDQN + horizon + recipe, undirected (neighbour) messages'
-  b: '5. 2 obstacles, DDQN + horizon + recipe'
+  a: '7. 2 obstacles, DDQN + horizon + recipe, undirected (neighbour) messages: 2 training seeds'
+  b: '5. 2 obstacles, DDQN + horizon + recipe: 2 training seeds'
   holds_if: a not better than b
-- claim: undirected messages do not help (2 obstacles, the team reward; one training seed each)
+- claim: undirected messages do not help (2 obstacles, the team reward; 2 training seeds against 2)
   metric: team_reward
-  a: '7. 2 obstacles, DDQN + horizon + recipe, undirected (neighbour) messages'
-  b: '5. 2 obstacles, DDQN + horizon + recipe'
+  a: '7. 2 obstacles, DDQN + horizon + recipe, undirected (neighbour) messages: 2 training seeds'
+  b: '5. 2 obstacles, DDQN + horizon + recipe: 2 training seeds'
   holds_if: a not better than b
 notes: >-
   Issue 15's recipe for the transport learners, found by diagnosis (zoo_configs/ddqn.yml
@@ -319,9 +355,12 @@ notes: >-
   obstacles is checked on one DQN training with the recipe (seed 0, 1130 s), so it
   says what one run does. Rows 5-7 with the recipe (2 obstacles: horizon learning, then
   directed and undirected messages; MessageDDQN with the dueling network, one V and each
-  head's advantages centred) have one training seed each so far (seed 0; 3215, 3664 and
-  3728 s beside four to six other processes), so their claims say what one run of each
-  does, not a comparison across seeds. Training arrivals by tenths: horizon 0, 5, 13, 30,
-  33, 41, 54, 65, 83, 89%; directed messages 0% in every tenth (the team's reward a tick
-  rising from -1.96 to -1.29: it carries towards the goal and never arrives); undirected
-  messages 0, 18, 9, 55, 55, 30, 34, 38, 54, 48%.
+  head's advantages centred) have two training seeds each so far (of the 3 a claim needs; seeds 0 and 1:
+  3215 / 4374, 3664 / 4368 and 3728 / 4330 s beside four to six other processes), so
+  their claims compare 2 runs against 2. Training arrivals by tenths, seed 0 then seed 1:
+  horizon 0, 5, 13, 30, 33, 41, 54, 65, 83, 89% and 0, 4, 7, 7, 0, 4, 4, 11, 16, 24%;
+  directed messages 0% in every tenth (the team's reward a tick rising from -1.96 to
+  -1.29: it carries towards the goal and never arrives) and 0% in tenths 1-7, then 24,
+  44, 38%; undirected messages 0, 18, 9, 55, 55, 30, 34, 38, 54, 48% and 0% in every
+  tenth. Which message row learns to carry swaps between the seeds: a seed lottery as
+  far as measured.
