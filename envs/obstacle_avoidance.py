@@ -456,6 +456,14 @@ class ObstacleAvoidanceGoalEnv(ObstacleAvoidanceEnv):
         d = math.hypot(*(self.goal - achieved))
         return reward, ("success" if d < self.params.d_th else None)
 
+    def _reached_and_collided(self, achieved_goal, desired_goal, info):
+        """Per batch entry: the goal within d_th, and the info's collision flag."""
+        gap = np.asarray(achieved_goal, dtype=float) - np.asarray(desired_goal, dtype=float)
+        d = np.linalg.norm(gap, axis=-1)
+        infos = np.ravel([info] if isinstance(info, dict) else info)
+        collided = np.array([i.get("collision", False) for i in infos], dtype=bool).reshape(d.shape)
+        return d < self.params.d_th, collided
+
     def compute_reward(self, achieved_goal, desired_goal, info) -> np.ndarray | float:
         """0 within d_th of the goal, -1 otherwise, -c_collision on a collision; batched.
 
@@ -463,13 +471,8 @@ class ObstacleAvoidanceGoalEnv(ObstacleAvoidanceEnv):
         :param desired_goal: goals, the same shape [m].
         :param info: the step's info dict, or one per batch entry (HER passes an array).
         """
-        gap = np.asarray(achieved_goal, dtype=float) - np.asarray(desired_goal, dtype=float)
-        d = np.linalg.norm(gap, axis=-1)
-        infos = np.ravel([info] if isinstance(info, dict) else info)
-        collided = np.array([i.get("collision", False) for i in infos], dtype=bool).reshape(d.shape)
-        reward = np.where(
-            collided, -self.params.c_collision, np.where(d < self.params.d_th, 0.0, -1.0)
-        )
+        reached, collided = self._reached_and_collided(achieved_goal, desired_goal, info)
+        reward = np.where(collided, -self.params.c_collision, np.where(reached, 0.0, -1.0))
         return reward.astype(np.float32) if reward.ndim else float(reward)
 
     def compute_terminated(self, achieved_goal, desired_goal, info) -> np.ndarray | bool:
@@ -480,11 +483,8 @@ class ObstacleAvoidanceGoalEnv(ObstacleAvoidanceEnv):
         :param desired_goal: goals, the same shape [m].
         :param info: the step's info dict, or one per batch entry.
         """
-        gap = np.asarray(achieved_goal, dtype=float) - np.asarray(desired_goal, dtype=float)
-        d = np.linalg.norm(gap, axis=-1)
-        infos = np.ravel([info] if isinstance(info, dict) else info)
-        collided = np.array([i.get("collision", False) for i in infos], dtype=bool).reshape(d.shape)
-        ended = (d < self.params.d_th) | (collided & (self.params.collision == "end"))
+        reached, collided = self._reached_and_collided(achieved_goal, desired_goal, info)
+        ended = reached | (collided & (self.params.collision == "end"))
         return ended if ended.ndim else bool(ended)
 
 
