@@ -23,6 +23,18 @@ def next_run_dir(folder: Path, algo: str, exp: str) -> Path:
     return parent / f"{exp}_{max(runs, default=0) + 1}"
 
 
+def make_run_dir(folder: Path, algo: str, exp: str) -> Path:
+    """Create and return :func:`next_run_dir`'s folder; runs started at the same moment
+    each get their own (a folder made by another run meanwhile moves this one up)."""
+    while True:
+        run_dir = next_run_dir(folder, algo, exp)
+        try:
+            run_dir.mkdir(parents=True)
+        except FileExistsError:
+            continue
+        return run_dir
+
+
 def write_text_atomic(path: Path, text: str) -> None:
     """Write text through a temporary file and a rename, so a crash leaves the old file whole."""
     path.parent.mkdir(parents=True, exist_ok=True)

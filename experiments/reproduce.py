@@ -8,11 +8,13 @@ it evaluates every row's shipped agent on its test episodes, in worker processes
 writes ``<out>/<folder>/<table>.md`` and ``.csv`` (:mod:`experiments.table_writers`), a
 trajectory figure per row ``<out>/figures/<table>_<row key>_trajectories.png`` and the
 spec's training curves. A ``pool`` row summarises earlier rows' episodes together,
-evaluating nothing again. Every spec is checked before anything is evaluated or
-written. Everything is seeded: two runs write identical files.
+evaluating nothing again, and rows of any tables that would play the same episodes with
+the same agent play them once (:func:`evaluation_key`). Every spec is checked before
+anything is evaluated or written. Everything is seeded: two runs write identical files.
 """
 
 import argparse
+import json
 import os
 import sys
 import time
@@ -136,21 +138,44 @@ def training_curves(spec: TableSpec, results: list[RowResult], out: Path) -> lis
     return written
 
 
+def evaluation_key(spec: TableSpec, row: RowSpec, count: int, max_steps: int | None) -> str:
+    """What a row's test episodes depend on: rows of any table with the same key play the
+    same episodes (e.g. Table I's agents in a table of tries), so they are played once."""
+    exp = row_experiment(row, max_steps)
+    return json.dumps(
+        [row.algo, row.agent, exp.env_id, exp.env_kwargs, exp.normalize is not None,
+         min(row.n_episodes or count, count), row.deterministic, spec.n_parallel],
+        sort_keys=True, default=str,
+    )  # fmt: skip
+
+
 def _row_job(
-    spec: TableSpec, row: RowSpec, count: int, out: str, max_steps: int | None
-) -> tuple[RowResult, list[Path], float]:
-    """One row in a worker process: its evaluation, its trajectory figure and its seconds. The
-    experiment is left out of the result (schedules do not pickle); the caller re-reads it."""
+    rows: list[tuple[TableSpec, RowSpec]], count: int, out: str, max_steps: int | None
+) -> tuple[list[RowResult], list[Path], float]:
+    """Rows of one :func:`evaluation_key` in a worker process: the first one's evaluation,
+    summarized for each row with its table's metrics, each row's trajectory figure and
+    the seconds. The experiment is left out of the results (schedules do not pickle); the
+    caller re-reads it."""
     start = time.perf_counter()
+    (spec, row), *others = rows
     res, model, normalizer = evaluate_row(row, spec.metrics, count, spec.n_parallel, max_steps)
-    figures = row_trajectories(spec, res, model, normalizer, Path(out))
-    res.exp = None
+    results = [res]
+    for other_spec, other in others:
+        summaries = {m: summarize(res.exp.env_id, m, res.episodes) for m in other_spec.metrics}
+        results.append(RowResult(other, res.exp, summaries, res.n_episodes, res.train_info,
+                                 res.episodes))  # fmt: skip
+    figures = []
+    for (row_spec, _), row_res in zip(rows, results, strict=True):
+        figures += row_trajectories(row_spec, row_res, model, normalizer, Path(out))
+    for row_res in results:
+        row_res.exp = None
     seconds = time.perf_counter() - start
+    shared = f" (also for {', '.join(s.table for s, _ in others)})" if others else ""
     print(
-        f"{spec.table}: {row.row}: {res.n_episodes} episodes in {seconds:.0f} s",
+        f"{spec.table}: {row.row}: {res.n_episodes} episodes in {seconds:.0f} s{shared}",
         file=sys.stderr, flush=True,
     )  # fmt: skip
-    return res, figures, seconds
+    return results, figures, seconds
 
 
 def reproduce(
@@ -174,12 +199,12 @@ def reproduce(
     specs = load_specs(names)
     for spec in specs:  # every spec is checked before anything is evaluated or written
         check_spec(spec)
-    tasks = [
-        (k, j, min(n_episodes, spec.n_episodes or n_episodes))
-        for k, spec in enumerate(specs)
-        for j, row in enumerate(spec.rows)
-        if not row.pool
-    ]
+    groups: dict[str, list[tuple[int, int]]] = {}
+    for k, spec in enumerate(specs):
+        count = min(n_episodes, spec.n_episodes or n_episodes)
+        for j, row in enumerate(spec.rows):
+            if not row.pool:
+                groups.setdefault(evaluation_key(spec, row, count, max_steps), []).append((k, j))
     done: dict[tuple[int, int], RowResult] = {}
     written: list[Path] = []
     with (
@@ -188,17 +213,20 @@ def reproduce(
         else nullcontext() as pool
     ):
         submit = pool.submit if pool else lambda f, *a: _Done(f(*a))
-        futures = {
-            (k, j): submit(_row_job, specs[k], specs[k].rows[j], count, str(out), max_steps)
-            for k, j, count in tasks
-        }
+        futures = {}
+        for keys in groups.values():
+            k = keys[0][0]
+            count = min(n_episodes, specs[k].n_episodes or n_episodes)
+            rows = [(specs[k2], specs[k2].rows[j2]) for k2, j2 in keys]
+            futures[tuple(keys)] = submit(_row_job, rows, count, str(out), max_steps)
         row_seconds = dict.fromkeys(range(len(specs)), 0.0)
-        for key, future in futures.items():
-            res, figures, seconds = future.result()
-            res.exp = row_experiment(res.spec, max_steps)
-            done[key] = res
+        for keys, future in futures.items():
+            results, figures, seconds = future.result()
+            for key, res in zip(keys, results, strict=True):
+                res.exp = row_experiment(res.spec, max_steps)
+                done[key] = res
             written += figures
-            row_seconds[key[0]] += seconds
+            row_seconds[keys[0][0]] += seconds
     for k, seconds in row_seconds.items():  # where a run's time goes, table by table
         print(f"{specs[k].table}: its rows took {seconds:.0f} s in all", file=sys.stderr)
     for k, spec in enumerate(specs):

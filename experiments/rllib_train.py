@@ -36,7 +36,7 @@ import torch
 
 import envs
 from experiments import cli
-from experiments.agents import next_run_dir, write_yaml_atomic
+from experiments.agents import make_run_dir, write_yaml_atomic
 from experiments.config import ConfigError, get_experiment, with_overrides
 from experiments.evaluate import run_episodes
 
@@ -225,7 +225,7 @@ def main(argv: list[str] | None = None) -> int:
         )
     algo = config.build_algo()
     budget = exp.n_timesteps if args.n_timesteps < 0 else args.n_timesteps
-    run_dir = next_run_dir(Path(args.folder), "ppo", exp.name)
+    run_dir = make_run_dir(Path(args.folder), "ppo", exp.name)
     iteration, steps, result = 0, 0, {}
     start = time.perf_counter()
     while (args.iterations and iteration < args.iterations) or (

@@ -24,7 +24,7 @@ from stable_baselines3.common.vec_env import VecNormalize
 from experiments import cli
 from experiments.agents import (
     load_model,
-    next_run_dir,
+    make_run_dir,
     normalizer_path,
     save_model_atomic,
     save_normalizer_atomic,
@@ -90,8 +90,7 @@ def train(args: argparse.Namespace) -> Path:
     n_timesteps = exp.n_timesteps if args.n_timesteps < 0 else args.n_timesteps
     if args.trained_agent and not Path(args.trained_agent).is_file():
         raise FileNotFoundError(f"no trained agent at {args.trained_agent}")
-    run_dir = next_run_dir(Path(args.folder), args.algo, exp.name)
-    run_dir.mkdir(parents=True)
+    run_dir = make_run_dir(Path(args.folder), args.algo, exp.name)
     params_dir = run_dir / exp.name
     write_yaml_atomic(params_dir / "config.yml", {**exp.raw, "n_timesteps": n_timesteps})
     write_yaml_atomic(params_dir / "args.yml", vars(args))

@@ -3,8 +3,8 @@ import pytest
 import yaml
 
 import envs
-from experiments import train
-from experiments.agents import load_model, next_run_dir
+from experiments import agents, train
+from experiments.agents import load_model, make_run_dir, next_run_dir
 from experiments.paths import ROOT
 
 EXP = ["--env", "nav_circle1_empty", "--no-progress", "-v", "0", "--eval-freq", "-1"]
@@ -71,6 +71,23 @@ def test_resume_continues_the_step_count(run_dir, tmp_path):
     info = yaml.safe_load((tmp_path / "ppo" / "nav_circle1_empty_1" / "train_info.yml").read_text())
     assert info["n_timesteps"] > 2560  # the first run's rollout plus at least one more
     assert next_run_dir(tmp_path, "ppo", "nav_circle1_empty").name == "nav_circle1_empty_2"
+
+
+def test_a_run_folder_taken_meanwhile_by_another_run_moves_the_new_one_up(tmp_path, monkeypatch):
+    """Two trainings started at once both see _1 free; the one that loses the race takes _2."""
+    free = next_run_dir(tmp_path, "dqn", "ct_dqn")
+    calls = []
+
+    def racing(folder, algo, exp):
+        calls.append(1)
+        if len(calls) == 1:
+            free.mkdir(parents=True)  # the other run, between the look and the mkdir
+            return free
+        return next_run_dir(folder, algo, exp)
+
+    monkeypatch.setattr(agents, "next_run_dir", racing)
+    assert make_run_dir(tmp_path, "dqn", "ct_dqn").name == "ct_dqn_2"
+    assert len(calls) == 2
 
 
 def test_corrupt_model_gives_a_clear_error(tmp_path):

@@ -93,6 +93,26 @@ def test_reproduce_is_deterministic_in_one_process_or_several(tiny_tables, tmp_p
             assert a == (tmp_path / "tables" / f"{table}{suffix}").read_bytes()
 
 
+def test_rows_of_two_tables_with_one_evaluation_play_it_once_and_write_the_same(
+    tiny_tables, tmp_path
+):
+    """optuna_fig6_1 shares two rows (agent, env, episodes) with table_6_2: in the tiny
+    tables they were played once for both, and the table alone writes the same bytes."""
+    specs = {s.table: s for s in load_specs(["optuna_fig6_1", "table_6_2"])}
+    keys = {
+        table: {reproduce.evaluation_key(spec, row, 2, SMOKE_STEPS) for row in spec.rows}
+        for table, spec in specs.items()
+    }
+    assert len(keys["optuna_fig6_1"] & keys["table_6_2"]) == 2
+    assert len(keys["table_6_2"]) == len([r for r in specs["table_6_2"].rows if not r.pool])
+    out = ["--n-episodes", "2", "--out", str(tmp_path), "--tables", "optuna_fig6_1", "-j", "1",
+           "--max-steps", str(SMOKE_STEPS)]  # fmt: skip
+    assert reproduce.main(out) == 0
+    for suffix in (".csv", ".md"):
+        a = (tiny_tables / "optuna" / f"optuna_fig6_1{suffix}").read_bytes()
+        assert a == (tmp_path / "optuna" / f"optuna_fig6_1{suffix}").read_bytes()
+
+
 def test_the_smoke_cap_ends_every_episode_and_the_tables_say_so(tiny_tables):
     row = load_specs(["seed002_recipe"])[0].rows[0]  # the env's own limit: 4500 ticks
     res, _, _ = reproduce.evaluate_row(row, ["team_reward"], 2, 2, max_steps=40)

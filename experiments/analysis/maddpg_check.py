@@ -28,7 +28,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from experiments.agents import next_run_dir, save_model_atomic, write_text_atomic, write_yaml_atomic
+from experiments.agents import make_run_dir, save_model_atomic, write_text_atomic, write_yaml_atomic
 from experiments.algos.maddpg import MADDPG
 from experiments.evaluate import torch_threads
 from experiments.paths import ROOT
@@ -86,8 +86,7 @@ def evaluate(policy, episodes: int, seed: int) -> dict:
 
 def train(n_timesteps: int, folder: Path, seed: int) -> Path:
     """MADDPG with the paper's settings (64-64, gamma 0.95, tau 0.01, batch 1024), Adam 1e-3."""
-    run_dir = next_run_dir(folder, "maddpg", "simple_spread")
-    run_dir.mkdir(parents=True)
+    run_dir = make_run_dir(folder, "maddpg", "simple_spread")
     venv = share_parameters(make_env(), n_envs=8, seed=seed, monitor_dir=run_dir)
     model = MADDPG("MlpPolicy", venv, n_agents=3, learning_rate=1e-3, buffer_size=500_000,
                    learning_starts=10_000, batch_size=1024, gamma=0.95, tau=0.01,
