@@ -31,3 +31,10 @@ oa_sac_her_fixed: &oa_sac_her
 oa_sac_her_random:
   <<: *oa_sac_her
   env_kwargs: {pairs: random}
+
+# The next try (one change): the discount 0.98, whose horizon of about 50 steps (2.5 s) is
+# what the env's default collision cost of 50 is scaled to (1 / (1 - gamma): crashing costs
+# what never arriving costs; envs/obstacle_avoidance.py).
+oa_sac_her_fixed_g98:
+  <<: *oa_sac_her
+  gamma: 0.98
