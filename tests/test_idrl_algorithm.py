@@ -147,6 +147,14 @@ def test_held_switches_are_changes_that_last():
     assert switches({"a": pick.tolist(), "b": [1, 1]}, held=4) == 1
 
 
+def test_reversals_count_changes_straight_back_to_the_target_before():
+    from experiments.analysis.idrl_switching import reversals
+
+    assert reversals({"a": [0, 0, 1, 0, 0, 2, 0], "b": [1, 2, 1, 2]}) == 2 + 2
+    assert reversals({"a": [0, 1, 2, 0, 1, 2]}) == 0
+    assert reversals({"a": [0]}) == 0
+
+
 def test_a_linear_learning_rate_schedule_decays_every_optimizer():
     from stable_baselines3.common.utils import LinearSchedule
 

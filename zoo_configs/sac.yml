@@ -34,7 +34,12 @@ oa_sac_her_random:
 
 # The next try (one change): the discount 0.98, whose horizon of about 50 steps (2.5 s) is
 # what the env's default collision cost of 50 is scaled to (1 / (1 - gamma): crashing costs
-# what never arriving costs; envs/obstacle_avoidance.py).
+# what never arriving costs; envs/obstacle_avoidance.py). Result (seed 0, a chunk of 1e5
+# agent-steps, 2685 s beside four trainings, -n 100000 --eval-freq 20000): no better. Its
+# evaluations at 20k-100k (20 episodes each) arrive in 0 episodes, their mean length 362,
+# 184, 224, 152, 321 steps; training success at most 1% over any 100 episodes, episodes 106
+# to 173 steps on average by fifths (it crashes sooner than gamma 0.95's run at 100k). Not
+# shipped; the HER targets stay unmet for SAC.
 oa_sac_her_fixed_g98:
   <<: *oa_sac_her
   gamma: 0.98

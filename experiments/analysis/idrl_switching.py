@@ -1,14 +1,17 @@
 """IDRL and DDPG on the same seeded episode: IDRL's robots switching targets (seed 000).
 
-    python -m experiments.analysis.idrl_switching  # results/figures/seed000_idrl_switching.png
+    python -m experiments.analysis.idrl_switching
+    # results/figures/seed000_idrl_switching.png, results/tables/seed000_idrl_switching.md
 
 The shipped IDRL agent plays the first test episode (seeds from ``TEST_SEED`` on) in which
 one of its robots changes its chosen target and keeps the new one for 10 steps or more;
 the target-selection network's choice is read at every step (``IDRLPolicy.act``), each
 robot's path is drawn in the colour of the target it was heading for, a ring where a
 held switch happened (the choice also flickers between near-equal targets; the title
-counts every change). The DDPG
-agent, whose targets are assigned at random in advance, plays the same seed beside it.
+counts every change). IDRL trained with a cost for changing its announced target
+(``idrl_small_switch``, issue 16) and the DDPG agent, whose targets are assigned at random
+in advance, play the same seed beside it. The table counts the two IDRL agents' changes
+of target over the first ``--count`` test episodes: before and after the switch cost.
 """
 
 import argparse
@@ -20,7 +23,7 @@ import numpy as np
 import torch as th
 
 import envs
-from experiments.agents import load_agent
+from experiments.agents import load_agent, write_text_atomic
 from experiments.config import get_experiment
 from experiments.evaluate import TEST_SEED, torch_threads
 from experiments.figures import _draw_scene, save_figure_atomic
@@ -28,6 +31,7 @@ from experiments.paths import ROOT
 
 IDRL_AGENT = "results/trained_agents/idrl/idrl_small_1/idrl_small.zip"
 DDPG_AGENT = "results/trained_agents/ddpg/idrl_ddpg_small_1/idrl_ddpg_small.zip"
+SWITCH_AGENT = "results/trained_agents/idrl/idrl_small_switch_1/idrl_small_switch.zip"
 TARGET_COLOURS = ["tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple"]
 
 
@@ -67,16 +71,61 @@ def switches(chosen: dict[str, list[int]], held: int = 1) -> int:
     return sum(len(switch_steps(np.asarray(c), held)) for c in chosen.values())
 
 
+def reversals(chosen: dict[str, list[int]]) -> int:
+    """Changes of target straight back to the one before (A-B-A), summed over the robots."""
+    total = 0
+    for c in chosen.values():
+        runs = np.asarray(c)[np.flatnonzero(np.diff(c, prepend=-1))]  # one entry a run
+        total += int(np.sum(runs[2:] == runs[:-2]))
+    return total
+
+
+def choice_counts(model, env_kwargs: dict, seeds: range) -> dict[str, float]:
+    """Per test episode, means over ``seeds``: changes of target (all robots), A-B-A
+    reversals among them, switches held 10+ steps, and the arrival rate."""
+    rows = []
+    for seed in seeds:
+        finals, chosen, _ = play(model, env_kwargs, seed, True)
+        info = next(iter(finals.values()))
+        rows.append((switches(chosen), reversals(chosen), switches(chosen, HELD),
+                     info["arrival_rate"], info["steps"]))  # fmt: skip
+    mean = np.mean(rows, axis=0)
+    return dict(zip(["changes", "reversals", "held", "arrival", "steps"], mean, strict=True))
+
+
+def counts_table(counts: dict[str, dict[str, float]], seeds: range) -> str:
+    lines = [
+        "# Seed 000: how often IDRL changes its chosen target, before and after a switch cost",
+        "",
+        "Written by `make reproduce-table` (`python -m experiments.analysis.idrl_switching`): "
+        f"means over the {len(seeds)} test episodes {seeds.start}...{seeds.stop - 1} (U(1, 2) m"
+        ", 3 robots), the target-selection network's greedy choice read at every step; a "
+        f"change counts each robot's every change, a reversal one straight back to the target "
+        f"before (A-B-A), a held switch one kept {HELD}+ steps.",
+        "",
+        "| agent | changes of target | of them A-B-A | held switches | steps | arrival |",
+        "|---|---|---|---|---|---|",
+    ]
+    for name, c in counts.items():
+        lines.append(f"| {name} | {c['changes']:.1f} | {c['reversals']:.1f} | {c['held']:.2f} "
+                     f"| {c['steps']:.0f} | {c['arrival']:.3f} |")  # fmt: skip
+    return "\n".join(lines) + "\n"
+
+
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     p.add_argument("--search", type=int, default=50, help="test seeds searched for a switch")
     p.add_argument("--out", default=str(ROOT / "results"), help="results folder")
     p.add_argument("--ddpg", default=DDPG_AGENT, help="the DDPG agent beside IDRL")
+    p.add_argument("--switch", default=SWITCH_AGENT, help="IDRL trained with a switch cost")
+    p.add_argument("--count", type=int, default=50, help="test episodes the table counts over")
     args = p.parse_args(argv)
     exp = get_experiment("idrl", "idrl_small")
+    switch_exp = get_experiment("idrl", "idrl_small_switch")
+    ddpg_exp = get_experiment("ddpg", "idrl_ddpg_small")
     try:
         idrl, _ = load_agent("idrl", ROOT / IDRL_AGENT, False, exp.env_id, exp.env_kwargs)
-        ddpg_exp = get_experiment("ddpg", "idrl_ddpg_small")
+        costly, _ = load_agent("idrl", ROOT / args.switch, False, exp.env_id, switch_exp.env_kwargs)
         ddpg, _ = load_agent("ddpg", ROOT / args.ddpg, False, exp.env_id, ddpg_exp.env_kwargs)
     except (ValueError, FileNotFoundError) as exc:
         print(f"error: {exc}", file=sys.stderr)
@@ -85,9 +134,15 @@ def main(argv: list[str] | None = None) -> int:
         finals, chosen, scene = play(idrl, exp.env_kwargs, seed, True)
         if switches(chosen, HELD):
             break
+    kept, kept_chosen, kept_scene = play(costly, switch_exp.env_kwargs, seed, True)
     other, _, other_scene = play(ddpg, ddpg_exp.env_kwargs, seed, False)
-    fig, axes = plt.subplots(1, 2, figsize=(10, 5))
-    panels = ((axes[0], "IDRL", finals, chosen, scene), (axes[1], "DDPG", other, None, other_scene))
+    fig, axes = plt.subplots(1, 3, figsize=(15, 5))
+    panels = (
+        (axes[0], f"IDRL ({switches(chosen)} changes)", finals, chosen, scene),
+        (axes[1], f"IDRL, switch cost 1 ({switches(kept_chosen)} changes)", kept, kept_chosen,
+         kept_scene),
+        (axes[2], "DDPG", other, None, other_scene),
+    )  # fmt: skip
     for ax, name, robots, picks, arena in panels:
         _draw_scene(ax, arena)
         for agent, info in sorted(robots.items()):
@@ -109,9 +164,10 @@ def main(argv: list[str] | None = None) -> int:
         )  # fmt: skip
         ax.set_aspect("equal")
     fig.suptitle(
-        f"Seed {seed}: IDRL's paths coloured by the target chosen at each step; rings: the "
-        f"{switches(chosen, HELD)} switches held {HELD}+ steps\n(of {switches(chosen)} changes "
-        "in all). DDPG (grey): targets assigned at random in advance",
+        f"Seed {seed}: IDRL's paths coloured by the target chosen at each step; rings: "
+        f"switches held {HELD}+ steps ({switches(chosen, HELD)} without, "
+        f"{switches(kept_chosen, HELD)} with the switch cost)\nDDPG (grey): targets assigned "
+        "at random in advance",
         fontsize=9,
     )
     n_targets = len(scene["targets"])
@@ -122,8 +178,19 @@ def main(argv: list[str] | None = None) -> int:
     save_figure_atomic(fig, path)
     print(
         f"wrote {path}: seed {seed}, {switches(chosen)} target switches, "
-        f"{switches(chosen, HELD)} held {HELD}+ steps"
+        f"{switches(chosen, HELD)} held {HELD}+ steps; with the switch cost "
+        f"{switches(kept_chosen)}, {switches(kept_chosen, HELD)}"
     )
+    seeds = range(TEST_SEED, TEST_SEED + args.count)
+    counts = {
+        "IDRL (idrl_small)": choice_counts(idrl, exp.env_kwargs, seeds),
+        "IDRL, switch cost 1 (idrl_small_switch)": choice_counts(
+            costly, switch_exp.env_kwargs, seeds
+        ),
+    }
+    table = Path(args.out) / "tables" / "seed000_idrl_switching.md"
+    write_text_atomic(table, counts_table(counts, seeds))
+    print(f"wrote {table}")
     return 0
 
 

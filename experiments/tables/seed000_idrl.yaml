@@ -167,6 +167,11 @@ rows:
   algo: idrl
   agent: results/trained_agents/idrl/idrl_small_shared_2/idrl_small_shared.zip
   trajectories: 0
+- row: 'U(1, 2) m, beyond: IDRL with a cost of 1 for changing its announced target (issue 16)'
+  experiment: idrl_small_switch
+  algo: idrl
+  agent: results/trained_agents/idrl/idrl_small_switch_1/idrl_small_switch.zip
+  trajectories: 0
 notes: 'Two readings of the slides'' DDPG baseline. The flat one (rows "DDPG, targets assigned at
   random", zoo_configs/ddpg.yml) learns all the steering from the slides'' reward and reaches 0.097 /
   0.115 of the targets; under the per-robot episode end (a robot''s episode, and its time cost, ends at
@@ -210,4 +215,14 @@ notes: 'Two readings of the slides'' DDPG baseline. The flat one (rows "DDPG, ta
   (idrl_small_shared: the action gets a second part, the announced target, and every robot''s state holds
   the others'' last announcements; IDRL announces the target its Q network picked). Compare the 5-robot
   row with the 3-robot IDRL row for scale only: its episodes have more targets to reach in the same 60
-  s. The TD3 row trained 0.5M agent-steps, a third of the others'' budget, to fit an earlier session.'
+  s. The TD3 row trained 0.5M agent-steps, a third of the others'' budget, to fit an earlier session.
+  IDRL''s target choice flickered (issue 16: 243 changes of target in the first test episode, most
+  of them A-B-A reversals between near-equal Q values). The row ''IDRL with a cost of 1 for changing
+  its announced target'' (idrl_small_switch, beyond the slides: the env''s switch_cost, paid when a
+  robot changes its announced target while the old one is unreached, with its own last announcement
+  in its state so that the stateless Q_ts can keep a choice; training seed 0, 1.5M agent-steps,
+  3717 s beside four other trainings) changes target 50.7 times an episode against 212.7 (41.5 and
+  187.5 of them A-B-A reversals) over the first 50 test episodes, and the first test episode''s 243
+  changes fall to 29 (results/tables/seed000_idrl_switching.md and
+  results/figures/seed000_idrl_switching.png, make reproduce-table via python -m
+  experiments.analysis.idrl_switching). One training seed: no claim compares it with IDRL yet.'

@@ -138,6 +138,24 @@ rows:
   experiment: ct_dqn_obstacles_dueling_progress
   algo: dqn
   agent: results/trained_agents/dqn/ct_dqn_obstacles_dueling_progress_1/best_model.zip
+- row: 'check: 2 obstacles, DQN + recipe: training seed 1'
+  curve_label: '2 obstacles DQN, seed 1'
+  experiment: ct_dqn_obstacles_dueling_progress
+  algo: dqn
+  agent: results/trained_agents/dqn/ct_dqn_obstacles_dueling_progress_2/best_model.zip
+- row: 'check: 2 obstacles, DQN + recipe: training seed 2'
+  curve_label: '2 obstacles DQN, seed 2'
+  experiment: ct_dqn_obstacles_dueling_progress
+  algo: dqn
+  agent: results/trained_agents/dqn/ct_dqn_obstacles_dueling_progress_3/best_model.zip
+- row: 'check: 2 obstacles, DQN + recipe: 3 training seeds'
+  experiment: ct_dqn_obstacles_dueling_progress
+  algo: dqn
+  agent: results/trained_agents/dqn/ct_dqn_obstacles_dueling_progress_1/best_model.zip
+  pool:
+  - 'check: 2 obstacles, DQN + recipe (the paper: DQN fails to learn here)'
+  - 'check: 2 obstacles, DQN + recipe: training seed 1'
+  - 'check: 2 obstacles, DQN + recipe: training seed 2'
 - row: '5. 2 obstacles, DDQN + horizon + recipe'
   curve_label: '2 obstacles horizon, seed 0'
   experiment: ct_ddqn_horizon_obstacles_dueling_progress
@@ -148,13 +166,19 @@ rows:
   experiment: ct_ddqn_horizon_obstacles_dueling_progress
   algo: ddqn
   agent: results/trained_agents/ddqn/ct_ddqn_horizon_obstacles_dueling_progress_2/best_model.zip
-- row: '5. 2 obstacles, DDQN + horizon + recipe: 2 training seeds'
+- row: '5. 2 obstacles, DDQN + horizon + recipe: training seed 2'
+  curve_label: '2 obstacles horizon, seed 2'
+  experiment: ct_ddqn_horizon_obstacles_dueling_progress
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_horizon_obstacles_dueling_progress_3/best_model.zip
+- row: '5. 2 obstacles, DDQN + horizon + recipe: 3 training seeds'
   experiment: ct_ddqn_horizon_obstacles_dueling_progress
   algo: ddqn
   agent: results/trained_agents/ddqn/ct_ddqn_horizon_obstacles_dueling_progress_1/best_model.zip
   pool:
   - '5. 2 obstacles, DDQN + horizon + recipe'
   - '5. 2 obstacles, DDQN + horizon + recipe: training seed 1'
+  - '5. 2 obstacles, DDQN + horizon + recipe: training seed 2'
   paper:
     team_reward: -2563.1
     failure: 0.045
@@ -258,9 +282,9 @@ claims:
   a: '3. baseline, DDQN + horizon + recipe: 3 training seeds'
   b: '2. baseline, DDQN + recipe: 3 training seeds'
   holds_if: a not better than b
-- claim: DQN fails to learn with 2 obstacles (half of its test episodes or more fail; one training seed)
+- claim: DQN fails to learn with 2 obstacles (half of its test episodes or more fail; 3 training seeds)
   metric: failure
-  a: 'check: 2 obstacles, DQN + recipe (the paper: DQN fails to learn here)'
+  a: 'check: 2 obstacles, DQN + recipe: 3 training seeds'
   holds_if: a >= 0.5
 - claim: DDQN brings the object home past the V in most episodes (the paper's 2.7% failure)
   metric: failure
@@ -274,30 +298,30 @@ claims:
   metric: entered_v_arrivals
   a: '8. non-convex, DDQN + recipe: 3 training seeds'
   holds_if: a <= 0.1
-- claim: horizon learning does not help (2 obstacles; 2 training seeds against 3)
+- claim: horizon learning does not help (2 obstacles; 3 training seeds against 3)
   metric: failure
-  a: '5. 2 obstacles, DDQN + horizon + recipe: 2 training seeds'
+  a: '5. 2 obstacles, DDQN + horizon + recipe: 3 training seeds'
   b: '4. 2 obstacles, DDQN + recipe: 3 training seeds'
   holds_if: a not better than b
-- claim: directed messages do not help (2 obstacles; 2 training seeds against 2)
+- claim: directed messages do not help (2 obstacles; 2 training seeds against 3)
   metric: failure
   a: '6. 2 obstacles, DDQN + horizon + recipe, directed (right) messages: 2 training seeds'
-  b: '5. 2 obstacles, DDQN + horizon + recipe: 2 training seeds'
+  b: '5. 2 obstacles, DDQN + horizon + recipe: 3 training seeds'
   holds_if: a not better than b
-- claim: directed messages do not help (2 obstacles, the team reward; 2 training seeds against 2)
+- claim: directed messages do not help (2 obstacles, the team reward; 2 training seeds against 3)
   metric: team_reward
   a: '6. 2 obstacles, DDQN + horizon + recipe, directed (right) messages: 2 training seeds'
-  b: '5. 2 obstacles, DDQN + horizon + recipe: 2 training seeds'
+  b: '5. 2 obstacles, DDQN + horizon + recipe: 3 training seeds'
   holds_if: a not better than b
-- claim: undirected messages do not help (2 obstacles; 2 training seeds against 2)
+- claim: undirected messages do not help (2 obstacles; 2 training seeds against 3)
   metric: failure
   a: '7. 2 obstacles, DDQN + horizon + recipe, undirected (neighbour) messages: 2 training seeds'
-  b: '5. 2 obstacles, DDQN + horizon + recipe: 2 training seeds'
+  b: '5. 2 obstacles, DDQN + horizon + recipe: 3 training seeds'
   holds_if: a not better than b
-- claim: undirected messages do not help (2 obstacles, the team reward; 2 training seeds against 2)
+- claim: undirected messages do not help (2 obstacles, the team reward; 2 training seeds against 3)
   metric: team_reward
   a: '7. 2 obstacles, DDQN + horizon + recipe, undirected (neighbour) messages: 2 training seeds'
-  b: '5. 2 obstacles, DDQN + horizon + recipe: 2 training seeds'
+  b: '5. 2 obstacles, DDQN + horizon + recipe: 3 training seeds'
   holds_if: a not better than b
 notes: >-
   Issue 15's recipe for the transport learners, found by diagnosis (zoo_configs/ddqn.yml
@@ -352,13 +376,20 @@ notes: >-
   not help, as the paper says, and the pooled rows' gap (35.8% against 5.0%) is one
   training that never started carrying, as with seed 0 of row 4: with the recipe, 2 of the
   12 trainings here never learned to carry. The paper's claim that DQN fails with
-  obstacles is checked on one DQN training with the recipe (seed 0, 1130 s), so it
-  says what one run does. Rows 5-7 with the recipe (2 obstacles: horizon learning, then
-  directed and undirected messages; MessageDDQN with the dueling network, one V and each
-  head's advantages centred) have two training seeds each so far (of the 3 a claim needs; seeds 0 and 1:
-  3215 / 4374, 3664 / 4368 and 3728 / 4330 s beside four to six other processes), so
-  their claims compare 2 runs against 2. Training arrivals by tenths, seed 0 then seed 1:
-  horizon 0, 5, 13, 30, 33, 41, 54, 65, 83, 89% and 0, 4, 7, 7, 0, 4, 4, 11, 16, 24%;
+  obstacles is checked on 3 DQN trainings with the recipe (seeds 0, 1, 2: 1130, 3899 and
+  3067 s, the last two beside three other trainings): it does not hold. Every seed learns
+  to carry past the 2 obstacles (training arrivals in the last tenth 97%, 94%, 91%) and
+  fails 6.25%, 2.5% and 6.25% of the test episodes (pooled 5.0%, team reward -2232), where
+  the DDQN row fails 100%, 1.25% and 10%. Rows 5-7 with the recipe (2 obstacles: horizon
+  learning, then directed and undirected messages; MessageDDQN with the dueling network,
+  one V and each head's advantages centred): row 5 has 3 training seeds (0, 1, 2: 3215,
+  4374 and 4090 s beside two to six other processes), rows 6 and 7 two so far (seeds 0 and
+  1: 3664 / 4368 and 3728 / 4330 s; their seed 2 trainings were stopped at 0.8M agent-steps
+  in a session without time for them), so the message claims compare 2 runs against 3.
+  Training arrivals by tenths, seeds 0, 1, 2:
+  horizon 0, 5, 13, 30, 33, 41, 54, 65, 83, 89%; 0, 4, 7, 7, 0, 4, 4, 11, 16, 24%; and 0,
+  18, 48, 48, 86, 80, 86, 75, 84, 81% (seed 2 fails 8.75% of the test episodes, pooled
+  41.7% against row 4's 37.1%: horizon learning does not help, on 3 seeds against 3);
   directed messages 0% in every tenth (the team's reward a tick rising from -1.96 to
   -1.29: it carries towards the goal and never arrives) and 0% in tenths 1-7, then 24,
   44, 38%; undirected messages 0, 18, 9, 55, 55, 30, 34, 38, 54, 48% and 0% in every
