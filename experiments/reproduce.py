@@ -199,12 +199,13 @@ def reproduce(
     specs = load_specs(names)
     for spec in specs:  # every spec is checked before anything is evaluated or written
         check_spec(spec)
-    groups: dict[str, list[tuple[int, int]]] = {}
+    groups: dict[str, tuple[int, list[tuple[int, int]]]] = {}  # key: (episodes cap, rows)
     for k, spec in enumerate(specs):
         count = min(n_episodes, spec.n_episodes or n_episodes)
         for j, row in enumerate(spec.rows):
             if not row.pool:
-                groups.setdefault(evaluation_key(spec, row, count, max_steps), []).append((k, j))
+                key = evaluation_key(spec, row, count, max_steps)
+                groups.setdefault(key, (count, []))[1].append((k, j))
     done: dict[tuple[int, int], RowResult] = {}
     written: list[Path] = []
     with (
@@ -214,10 +215,8 @@ def reproduce(
     ):
         submit = pool.submit if pool else lambda f, *a: _Done(f(*a))
         futures = {}
-        for keys in groups.values():
-            k = keys[0][0]
-            count = min(n_episodes, specs[k].n_episodes or n_episodes)
-            rows = [(specs[k2], specs[k2].rows[j2]) for k2, j2 in keys]
+        for count, keys in groups.values():
+            rows = [(specs[k], specs[k].rows[j]) for k, j in keys]
             futures[tuple(keys)] = submit(_row_job, rows, count, str(out), max_steps)
         row_seconds = dict.fromkeys(range(len(specs)), 0.0)
         for keys, future in futures.items():
