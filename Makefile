@@ -99,7 +99,8 @@ reproduce-table: $(STAMP)
 	  $(MAKE) -s visibility ARGS="--n-episodes 100" && \
 	  $(MAKE) -s time-loss ARGS= && \
 	  $(MAKE) -s her-goals ARGS= && \
-	  $(PY) -m experiments.analysis.idrl_switching ) > $$log 2>&1 & extras=$$!; \
+	  $(PY) -m experiments.analysis.idrl_switching && \
+	  $(PY) -m experiments.analysis.idrl_factors ) > $$log 2>&1 & extras=$$!; \
 	$(PY) -m experiments.reproduce --n-episodes $(EPISODES) $(ARGS); tables=$$?; \
 	wait $$extras; extra=$$?; cat $$log; rm -f $$log; \
 	test $$tables -eq 0 -a $$extra -eq 0 && \
