@@ -194,13 +194,19 @@ rows:
   experiment: ct_msg_directed_obstacles_dueling_progress
   algo: message_ddqn
   agent: results/trained_agents/message_ddqn/ct_msg_directed_obstacles_dueling_progress_2/best_model.zip
-- row: '6. 2 obstacles, DDQN + horizon + recipe, directed (right) messages: 2 training seeds'
+- row: '6. 2 obstacles, DDQN + horizon + recipe, directed (right) messages: training seed 2'
+  curve_label: 'directed messages, seed 2'
+  experiment: ct_msg_directed_obstacles_dueling_progress
+  algo: message_ddqn
+  agent: results/trained_agents/message_ddqn/ct_msg_directed_obstacles_dueling_progress_3/best_model.zip
+- row: '6. 2 obstacles, DDQN + horizon + recipe, directed (right) messages: 3 training seeds'
   experiment: ct_msg_directed_obstacles_dueling_progress
   algo: message_ddqn
   agent: results/trained_agents/message_ddqn/ct_msg_directed_obstacles_dueling_progress_1/best_model.zip
   pool:
   - '6. 2 obstacles, DDQN + horizon + recipe, directed (right) messages'
   - '6. 2 obstacles, DDQN + horizon + recipe, directed (right) messages: training seed 1'
+  - '6. 2 obstacles, DDQN + horizon + recipe, directed (right) messages: training seed 2'
   paper:
     team_reward: -2496.3
     failure: 0.033
@@ -216,13 +222,19 @@ rows:
   experiment: ct_msg_undirected_obstacles_dueling_progress
   algo: message_ddqn
   agent: results/trained_agents/message_ddqn/ct_msg_undirected_obstacles_dueling_progress_2/best_model.zip
-- row: '7. 2 obstacles, DDQN + horizon + recipe, undirected (neighbour) messages: 2 training seeds'
+- row: '7. 2 obstacles, DDQN + horizon + recipe, undirected (neighbour) messages: training seed 2'
+  curve_label: 'undirected messages, seed 2'
+  experiment: ct_msg_undirected_obstacles_dueling_progress
+  algo: message_ddqn
+  agent: results/trained_agents/message_ddqn/ct_msg_undirected_obstacles_dueling_progress_3/best_model.zip
+- row: '7. 2 obstacles, DDQN + horizon + recipe, undirected (neighbour) messages: 3 training seeds'
   experiment: ct_msg_undirected_obstacles_dueling_progress
   algo: message_ddqn
   agent: results/trained_agents/message_ddqn/ct_msg_undirected_obstacles_dueling_progress_1/best_model.zip
   pool:
   - '7. 2 obstacles, DDQN + horizon + recipe, undirected (neighbour) messages'
   - '7. 2 obstacles, DDQN + horizon + recipe, undirected (neighbour) messages: training seed 1'
+  - '7. 2 obstacles, DDQN + horizon + recipe, undirected (neighbour) messages: training seed 2'
   paper:
     team_reward: -3786.1
     failure: 0.054
@@ -303,24 +315,24 @@ claims:
   a: '5. 2 obstacles, DDQN + horizon + recipe: 3 training seeds'
   b: '4. 2 obstacles, DDQN + recipe: 3 training seeds'
   holds_if: a not better than b
-- claim: directed messages do not help (2 obstacles; 2 training seeds against 3)
+- claim: directed messages do not help (2 obstacles; 3 training seeds against 3)
   metric: failure
-  a: '6. 2 obstacles, DDQN + horizon + recipe, directed (right) messages: 2 training seeds'
+  a: '6. 2 obstacles, DDQN + horizon + recipe, directed (right) messages: 3 training seeds'
   b: '5. 2 obstacles, DDQN + horizon + recipe: 3 training seeds'
   holds_if: a not better than b
-- claim: directed messages do not help (2 obstacles, the team reward; 2 training seeds against 3)
+- claim: directed messages do not help (2 obstacles, the team reward; 3 training seeds against 3)
   metric: team_reward
-  a: '6. 2 obstacles, DDQN + horizon + recipe, directed (right) messages: 2 training seeds'
+  a: '6. 2 obstacles, DDQN + horizon + recipe, directed (right) messages: 3 training seeds'
   b: '5. 2 obstacles, DDQN + horizon + recipe: 3 training seeds'
   holds_if: a not better than b
-- claim: undirected messages do not help (2 obstacles; 2 training seeds against 3)
+- claim: undirected messages do not help (2 obstacles; 3 training seeds against 3)
   metric: failure
-  a: '7. 2 obstacles, DDQN + horizon + recipe, undirected (neighbour) messages: 2 training seeds'
+  a: '7. 2 obstacles, DDQN + horizon + recipe, undirected (neighbour) messages: 3 training seeds'
   b: '5. 2 obstacles, DDQN + horizon + recipe: 3 training seeds'
   holds_if: a not better than b
-- claim: undirected messages do not help (2 obstacles, the team reward; 2 training seeds against 3)
+- claim: undirected messages do not help (2 obstacles, the team reward; 3 training seeds against 3)
   metric: team_reward
-  a: '7. 2 obstacles, DDQN + horizon + recipe, undirected (neighbour) messages: 2 training seeds'
+  a: '7. 2 obstacles, DDQN + horizon + recipe, undirected (neighbour) messages: 3 training seeds'
   b: '5. 2 obstacles, DDQN + horizon + recipe: 3 training seeds'
   holds_if: a not better than b
 notes: >-
@@ -383,15 +395,17 @@ notes: >-
   the DDQN row fails 100%, 1.25% and 10%. Rows 5-7 with the recipe (2 obstacles: horizon
   learning, then directed and undirected messages; MessageDDQN with the dueling network,
   one V and each head's advantages centred): row 5 has 3 training seeds (0, 1, 2: 3215,
-  4374 and 4090 s beside two to six other processes), rows 6 and 7 two so far (seeds 0 and
-  1: 3664 / 4368 and 3728 / 4330 s; their seed 2 trainings were stopped at 0.8M agent-steps
-  in a session without time for them), so the message claims compare 2 runs against 3.
+  4374 and 4090 s beside two to six other processes), rows 6 and 7 too (seeds 0, 1, 2:
+  3664 / 4368 / 2329 and 3728 / 4330 / 2307 s, the seed 2 pair beside two other
+  trainings), so the message claims compare 3 runs against 3.
   Training arrivals by tenths, seeds 0, 1, 2:
   horizon 0, 5, 13, 30, 33, 41, 54, 65, 83, 89%; 0, 4, 7, 7, 0, 4, 4, 11, 16, 24%; and 0,
   18, 48, 48, 86, 80, 86, 75, 84, 81% (seed 2 fails 8.75% of the test episodes, pooled
   41.7% against row 4's 37.1%: horizon learning does not help, on 3 seeds against 3);
   directed messages 0% in every tenth (the team's reward a tick rising from -1.96 to
-  -1.29: it carries towards the goal and never arrives) and 0% in tenths 1-7, then 24,
-  44, 38%; undirected messages 0, 18, 9, 55, 55, 30, 34, 38, 54, 48% and 0% in every
-  tenth. Which message row learns to carry swaps between the seeds: a seed lottery as
+  -1.29: it carries towards the goal and never arrives), 0% in tenths 1-7, then 24,
+  44, 38%, and 0, 4, 8, 43, 31, 39, 57, 53, 75, 67% (seed 2, which fails 41.25% of the
+  test episodes where seeds 0 and 1 fail all of them); undirected messages 0, 18, 9, 55,
+  55, 30, 34, 38, 54, 48%, 0% in every tenth, and 0% in tenths 1-8, then 7, 11% (seed 2,
+  failing every test episode). Which message row learns to carry swaps between the seeds: a seed lottery as
   far as measured.
