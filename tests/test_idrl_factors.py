@@ -64,5 +64,15 @@ def test_factors_table_has_a_line_per_crossing(idrl):
     episodes = run_episodes(CrossedAgent(idrl.policy, "nearest", "idrl"), ENV, KWARGS, 2)
     stats = {m: summarize(ENV, m, episodes) for m in ("arrival", "max_time",
              "max_time_complete", "complete", "collision")}  # fmt: skip
+    stats["ranks"] = np.array([0.5, 0.25, 0.25])
     table = factors_table({"a": {("nearest", "idrl"): stats, ("learned", "idrl"): stats}}, 2)
     assert table.count("| a | ") == 2 and "| a | nearest | idrl |" in table
+
+
+def test_choice_ranks_count_the_nearest_choice_first(idrl):
+    nearest = CrossedAgent(idrl.policy, "nearest", "straight")
+    learned = CrossedAgent(idrl.policy, "learned", "idrl")
+    run_episodes(nearest, ENV, KWARGS, 2, seed=3)
+    run_episodes(learned, ENV, KWARGS, 2, seed=3)
+    assert nearest.ranks[0] > 0 and nearest.ranks[1:].sum() == 0
+    assert learned.ranks.sum() > 0

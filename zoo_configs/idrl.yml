@@ -51,6 +51,15 @@ idrl_large_switch:
   <<: *idrl
   env_kwargs: {obstacle_size: "3-4", switch_cost: 1.0}
 
+# idrl_small_switch under the per-robot reading (issue 16; the env's episode_end, one
+# change): a robot's own episode, and its time cost, ends at a target it may claim, so
+# Q_ts is paid for a target the robot reaches before the others. Read against
+# results/tables/seed000_idrl_factors.md: the learned choice, not the steering, is where
+# IDRL loses its time to the nearest-target greedy.
+idrl_small_switch_robot:
+  <<: *idrl
+  env_kwargs: {obstacle_size: "1-2", switch_cost: 1.0, episode_end: robot}
+
 # The slides' DDPG baseline read as their convergence slide describes it, "randomly
 # allocate targets in advance; converge fast but gain less rewards than IDRL" (issue 16):
 # IDRL's straight phi and avoidance mu, each robot going for the target the env gave it

@@ -56,18 +56,24 @@ class CrossedAgent:
         if steering not in STEERINGS:
             raise ValueError(f"steering must be one of {STEERINGS}, got {steering!r}")
         self.policy, self.choice, self.steering = policy, choice, steering
+        self.ranks = np.zeros(policy.n_targets, dtype=int)
+        """How often the chosen target was the nearest free one, the second, ..., counted
+        over the robots that had two free targets or more."""
 
     def targets(self, obs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Each row's chosen target, and its (x, y) in the robot frame."""
         b, m = self.policy.n_beams, self.policy.n_targets
         rel = obs[:, b : b + 3 * m].reshape(len(obs), m, 3)
+        distance = np.where(rel[:, :, 2] > 0.5, np.inf, np.hypot(rel[:, :, 0], rel[:, :, 1]))
         if self.choice == "learned":
             with th.no_grad():
                 q = self.policy.target_q(th.as_tensor(obs, dtype=th.float32))
             target = q.argmax(dim=1).numpy()
         else:
-            reached = rel[:, :, 2] > 0.5
-            target = np.where(reached, np.inf, np.hypot(rel[:, :, 0], rel[:, :, 1])).argmin(1)
+            target = distance.argmin(1)
+        several = np.isfinite(distance).sum(1) >= 2
+        rank = (distance < distance[np.arange(len(obs)), target][:, None]).sum(1)
+        np.add.at(self.ranks, rank[several], 1)
         return target, rel[np.arange(len(obs)), target, :2]
 
     def predict(self, observation, state=None, episode_start=None, deterministic=True):
@@ -92,6 +98,7 @@ def crossed_rows(model, env_id: str, env_kwargs: dict, n_episodes: int) -> dict[
             agent = CrossedAgent(model.policy, choice, steering)
             episodes = run_episodes(agent, env_id, env_kwargs, n_episodes, TEST_SEED)
             rows[choice, steering] = {m: summarize(env_id, m, episodes) for m in METRICS}
+            rows[choice, steering]["ranks"] = agent.ranks / max(agent.ranks.sum(), 1)
     return rows
 
 
@@ -115,13 +122,19 @@ def factors_table(results: dict[str, dict], n_episodes: int) -> str:
         "(`straight`). learned x idrl is the agent itself, nearest x straight the scripted "
         "greedy. Means with 95% intervals (the seed 000 table's metrics).",
         "",
-        "| agent | choice | steering | " + " | ".join(METRICS) + " |",
-        "|" + "---|" * (3 + len(METRICS)),
+        "| agent | choice | steering | " + " | ".join(METRICS) + " | chose the nearest free |",
+        "|" + "---|" * (4 + len(METRICS)),
     ]
     for name, rows in results.items():
         for (choice, steering), stats in rows.items():
             cells = " | ".join(cell(stats[m], m) for m in METRICS)
-            lines.append(f"| {name} | {choice} | {steering} | {cells} |")
+            ranks = ", ".join(f"{100 * r:.0f}%" for r in stats["ranks"])
+            lines.append(f"| {name} | {choice} | {steering} | {cells} | {ranks} |")
+    lines += [
+        "",
+        "chose the nearest free: of the robot-steps with two free targets or more, the share "
+        "in which the chosen target was the nearest free one, the second nearest, the third.",
+    ]
     return "\n".join(lines) + "\n"
 
 
