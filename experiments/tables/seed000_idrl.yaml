@@ -31,20 +31,20 @@ curves:
   - maddpg_large
   title: 'Seed 000 convergence curves, U(3, 4) m: episode reward of a robot (mean of 50)'
 claims:
-- claim: IDRL's arrival rate is at least 16% above DDPG's, U(1, 2) m
+- claim: IDRL's arrival rate is at least 16% above DDPG's, U(1, 2) m (DDPG from 3 training seeds, IDRL from 1)
   metric: arrival
   a: 'U(1, 2) m: IDRL'
-  b: 'U(1, 2) m: DDPG, targets assigned at random'
+  b: 'U(1, 2) m: DDPG, targets assigned at random: 3 training seeds'
   holds_if: a >= 1.16 * b
 - claim: IDRL's arrival rate is at least 16% above DDPG's, U(3, 4) m
   metric: arrival
   a: 'U(3, 4) m: IDRL'
   b: 'U(3, 4) m: DDPG, targets assigned at random'
   holds_if: a >= 1.16 * b
-- claim: IDRL's maximum navigation time is at least 15% below DDPG's, U(1, 2) m
+- claim: IDRL's maximum navigation time is at least 15% below DDPG's, U(1, 2) m (DDPG from 3 training seeds, IDRL from 1)
   metric: max_time
   a: 'U(1, 2) m: IDRL'
-  b: 'U(1, 2) m: DDPG, targets assigned at random'
+  b: 'U(1, 2) m: DDPG, targets assigned at random: 3 training seeds'
   holds_if: a <= 0.85 * b
 - claim: IDRL's maximum navigation time is at least 15% below DDPG's, U(3, 4) m
   metric: max_time
@@ -83,6 +83,25 @@ rows:
   experiment: idrl_ddpg_small
   algo: ddpg
   agent: results/trained_agents/ddpg/idrl_ddpg_small_1/idrl_ddpg_small.zip
+- row: 'U(1, 2) m: DDPG, targets assigned at random: training seed 1'
+  experiment: idrl_ddpg_small
+  algo: ddpg
+  agent: results/trained_agents/ddpg/idrl_ddpg_small_2/idrl_ddpg_small.zip
+  trajectories: 0
+- row: 'U(1, 2) m: DDPG, targets assigned at random: training seed 2'
+  experiment: idrl_ddpg_small
+  algo: ddpg
+  agent: results/trained_agents/ddpg/idrl_ddpg_small_3/idrl_ddpg_small.zip
+  trajectories: 0
+- row: 'U(1, 2) m: DDPG, targets assigned at random: 3 training seeds'
+  experiment: idrl_ddpg_small
+  algo: ddpg
+  agent: results/trained_agents/ddpg/idrl_ddpg_small_1/idrl_ddpg_small.zip
+  trajectories: 0
+  pool:
+  - 'U(1, 2) m: DDPG, targets assigned at random'
+  - 'U(1, 2) m: DDPG, targets assigned at random: training seed 1'
+  - 'U(1, 2) m: DDPG, targets assigned at random: training seed 2'
   paper:
     arrival: 0.82
     max_time: 48.62
@@ -172,6 +191,16 @@ rows:
   algo: idrl
   agent: results/trained_agents/idrl/idrl_small_switch_1/idrl_small_switch.zip
   trajectories: 0
+- row: 'U(1, 2) m, beyond: IDRL with the switch cost, a robot''s episode ending at its target (issue 16)'
+  experiment: idrl_small_switch_robot
+  algo: idrl
+  agent: results/trained_agents/idrl/idrl_small_switch_robot_1/idrl_small_switch_robot.zip
+  trajectories: 0
+- row: 'U(3, 4) m, beyond: IDRL with a cost of 1 for changing its announced target (issue 16)'
+  experiment: idrl_large_switch
+  algo: idrl
+  agent: results/trained_agents/idrl/idrl_large_switch_1/idrl_large_switch.zip
+  trajectories: 0
 notes: 'Two readings of the slides'' DDPG baseline. The flat one (rows "DDPG, targets assigned at
   random", zoo_configs/ddpg.yml) learns all the steering from the slides'' reward and reaches 0.097 /
   0.115 of the targets; under the per-robot episode end (a robot''s episode, and its time cost, ends at
@@ -225,4 +254,25 @@ notes: 'Two readings of the slides'' DDPG baseline. The flat one (rows "DDPG, ta
   187.5 of them A-B-A reversals) over the first 50 test episodes, and the first test episode''s 243
   changes fall to 29 (results/tables/seed000_idrl_switching.md and
   results/figures/seed000_idrl_switching.png, make reproduce-table via python -m
-  experiments.analysis.idrl_switching). One training seed: no claim compares it with IDRL yet.'
+  experiments.analysis.idrl_switching). One training seed: no claim compares it with IDRL yet.
+  The same on U(3, 4) m (idrl_large_switch, training seed 0, 4012 s beside three other trainings)
+  is the last row. Where IDRL loses its time to the scripted greedy
+  (results/tables/seed000_idrl_factors.md, python -m experiments.analysis.idrl_factors, run by make
+  reproduce-table: the two switch-cost agents'' halves crossed with the greedy''s on 100 test episodes
+  each): with IDRL''s steering, the nearest free target reaches 0.927 / 0.923 of the targets with a
+  max time of 24.5 / 26.7 s (U(1, 2) / U(3, 4) m), Q_ts''s choice 0.957 / 0.877 in 28.6 / 35.5 s; with
+  straight steering, 0.910 / 0.897 (the greedy) and 0.900 / 0.750. So the avoidance actor mu adds
+  arrival on both sizes, and the learned target choice costs 4-9 s of the maximum time (and, on
+  U(3, 4) m, arrival): Q_ts picks the nearest free target in only 56% / 47% of the robot-steps with
+  two or more free, and the rest buys no time. IDRL beating the greedy on both arrival and time needs
+  a better target choice, not better avoidance. The switch-cost agent under the per-robot reading
+  (idrl_small_switch_robot: episode_end robot, one change; training seed 0, 5712 s beside two to four
+  other trainings) reaches fewer targets (0.855 against 0.942) later (37.1 s against 30.1 s) and
+  collides less (28.2% of its episodes against 52.2%, collision-free arrival 0.671 against 0.477):
+  with a robot''s own time cost ending at its target, Q_ts is paid for a target reached before the
+  others, and a robot parked at its target is an obstacle to the others; so for IDRL as for the flat
+  DDPG, the per-robot reading is not the one under which the slides'' numbers are reached, and the
+  team reading stays the default. The flat DDPG of U(1, 2) m from 3 training seeds (1.5M agent-steps
+  each; seeds 1 and 2 3253 and 3229 s beside three other trainings): arrival 0.097, 0.048 and 0.041,
+  so it fails on every seed, and the claims against it on U(1, 2) m compare its 3 seeds with IDRL''s
+  one.'
