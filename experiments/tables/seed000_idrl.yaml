@@ -80,15 +80,18 @@ rows:
     arrival: 0.98
     max_time: 41.34
 - row: 'U(1, 2) m: DDPG, targets assigned at random'
+  curve_label: 'idrl_ddpg_small, seed 0'
   experiment: idrl_ddpg_small
   algo: ddpg
   agent: results/trained_agents/ddpg/idrl_ddpg_small_1/idrl_ddpg_small.zip
 - row: 'U(1, 2) m: DDPG, targets assigned at random: training seed 1'
+  curve_label: 'idrl_ddpg_small, seed 1'
   experiment: idrl_ddpg_small
   algo: ddpg
   agent: results/trained_agents/ddpg/idrl_ddpg_small_2/idrl_ddpg_small.zip
   trajectories: 0
 - row: 'U(1, 2) m: DDPG, targets assigned at random: training seed 2'
+  curve_label: 'idrl_ddpg_small, seed 2'
   experiment: idrl_ddpg_small
   algo: ddpg
   agent: results/trained_agents/ddpg/idrl_ddpg_small_3/idrl_ddpg_small.zip
