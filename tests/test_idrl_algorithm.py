@@ -167,3 +167,30 @@ def test_a_linear_learning_rate_schedule_decays_every_optimizer():
     for optimizer in (p.optimizer, p.critic_optimizer, p.actor_optimizer):
         assert optimizer.param_groups[0]["lr"] < 0.3e-3  # the last update's, near the end
     venv.close()
+
+
+def test_distance_features_are_the_robots_distances_to_each_target_and_turn_free():
+    """ts_features="distances": per target the robot's own distance and the nearest other
+    robot's, times distance_gain, whatever the robot's heading."""
+    venv = make_vec_env("idrl_navigation_v0", {"max_time": 2.0}, 1, 0)
+    kwargs = {"n_targets": 3, "n_beams": B, "ts_features": "distances", "distance_gain": 2.0}
+    model = IDRL("IDRLPolicy", venv, learning_starts=20, seed=0, policy_kwargs=kwargs)
+    p = model.policy
+    obs = state([(0.3, 0.0), (0.0, 0.1), (-0.2, -0.2)], np.ones(B))
+    obs[B + 9 : B + 13] = [0.3, 0.1, -0.2, 0.0]  # the other robots: near target 0, near 2
+    features = p.ts_input(th.as_tensor(obs)[None])[0, -6:].numpy()
+    own = [0.3, 0.1, np.hypot(0.2, 0.2)]
+    nearest_other = [0.1, np.hypot(0.2, 0.1), 0.2]  # target 1: (0, .1) to (-.2, 0)
+    np.testing.assert_allclose(features, 2.0 * np.array(own + nearest_other), rtol=1e-5)
+    turn = 0.7  # the same scene seen after the robot turned: every (x, y) rotated
+    c, s = np.cos(turn), np.sin(turn)
+    turned = obs.copy()
+    for col in [B, B + 3, B + 6, B + 9, B + 11]:
+        x, y = obs[col], obs[col + 1]
+        turned[col : col + 2] = [c * x + s * y, -s * x + c * y]
+    turned_features = p.ts_input(th.as_tensor(turned)[None])[0, -6:].numpy()
+    np.testing.assert_allclose(turned_features, features, rtol=1e-5)
+    assert p.q_ts[0].in_features == obs.size + 6
+    with pytest.raises(ValueError, match="ts_features 'polar'"):
+        IDRL("IDRLPolicy", venv, policy_kwargs={**kwargs, "ts_features": "polar"})
+    venv.close()

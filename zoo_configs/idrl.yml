@@ -51,6 +51,20 @@ idrl_large_switch:
   <<: *idrl
   env_kwargs: {obstacle_size: "3-4", switch_cost: 1.0}
 
+# The switch-cost agents with one change to what Q_ts sees (issue 16; the policy's
+# ts_features): beside the state, per target the robot's own distance and the nearest
+# other robot's, in units of 10 m (distance_gain 4.24 = 42.4 m / 10 m). The state reads a
+# target 1 m away as 0.024, in the robot frame; results/tables/seed000_idrl_factors.md
+# finds Q_ts picking the nearest free target in only 56% / 47% of the steps with a choice.
+idrl_small_switch_dist: &idrl_dist
+  <<: *idrl
+  env_kwargs: {obstacle_size: "1-2", switch_cost: 1.0}
+  policy_kwargs: "dict(n_targets=3, n_beams=7, switch_distance=0.4, ts_features='distances', n_robots=3, distance_gain=4.24)"
+
+idrl_large_switch_dist:
+  <<: *idrl_dist
+  env_kwargs: {obstacle_size: "3-4", switch_cost: 1.0}
+
 # idrl_small_switch under the per-robot reading (issue 16; the env's episode_end, one
 # change): a robot's own episode, and its time cost, ends at a target it may claim, so
 # Q_ts is paid for a target the robot reaches before the others. Read against

@@ -159,7 +159,7 @@ class IDRL(OffPolicyAlgorithm):
                 data.actions[:, 2] > 0.5,
             )
             y = interlaced_target(p, data.next_observations, data.rewards, data.dones, self.gamma)
-            q = th.gather(p.q_ts(data.observations), 1, target.view(-1, 1))
+            q = th.gather(p.q_values(data.observations), 1, target.view(-1, 1))
             ts_loss = F.mse_loss(q, y)
             p.optimizer.zero_grad()
             ts_loss.backward()

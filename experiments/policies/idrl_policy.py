@@ -15,6 +15,12 @@ is within ``d_e`` in its direction (the beam nearest its bearing reads more than
 The state layout is the env's: ``n_beams`` beams / range, then per target
 ``(x, y, reached)``, then the rest.
 
+``ts_features="distances"`` (beyond the slides, issue 16) gives ``Q_ts``, beside the state,
+two rotation-invariant features per target: the robot's own distance to it and the nearest
+other robot's, times ``distance_gain``. The state divides positions by the arena's
+diagonal (42.4 m: a target 1 m away reads 0.024) and reads them in the robot frame, so the
+turn of one step rotates every input and flips the argmax (the issue's review).
+
 ``target_choice="assigned"`` is the slides' DDPG baseline read as "randomly allocate
 targets in advance" (their convergence slide): the same phi and mu, but each robot goes
 for the target the env gave it (``target_assignment="random"`` lists it first), so
@@ -33,6 +39,7 @@ from torch import nn
 CA_BEAMS = 3
 """Beams the avoidance networks see, centred on the chosen target's direction."""
 TARGET_CHOICES = ("learned", "assigned")
+TS_FEATURES = ("state", "distances")
 
 
 class IDRLPolicy(BasePolicy):
@@ -49,6 +56,12 @@ class IDRLPolicy(BasePolicy):
     :param net_arch_ca: hidden layers of the actor and of the critic.
     :param target_choice: ``"learned"`` (IDRL: argmax of ``Q_ts``) or ``"assigned"`` (the
         first target of the state, the env's random assignment; the DDPG baseline).
+    :param ts_features: what ``Q_ts`` sees: ``"state"`` (the slides') or ``"distances"``
+        (the state and, per target, the robot's and the nearest other robot's distance).
+    :param n_robots: robots in the state (their relative positions follow the targets'),
+        read under ``ts_features="distances"``.
+    :param distance_gain: the distances' factor on the state's scale (4.24 on a 30 m
+        arena reads them in units of 10 m).
     """
 
     def __init__(
@@ -62,6 +75,9 @@ class IDRLPolicy(BasePolicy):
         net_arch_ts: list[int] | None = None,
         net_arch_ca: list[int] | None = None,
         target_choice: str = "learned",
+        ts_features: str = "state",
+        n_robots: int = 3,
+        distance_gain: float = 1.0,
         optimizer_class=th.optim.Adam,
         optimizer_kwargs: dict | None = None,
     ) -> None:
@@ -72,11 +88,19 @@ class IDRLPolicy(BasePolicy):
             optimizer_kwargs=optimizer_kwargs,
             squash_output=False,
         )
-        need = n_beams + 3 * n_targets
+        need = n_beams + 3 * n_targets + (2 * (n_robots - 1) if ts_features == "distances" else 0)
         if observation_space.shape[0] < need:
             raise ValueError(
                 f"IDRLPolicy: a state of {observation_space.shape[0]} values cannot hold "
                 f"{n_beams} beams and {n_targets} targets"
+                + (f" and {n_robots - 1} other robots" if ts_features == "distances" else "")
+            )
+        if ts_features not in TS_FEATURES:
+            raise ValueError(f"IDRLPolicy: ts_features {ts_features!r} is not one of {TS_FEATURES}")
+        if n_robots < 1 or not distance_gain > 0:
+            raise ValueError(
+                f"IDRLPolicy: n_robots {n_robots} must be >= 1 and distance_gain "
+                f"{distance_gain} > 0"
             )
         if target_choice not in TARGET_CHOICES:
             raise ValueError(
@@ -84,9 +108,10 @@ class IDRLPolicy(BasePolicy):
             )
         self.n_targets, self.n_beams, self.switch_distance = n_targets, n_beams, switch_distance
         self.target_choice = target_choice
+        self.ts_features, self.n_robots, self.distance_gain = ts_features, n_robots, distance_gain
         self.net_arch_ts, self.net_arch_ca = net_arch_ts or [64, 64], net_arch_ca or [64, 64]
         ca_dim = CA_BEAMS + 3
-        obs_dim = observation_space.shape[0]
+        obs_dim = observation_space.shape[0] + (2 * n_targets if ts_features == "distances" else 0)
         self.q_ts = nn.Sequential(*create_mlp(obs_dim, n_targets, self.net_arch_ts))
         self.q_ts_target = nn.Sequential(*create_mlp(obs_dim, n_targets, self.net_arch_ts))
         self.actor = nn.Sequential(*create_mlp(ca_dim, 1, self.net_arch_ca, squash_output=True))
@@ -124,6 +149,9 @@ class IDRLPolicy(BasePolicy):
             net_arch_ts=self.net_arch_ts,
             net_arch_ca=self.net_arch_ca,
             target_choice=self.target_choice,
+            ts_features=self.ts_features,
+            n_robots=self.n_robots,
+            distance_gain=self.distance_gain,
             optimizer_class=self.optimizer_class,
             optimizer_kwargs=self.optimizer_kwargs,
             lr_schedule=self._dummy_schedule,
@@ -131,10 +159,33 @@ class IDRLPolicy(BasePolicy):
         return data
 
     # --- the state's parts ------------------------------------------------------------------
+    def ts_input(self, obs: th.Tensor) -> th.Tensor:
+        """What ``Q_ts`` sees: the state, and under ``ts_features="distances"`` per target the
+        robot's own distance to it, then per target the nearest other robot's."""
+        if self.ts_features == "state":
+            return obs
+        b, m = self.n_beams, self.n_targets
+        targets = obs[:, b : b + 3 * m].view(-1, m, 3)[:, :, :2]
+        others = obs[:, b + 3 * m : b + 3 * m + 2 * (self.n_robots - 1)].view(
+            -1, self.n_robots - 1, 2
+        )
+        own = targets.norm(dim=2)
+        if self.n_robots > 1:
+            nearest_other = (
+                (targets.unsqueeze(2) - others.unsqueeze(1)).norm(dim=3).min(dim=2).values
+            )
+        else:
+            nearest_other = th.full_like(own, 2.0)
+        return th.cat([obs, self.distance_gain * own, self.distance_gain * nearest_other], dim=1)
+
+    def q_values(self, obs: th.Tensor, net: nn.Module | None = None) -> th.Tensor:
+        """``Q_ts`` (or its target network ``net``) of every target, none masked."""
+        return (net or self.q_ts)(self.ts_input(obs))
+
     def target_q(self, obs: th.Tensor, net: nn.Module | None = None) -> th.Tensor:
         """Q_ts of every target, reached ones set to -inf (they cannot be chosen); under
         ``target_choice="assigned"`` every target but the first."""
-        q = (net or self.q_ts)(obs)
+        q = self.q_values(obs, net)
         if self.target_choice == "assigned":
             return q.masked_fill(th.arange(self.n_targets, device=q.device) > 0, -th.inf)
         reached = obs[:, self.n_beams + 2 : self.n_beams + 3 * self.n_targets : 3] > 0.5
