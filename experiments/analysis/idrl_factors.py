@@ -37,6 +37,12 @@ METRICS = ("arrival", "max_time", "max_time_complete", "complete", "collision")
 AGENTS = {  # experiment: shipped agent
     "idrl_small_switch": "results/trained_agents/idrl/idrl_small_switch_1/idrl_small_switch.zip",
     "idrl_large_switch": "results/trained_agents/idrl/idrl_large_switch_1/idrl_large_switch.zip",
+    "idrl_small_switch_dist": (
+        "results/trained_agents/idrl/idrl_small_switch_dist_1/idrl_small_switch_dist.zip"
+    ),
+    "idrl_large_switch_dist": (
+        "results/trained_agents/idrl/idrl_large_switch_dist_1/idrl_large_switch_dist.zip"
+    ),
 }
 
 

@@ -71,6 +71,26 @@ claims:
   a: 'U(3, 4) m: IDRL'
   b: 'U(3, 4) m: DDPG as the slides'' convergence slide reads, targets allocated in advance (IDRL''s phi and mu)'
   holds_if: a <= 0.85 * b
+- claim: 'Issue 16''s target, not the slides'': IDRL (switch cost, distances; 3 training seeds) reaches at least the scripted greedy''s arrival, U(1, 2) m'
+  metric: arrival
+  a: 'U(1, 2) m, beyond: IDRL with the switch cost, Q_ts given each target''s distances (issue 16): 3 training seeds'
+  b: 'U(1, 2) m: greedy nearest free target, scripted (no learning)'
+  holds_if: a >= b
+- claim: 'Issue 16''s target, not the slides'': IDRL (switch cost, distances; 3 training seeds) has a lower maximum navigation time than the scripted greedy, U(1, 2) m'
+  metric: max_time
+  a: 'U(1, 2) m, beyond: IDRL with the switch cost, Q_ts given each target''s distances (issue 16): 3 training seeds'
+  b: 'U(1, 2) m: greedy nearest free target, scripted (no learning)'
+  holds_if: a <= b
+- claim: 'Issue 16''s target, not the slides'': IDRL (switch cost, distances; 3 training seeds) reaches at least the scripted greedy''s arrival, U(3, 4) m'
+  metric: arrival
+  a: 'U(3, 4) m, beyond: IDRL with the switch cost, Q_ts given each target''s distances (issue 16): 3 training seeds'
+  b: 'U(3, 4) m: greedy nearest free target, scripted (no learning)'
+  holds_if: a >= b
+- claim: 'Issue 16''s target, not the slides'': IDRL (switch cost, distances; 3 training seeds) has a lower maximum navigation time than the scripted greedy, U(3, 4) m'
+  metric: max_time
+  a: 'U(3, 4) m, beyond: IDRL with the switch cost, Q_ts given each target''s distances (issue 16): 3 training seeds'
+  b: 'U(3, 4) m: greedy nearest free target, scripted (no learning)'
+  holds_if: a <= b
 rows:
 - row: 'U(1, 2) m: IDRL'
   experiment: idrl_small
@@ -204,6 +224,54 @@ rows:
   algo: idrl
   agent: results/trained_agents/idrl/idrl_large_switch_1/idrl_large_switch.zip
   trajectories: 0
+- row: 'U(1, 2) m, beyond: IDRL with the switch cost, Q_ts given each target''s distances (issue 16)'
+  experiment: idrl_small_switch_dist
+  algo: idrl
+  agent: results/trained_agents/idrl/idrl_small_switch_dist_1/idrl_small_switch_dist.zip
+  trajectories: 0
+- row: 'U(1, 2) m, beyond: IDRL with the switch cost, Q_ts given each target''s distances (issue 16): training seed 1'
+  experiment: idrl_small_switch_dist
+  algo: idrl
+  agent: results/trained_agents/idrl/idrl_small_switch_dist_2/idrl_small_switch_dist.zip
+  trajectories: 0
+- row: 'U(1, 2) m, beyond: IDRL with the switch cost, Q_ts given each target''s distances (issue 16): training seed 2'
+  experiment: idrl_small_switch_dist
+  algo: idrl
+  agent: results/trained_agents/idrl/idrl_small_switch_dist_3/idrl_small_switch_dist.zip
+  trajectories: 0
+- row: 'U(1, 2) m, beyond: IDRL with the switch cost, Q_ts given each target''s distances (issue 16): 3 training seeds'
+  experiment: idrl_small_switch_dist
+  algo: idrl
+  agent: results/trained_agents/idrl/idrl_small_switch_dist_1/idrl_small_switch_dist.zip
+  trajectories: 0
+  pool:
+  - 'U(1, 2) m, beyond: IDRL with the switch cost, Q_ts given each target''s distances (issue 16)'
+  - 'U(1, 2) m, beyond: IDRL with the switch cost, Q_ts given each target''s distances (issue 16): training seed 1'
+  - 'U(1, 2) m, beyond: IDRL with the switch cost, Q_ts given each target''s distances (issue 16): training seed 2'
+- row: 'U(3, 4) m, beyond: IDRL with the switch cost, Q_ts given each target''s distances (issue 16)'
+  experiment: idrl_large_switch_dist
+  algo: idrl
+  agent: results/trained_agents/idrl/idrl_large_switch_dist_1/idrl_large_switch_dist.zip
+  trajectories: 0
+- row: 'U(3, 4) m, beyond: IDRL with the switch cost, Q_ts given each target''s distances (issue 16): training seed 1'
+  experiment: idrl_large_switch_dist
+  algo: idrl
+  agent: results/trained_agents/idrl/idrl_large_switch_dist_2/idrl_large_switch_dist.zip
+  trajectories: 0
+- row: 'U(3, 4) m, beyond: IDRL with the switch cost, Q_ts given each target''s distances (issue 16): training seed 2'
+  experiment: idrl_large_switch_dist
+  algo: idrl
+  agent: results/trained_agents/idrl/idrl_large_switch_dist_3/idrl_large_switch_dist.zip
+  trajectories: 0
+- row: 'U(3, 4) m, beyond: IDRL with the switch cost, Q_ts given each target''s distances (issue 16): 3 training seeds'
+  experiment: idrl_large_switch_dist
+  algo: idrl
+  agent: results/trained_agents/idrl/idrl_large_switch_dist_1/idrl_large_switch_dist.zip
+  trajectories: 0
+  pool:
+  - 'U(3, 4) m, beyond: IDRL with the switch cost, Q_ts given each target''s distances (issue 16)'
+  - 'U(3, 4) m, beyond: IDRL with the switch cost, Q_ts given each target''s distances (issue 16): training seed 1'
+  - 'U(3, 4) m, beyond: IDRL with the switch cost, Q_ts given each target''s distances (issue 16): training seed 2'
 notes: 'Two readings of the slides'' DDPG baseline. The flat one (rows "DDPG, targets assigned at
   random", zoo_configs/ddpg.yml) learns all the steering from the slides'' reward and reaches 0.097 /
   0.115 of the targets; under the per-robot episode end (a robot''s episode, and its time cost, ends at
