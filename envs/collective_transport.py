@@ -16,6 +16,7 @@ Per robot and tick:
   wheel speeds, object distance and angle, object-to-goal distance, 24 proximity readings
   (range 1 m, 1 = nothing seen), then the symbols received at t-1, one-hot (zeros before
   the first). Distances are divided by the arena's diagonal, angles by pi, speeds by v_max;
+  with ``goal_cos`` (beyond the paper) cos(goal angle) follows as the last component;
 - reward, shared by the team (the authors' code): ``r = -2 + cos(alpha)``, alpha the angle
   between the object's displacement this tick and its direction to the goal (a still
   object, moving less than 1e-6 m, counts cos = 0), and ``0`` on the tick of success (a
@@ -126,6 +127,10 @@ class TransportParams:
         ``shaping`` a tick. The infos' ``team_reward`` stays the paper's reward.
     :param shaping_gamma: the discount of the shaping term, per decision; set it to the
         learner's gamma, so the shaped task has the paper's optimal policies.
+    :param goal_cos: append cos(goal angle) to the observation (beyond the paper; False: the
+        paper's list). The front robot's goal angle sits at the +-pi wrap, where it flips
+        sign under the slightest turn while its role (reverse) does not; a wheel speed of
+        ``v_max cos(goal angle)`` is the scripted team's whole policy.
     """
 
     layout: str = "baseline"
@@ -142,6 +147,7 @@ class TransportParams:
     hold: int = 1
     shaping: float = 0.0
     shaping_gamma: float = 0.99997
+    goal_cos: bool = False
 
     def __post_init__(self) -> None:
         check_choice("layout", self.layout, LAYOUTS)
@@ -153,6 +159,8 @@ class TransportParams:
             "hold": (1, 100), "shaping": (0.0, 100.0), "shaping_gamma": (0.0, 1.0),
         }  # fmt: skip
         check_ranges(self, ranges, whole=("max_steps", "n_proximity", "hold"))
+        if not isinstance(self.goal_cos, bool):
+            raise ValueError(f"goal_cos must be True or False, got {self.goal_cos!r}")
 
 
 def v_pocket(centre: np.ndarray, facing: float) -> np.ndarray:
@@ -224,9 +232,11 @@ class CollectiveTransportEnv(StudyParallelEnv):
         self.n_heard = {"none": 0, "directed": 1, "undirected": 2}[p.comm]
         self.heard_at = PROXIMITY + p.n_proximity
         """Where the symbols heard start in the observation."""
-        obs_dim = self.heard_at + N_SYMBOLS * self.n_heard
+        obs_dim = self.heard_at + N_SYMBOLS * self.n_heard + p.goal_cos
         low = np.full(obs_dim, 0.0, np.float32)
         low[list(SIGNED)] = -1.0
+        if p.goal_cos:
+            low[-1] = -1.0
         self._observation_space = gymnasium.spaces.Box(low, np.ones(obs_dim, np.float32))
         self._action_space = (
             gymnasium.spaces.Discrete(9)
@@ -456,10 +466,14 @@ class CollectiveTransportEnv(StudyParallelEnv):
 
     def _observe(self, live: list[int]) -> np.ndarray:
         p = self.params
-        return observation(
+        obs = observation(
             self.assembly.poses, self.assembly.team_circles[0, :2], self.goal, self.wheels,
             self.proximity, self.heard, self.n_heard, p.v_max, p.proximity_range, self.d_norm,
         )  # fmt: skip
+        if not p.goal_cos:
+            return obs
+        goal_cos = np.cos(np.pi * obs[:, GOAL_ANGLE : GOAL_ANGLE + 1])
+        return np.concatenate([obs, goal_cos.astype(np.float32)], axis=1)
 
     # --- rendering, benchmarking -------------------------------------------------------------
     def render(self) -> np.ndarray | None:

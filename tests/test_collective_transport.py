@@ -7,6 +7,7 @@ import pytest
 
 import envs
 from envs.collective_transport import (
+    GOAL_ANGLE,
     detour_points,
     in_triangle,
     path_to_goal,
@@ -316,3 +317,31 @@ def test_in_triangle_agrees_with_barycentric_coordinates_either_orientation():
             inside = min(l1, l2, 1 - l1 - l2) >= 0
             assert in_triangle(point, tri) == inside
     assert in_triangle(triangle[0], triangle)  # a corner counts as inside
+
+
+def test_goal_cos_appends_the_cosine_of_the_goal_angle_and_leaves_the_rest_unchanged():
+    plain = envs.make("collective_transport_v0")
+    coded = envs.make("collective_transport_v0", goal_cos=True)
+    # facing the goal: the robot behind the object sees cos 1, the one in front cos -1
+    start = {"start": (-7.0, 0.0, 0.0)}
+    obs_p, _ = plain.reset(seed=3, options=start)
+    obs_c, _ = coded.reset(seed=3, options=start)
+    for _ in range(5):
+        actions = {a: FORWARD for a in plain.agents}
+        obs_p, *_ = plain.step(actions)
+        obs_c, *_ = coded.step(actions)
+    cosines = []
+    for agent in plain.agents:
+        assert obs_c[agent].shape == (obs_p[agent].shape[0] + 1,)
+        np.testing.assert_array_equal(obs_c[agent][:-1], obs_p[agent])
+        angle = math.pi * obs_p[agent][GOAL_ANGLE]
+        assert obs_c[agent][-1] == pytest.approx(math.cos(angle), abs=1e-6)
+        assert coded.observation_space(agent).contains(obs_c[agent])
+        cosines.append(obs_c[agent][-1])
+    assert max(cosines) > 0.9 and min(cosines) < -0.9
+    assert coded.observation_space("robot_0").low[-1] == -1.0
+
+
+def test_goal_cos_must_be_a_bool():
+    with pytest.raises(ValueError, match="goal_cos"):
+        envs.make("collective_transport_v0", goal_cos=1)

@@ -254,3 +254,10 @@ ct_ddqn_obstacles_dueling_progress: # Table I row 4 with the recipe (Phi: straig
 # tick); the chosen checkpoint (7.2M) moves the object 0.05 m in the 4500 ticks of test seeds
 # 1000000 and 1000001: it never learned to carry, it did not get stuck at a cylinder. Seed 0
 # is the slow one on the baseline too (3-5% arrivals in tenths 2-4, 31% in the fifth).
+
+# Issue 15, one change on the recipe: cos(goal angle) in the observation (the env's goal_cos;
+# zoo_configs/dqn.yml, ct_dqn_baseline_dueling_progress_cos, says why). Row 4's recipe learns
+# to carry on 2 training seeds of 3.
+ct_ddqn_obstacles_dueling_progress_cos:
+  <<: *ct_ddqn_dueling_progress
+  env_kwargs: {layout: obstacles, shaping: 1.0, shaping_gamma: 0.99997, goal_cos: true}

@@ -70,3 +70,11 @@ ct_dqn_baseline_dueling_progress: &ct_dqn_dueling_progress
 ct_dqn_obstacles_dueling_progress:
   <<: *ct_dqn_dueling_progress
   env_kwargs: {layout: obstacles, shaping: 1.0, shaping_gamma: 0.99997}
+
+# Issue 15, one change on the recipe: cos(goal angle) in the observation (the env's goal_cos).
+# The recipe's DQN fails 5% / 5% / 22.5% of the baseline's test episodes over 3 training seeds
+# (seed 2 still learning at 8M); the front robot's goal angle sits at the +-pi wrap, flipping
+# sign under the slightest turn while its role, reversing, does not.
+ct_dqn_baseline_dueling_progress_cos:
+  <<: *ct_dqn_dueling_progress
+  env_kwargs: {layout: baseline, shaping: 1.0, shaping_gamma: 0.99997, goal_cos: true}
