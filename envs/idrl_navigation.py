@@ -48,6 +48,10 @@ between two targets, issue 16) charges a robot in a step where its announced tar
 changes while the target it announced before is still unreached; the action then has the
 announcement as its second component, and each robot's state ends with its own last
 announcement (one-hot), so that a stateless policy can learn to keep its choice.
+``c_target`` (beyond the slides, issue 16) pays a robot on the step it reaches a target
+nobody had reached: the team's -1 a step gives every robot the same reward whichever
+target it chose, so a choice that duplicates another robot's costs the chooser nothing
+of its own.
 """
 
 import math
@@ -123,6 +127,8 @@ class IDRLParams:
         own last announcement to the state).
     :param episode_end: ``"team"`` or ``"robot"``: whose episode a reached target ends (the
         module docstring).
+    :param c_target: reward to a robot on the step it reaches a target nobody had reached
+        (0: none, the slides).
     """
 
     n_robots: int = 3
@@ -146,6 +152,7 @@ class IDRLParams:
     share_choices: bool = False
     switch_cost: float = 0.0
     episode_end: str = "team"
+    c_target: float = 0.0
 
     def __post_init__(self) -> None:
         check_choice("obstacle_size", self.obstacle_size, sorted(OBSTACLE_SIZES))
@@ -158,7 +165,7 @@ class IDRLParams:
             "robot_radius": (0.01, 5.0), "target_radius": (0.01, 5.0), "n_beams": (1, 360),
             "beam_range": (0.1, 100.0), "d_r": (0.0, 100.0), "d_e": (0.0, 100.0),
             "c1": (0.0, 1e6), "c2": (0.0, 1e6), "c3": (0.0, 1e6), "clearance": (0.0, 50.0),
-            "switch_cost": (0.0, 1e6),
+            "switch_cost": (0.0, 1e6), "c_target": (0.0, 1e6),
         }  # fmt: skip
         check_ranges(self, ranges, whole=("n_robots", "n_targets", "n_obstacles", "n_beams"))
         if self.target_assignment == "random" and self.n_targets != self.n_robots:
@@ -192,7 +199,7 @@ class IDRLNavigationEnv(StudyParallelEnv):
             {"obstacle_size": "1-2"}, {"obstacle_size": "3-4"},
             {"target_assignment": "random"}, {"share_choices": True},
             {"episode_end": "robot"}, {"episode_end": "robot", "target_assignment": "random"},
-            {"switch_cost": 1.0},
+            {"switch_cost": 1.0}, {"c_target": 10.0},
         ]  # fmt: skip
 
     def setup(self) -> None:
@@ -390,6 +397,7 @@ class IDRLNavigationEnv(StudyParallelEnv):
         self.steps += 1
         before = self.reached.copy()
         self._arrived = self._arrivals(before, moving)[live]
+        self._first = first_reachers(self.pose, self.targets, before, p.target_radius)[live]
         self.reached |= targets_reached(self.pose, self.targets, p.target_radius)
         if self.reached.any() and not np.array_equal(before, self.reached):
             self.last_arrival = self.steps * DT
@@ -399,7 +407,8 @@ class IDRLNavigationEnv(StudyParallelEnv):
 
     def _reward(self, live: list[int]) -> np.ndarray:
         """The slides' r_t (module docstring): -1 - C2 (robots within d_r) - C3 (obstacles
-        within d_r), -switch_cost for a changed announcement, +C1 when every target is reached."""
+        within d_r), -switch_cost for a changed announcement, +c_target to a robot reaching
+        a target first, +C1 when every target is reached."""
         p = self.params
         near_robots, near_obstacles = near_counts(
             self.pose,
@@ -409,6 +418,7 @@ class IDRLNavigationEnv(StudyParallelEnv):
         )
         rewards = (-1.0 - p.c2 * near_robots - p.c3 * near_obstacles)[live]
         rewards -= p.switch_cost * self._switched
+        rewards += p.c_target * self._first
         if self.reached.all():
             rewards += p.c1
         return rewards
@@ -549,6 +559,19 @@ def targets_reached(pose, targets, radius):
             if math.hypot(targets[k, 0] - pose[i, 0], targets[k, 1] - pose[i, 1]) < radius:
                 hit[k] = True
     return hit
+
+
+@njit(cache=True)
+def first_reachers(pose, targets, reached_before, radius):
+    """Robots whose centre is within ``radius`` of a target not in ``reached_before``."""
+    first = np.zeros(pose.shape[0], dtype=np.bool_)
+    for k in range(targets.shape[0]):
+        if reached_before[k]:
+            continue
+        for i in range(pose.shape[0]):
+            if math.hypot(targets[k, 0] - pose[i, 0], targets[k, 1] - pose[i, 1]) < radius:
+                first[i] = True
+    return first
 
 
 @njit(cache=True)

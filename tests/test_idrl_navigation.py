@@ -226,3 +226,20 @@ def test_leaving_a_reached_target_for_another_is_free():
     assert env.reached[0]
     _, rew, *_ = env.step({**acts, "robot_0": np.array([0.0, ANNOUNCE[1]])})
     assert rew["robot_0"] == -1.0
+
+
+def test_c_target_pays_the_robot_reaching_a_target_first_and_only_once():
+    targets = [[5.5, 5.0], [20.0, 20.0], [25.0, 25.0]]
+    poses = [[5, 5, 0], [6, 5, np.pi], [12, 12, 0]]  # robots 0 and 1 both reach target 0
+    env = hand_made(poses, targets=targets, c_target=10.0)
+    plain = hand_made(poses, targets=targets)
+    for step in range(2):
+        _, rew, *_ = env.step({a: np.zeros(1) for a in env.agents})
+        _, base, *_ = plain.step({a: np.zeros(1) for a in plain.agents})
+        paid = [rew[a] - base[a] for a in env.agents]
+        assert paid == pytest.approx([10.0, 10.0, 0.0] if step == 0 else [0.0, 0.0, 0.0])
+
+
+def test_c_target_out_of_range_is_refused_by_name():
+    with pytest.raises(ValueError, match="c_target"):
+        envs.make(ENV, c_target=-1.0)

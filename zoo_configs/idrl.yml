@@ -65,6 +65,20 @@ idrl_large_switch_dist:
   <<: *idrl_dist
   env_kwargs: {obstacle_size: "3-4", switch_cost: 1.0}
 
+# idrl_*_switch_dist with one change (issue 16): c_target 20, paid to a robot reaching a target
+# nobody had reached (the env's c_target). The distance agents duplicate targets as often as
+# the nearest-target rule would (a probe: 0.55 of the steps against 0.55 on U(3, 4) m): under
+# the team's -1 a step a duplicate costs the chooser nothing of its own. 20 a target, a fifth
+# of C1, is worth about 7 at 100 steps ahead (gamma 0.99), against the first IDRL's median top-two gap
+# between Q_ts values of 1.08 (issue 16).
+idrl_small_switch_dist_first:
+  <<: *idrl_dist
+  env_kwargs: {obstacle_size: "1-2", switch_cost: 1.0, c_target: 20.0}
+
+idrl_large_switch_dist_first:
+  <<: *idrl_dist
+  env_kwargs: {obstacle_size: "3-4", switch_cost: 1.0, c_target: 20.0}
+
 # idrl_small_switch under the per-robot reading (issue 16; the env's episode_end, one
 # change): a robot's own episode, and its time cost, ends at a target it may claim, so
 # Q_ts is paid for a target the robot reaches before the others. Read against

@@ -301,8 +301,9 @@ notes: 'Two readings of the slides'' DDPG baseline. The flat one (rows "DDPG, ta
   ours (the slides publish none): a 30 x 30 m arena, 3 robots at 1 m/s, 10 obstacles; see the
 
   parameters below. Our times are therefore not on the slides'' scale: compare the rows'' ratios. Test
-  episodes: 500 a row (the slides: 1000) so that all tables of make reproduce-table fit in 15 minutes
-  on 2 cores. DDPG (targets assigned at random in advance) and MADDPG learn steering from the slides''
+  episodes: 500 a row (the slides: 1000): at 500 the table''s rows already take about 35 minutes of
+  one core (the log of python -m experiments.reproduce --tables seed000_idrl gives each row''s time), and
+  make reproduce-table runs over its 15-minute budget. DDPG (targets assigned at random in advance) and MADDPG learn steering from the slides''
   reward alone: -1 a step, the team''s C1 only once every target is reached, no term for approaching a
   target; IDRL''s switch heads straight for the chosen target when its direction is clear, a prior the
   flat learners lack, which is our reading of why ours trail the slides'' DDPG and MADDPG far more than
@@ -346,4 +347,22 @@ notes: 'Two readings of the slides'' DDPG baseline. The flat one (rows "DDPG, ta
   team reading stays the default. The flat DDPG of U(1, 2) m from 3 training seeds (1.5M agent-steps
   each; seeds 1 and 2 3253 and 3229 s beside three other trainings): arrival 0.097, 0.048 and 0.041,
   so it fails on every seed, and the claims against it on U(1, 2) m compare its 3 seeds with IDRL''s
-  one.'
+  one. The rows ''Q_ts given each target''s distances'' (idrl_small_switch_dist, idrl_large_switch_dist:
+  the switch-cost agents with one change, IDRLPolicy ts_features=distances: beside the state, Q_ts
+  sees per target the robot''s own distance and the nearest other robot''s, rotation-invariant, in 10 m
+  units, where the state reads a target 1 m away as 0.024 in the robot frame; 1.5M agent-steps,
+  training seeds 0, 1, 2, 2463-2576 s each, two at a time) reach more targets than the scripted greedy
+  on every training seed and size: 0.947 / 0.952 / 0.957 (pooled 0.952) against 0.916 on U(1, 2) m,
+  0.922 / 0.899 / 0.915 (pooled 0.912) against 0.869 on U(3, 4) m. Their max time is below the
+  greedy''s only pooled (26.0 s against 26.5 s; 29.5 s against 30.4 s), not on every seed (27.9 /
+  25.8 / 24.3 s; 28.2 / 30.6 / 29.7 s), so "a lower time than the greedy" does not hold across training
+  seeds yet; the four claims marked "issue 16''s target, not the slides''" compare the pooled rows. The
+  slides'' 0.98 / 0.95 stay out of reach. In the factors analysis the learned choice of these agents
+  adds arrival over the nearest free target with the same steering (0.943 against 0.920, 0.947 against
+  0.930) but still costs time (28.0 s against 24.4 s, 27.7 s against 26.5 s), and it still picks the
+  nearest free target in only 55-56% of the robot-steps with a choice. A probe of 30 test episodes an
+  agent (not in results/) counted the steps on which two robots chose the same target: 0.55 of them
+  against 0.55 had each robot taken its nearest target on the same steps (U(3, 4) m), 0.47 against 0.45
+  (U(1, 2) m): Q_ts has not learned to split the targets between the robots, our reading being credit
+  assignment: every robot is paid the team''s -1 a step, so a choice''s value differs little between
+  targets.'

@@ -114,7 +114,7 @@ notes: 'Success@100 is success over the first 100 test episodes, as the seed cou
   (beyond, issue 18) is oa_ddpg_fixed with one change, r_goal 100 instead of 1 (eq. 8 leaves r_goal to
   us; at 1 arriving is a hundredth of what the approach pays, and oa_ddpg_fixed''s timeouts park next to
   the goal): training seeds 0, 1, 2 in 1824, 2399 and 2389 s on loaded cores (training success 0.71-0.93 from 30k steps on for seed 0). Test episodes: 500 a
-  row (the issue asked for 1000) so that all tables of make reproduce-table fit in 15 minutes on 2 cores;
+  row (the issue asked for 1000): make reproduce-table already runs over its 15-minute budget at 500;
   success@100, the seed''s count, is the first 100 of them. How far an episode got when a collision
   ended it (issue 18): time_to_collision, reach_at_collision (the straight-line distance from the start)
   and progress_at_collision (the share of the start''s distance to the goal closed; negative: further
