@@ -21,11 +21,13 @@ Choices where the seed is silent (all in :class:`CoverageParams`):
   in the same step, unless that robot's move is refused (resolved until nothing
   changes). No robot has priority, as suits a shared policy.
 - robots start on distinct random free cells, which count as covered;
-- observation per robot: four 20 x 20 channels, obstacles, itself, the other robots,
-  the covered cells (the closest public setup's image, docs/sources/seed003.md);
-  ``view="egocentric"`` (beyond the paper) gives the same channels in a window centred
-  on the robot, cells beyond the grid marked as obstacles, so that one local pattern
-  means one thing on every map;
+- observation per robot: four channels, obstacles, itself, the other robots, the
+  covered cells; ``view="absolute"`` gives them as 20 x 20 images of the grid as it lies
+  (the closest public setup's image, docs/sources/seed003.md), ``view="egocentric"``
+  (the default, beyond the paper: issue 17) in a 25 x 25 window centred on the robot,
+  cells beyond the grid marked as obstacles, so that one local pattern means one thing
+  on every map (trained on fig4, 93-96% completion of the unseen test maps against the
+  absolute view's 27-65%: results/tables/seed003_coverage.md);
 - an episode ends on full coverage (terminated) or after 500 steps (truncated).
 
 Maps: ``fig4`` (the training map), ``test1`` ... ``test9`` (random, drawn once from
@@ -88,11 +90,11 @@ class CoverageParams:
     :param c_illegal: cost of a refused move.
     :param r_complete: reward to every robot when the grid is fully covered.
     :param random_share: share of obstacle cells of ``random`` maps.
-    :param view: ``absolute``: the whole grid as it lies (the closest public setup's image);
-        ``egocentric``: a ``view_size`` x ``view_size`` window centred on the robot, cells
-        beyond the grid marked as obstacles (beyond the paper, issue 17).
-    :param view_size: the egocentric window's side [cells], odd; 39 sees a 20 x 20 grid
-        whole from any cell.
+    :param view: ``egocentric``: a ``view_size`` x ``view_size`` window centred on the
+        robot, cells beyond the grid marked as obstacles (beyond the paper, issue 17);
+        ``absolute``: the whole grid as it lies (the closest public setup's image).
+    :param view_size: the egocentric window's side [cells], odd; 25 sees a 20 x 20 grid
+        whole from its centre, 39 from any cell.
     """
 
     map_name: str = "fig4"
@@ -104,8 +106,8 @@ class CoverageParams:
     c_illegal: float = 0.5
     r_complete: float = 200.0
     random_share: float = 0.1
-    view: str = "absolute"
-    view_size: int = 39
+    view: str = "egocentric"
+    view_size: int = 25
 
     def __post_init__(self) -> None:
         maps = [*available_grids(), "test", "random"]
@@ -142,7 +144,7 @@ class SwarmCoverageEnv(StudyParallelEnv):
         """One constructor argument set per distinct setting, for conformance tests."""
         return [
             {"map_name": "fig4"}, {"map_name": "test3"}, {"map_name": "random"},
-            {"map_name": "fig4", "view": "egocentric", "view_size": 9},
+            {"map_name": "fig4", "view": "egocentric", "view_size": 9}, {"view": "absolute"},
         ]  # fmt: skip
 
     def setup(self) -> None:

@@ -28,7 +28,7 @@
   train:
     - {algo: idrl, exp: idrl_small}
 - env: swarm_coverage_v0
-  env_kwargs: {map_name: fig4}
+  env_kwargs: {map_name: fig4, view: absolute}
   peer: mpe2 simple_spread_v3 (N=3)
   train:
     - {algo: ppo, exp: cov_fig4, ceiling: true}

@@ -168,7 +168,8 @@ def test_sampled_actions_are_reproducible_for_a_seed():
     from experiments.evaluate import run_episodes
 
     model = PPO.load("results/trained_agents/ppo/cov_fig4_1/cov_fig4.zip", device="cpu")
-    run = lambda seed: run_episodes(model, "swarm_coverage_v0", {"max_steps": 30}, 4, seed,  # noqa: E731
+    kwargs = {"max_steps": 30, "view": "absolute"}
+    run = lambda seed: run_episodes(model, "swarm_coverage_v0", kwargs, 4, seed,  # noqa: E731
                                     deterministic=False)  # fmt: skip
     a, b, c = run(7), run(7), run(8)
     key = lambda eps: [ep["robots"]["robot_0"]["episode_reward"] for ep in eps]  # noqa: E731

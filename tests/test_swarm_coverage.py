@@ -81,8 +81,8 @@ def test_timeout_after_max_steps():
     assert info[A]["steps"] == 3
 
 
-def test_observation_channels():
-    env = at([[19, 0], [19, 5], [19, 10]])
+def test_observation_channels_of_the_absolute_view():
+    env = at([[19, 0], [19, 5], [19, 10]], view="absolute")
     obs, *_ = env.step({A: WAIT, B: WAIT, C: WAIT})
     o = obs[B]
     assert o.shape == (4, 20, 20)
@@ -124,7 +124,7 @@ def test_the_egocentric_view_centres_the_robot_and_walls_off_the_grid():
     assert window[2, 2, 4] == 1.0 and window[2].sum() == 1.0  # robot 1, two cells right
     assert window[3, 2, 2] == 1.0  # its own start cell is covered
     # the same neighbourhood in the absolute view
-    absolute = envs.make("swarm_coverage_v0")
+    absolute = envs.make("swarm_coverage_v0", view="absolute")
     full, _ = absolute.reset(seed=0, options={"cells": [[0, 0], [0, 2], [2, 5]]})
     np.testing.assert_array_equal(window[0, 2:, 2:], full["robot_0"][0, :3, :3])
     np.testing.assert_array_equal(window[3, 2:, 2:], full["robot_0"][3, :3, :3])

@@ -3,6 +3,6 @@
 
 cov_frontier:
   env: swarm_coverage_v0
-  env_kwargs: {map_name: fig4}
+  env_kwargs: {map_name: fig4, view: absolute}
   n_timesteps: 1
   policy: none

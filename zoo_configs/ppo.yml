@@ -159,7 +159,7 @@ oa_ppo_random:
 # entropy bonus.
 cov_fig4: &coverage
   env: swarm_coverage_v0
-  env_kwargs: {map_name: fig4}
+  env_kwargs: {map_name: fig4, view: absolute}
   n_timesteps: !!float 2.25e6
   policy: MlpPolicy
   n_envs: 8
@@ -175,7 +175,7 @@ cov_fig4: &coverage
 
 cov_random:                       # beyond the paper: a new random map every episode
   <<: *coverage
-  env_kwargs: {map_name: random}
+  env_kwargs: {map_name: random, view: absolute}
 
 # Beyond the paper (issue 17): the egocentric view (envs/swarm_coverage.py, view) and a
 # network without a weight tied to a place of the map (experiments/policies: EgoGridCNN).
