@@ -155,6 +155,20 @@ def test_reversals_count_changes_straight_back_to_the_target_before():
     assert reversals({"a": [0]}) == 0
 
 
+def test_the_nearest_rule_skips_reached_targets():
+    import envs
+    from experiments.analysis.idrl_switching import _shared, nearest
+
+    env = envs.make("idrl_navigation_v0")
+    targets = [[5.0, 5.0], [20.0, 20.0], [5.0, 12.0]]
+    poses = [[5, 6, 0], [6, 5, 0], [19, 19, 0]]
+    env.reset(seed=0, options={"poses": poses, "targets": targets, "obstacles": []})
+    assert nearest(env, env.agents) == [0, 0, 1]
+    assert _shared(nearest(env, env.agents)) and not _shared(nearest(env, ["robot_0", "robot_2"]))
+    env.reached[0] = True
+    assert nearest(env, env.agents) == [2, 2, 1]
+
+
 def test_a_linear_learning_rate_schedule_decays_every_optimizer():
     from stable_baselines3.common.utils import LinearSchedule
 

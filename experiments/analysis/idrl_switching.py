@@ -10,8 +10,11 @@ robot's path is drawn in the colour of the target it was heading for, a ring whe
 held switch happened (the choice also flickers between near-equal targets; the title
 counts every change). IDRL trained with a cost for changing its announced target
 (``idrl_small_switch``, issue 16) and the DDPG agent, whose targets are assigned at random
-in advance, play the same seed beside it. The table counts the two IDRL agents' changes
-of target over the first ``--count`` test episodes: before and after the switch cost.
+in advance, play the same seed beside it. The table counts the IDRL agents' changes of
+target over the first ``--count`` test episodes: before and after the switch cost, and
+with Q_ts given each target's distances (``idrl_small_switch_dist``); and how often two
+robots head for the same target, against how often they would had each taken its
+nearest unreached target on the same steps (issue 16: whether Q_ts splits the targets).
 """
 
 import argparse
@@ -32,11 +35,19 @@ from experiments.paths import ROOT
 IDRL_AGENT = "results/trained_agents/idrl/idrl_small_1/idrl_small.zip"
 DDPG_AGENT = "results/trained_agents/ddpg/idrl_ddpg_small_1/idrl_ddpg_small.zip"
 SWITCH_AGENT = "results/trained_agents/idrl/idrl_small_switch_1/idrl_small_switch.zip"
+DIST_AGENT = "results/trained_agents/idrl/idrl_small_switch_dist_1/idrl_small_switch_dist.zip"
 TARGET_COLOURS = ["tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple"]
 
 
-def play(model, env_kwargs: dict, seed: int, choices: bool) -> tuple[dict, dict, dict]:
-    """One episode: each robot's path, its chosen target per step (IDRL) and the scene."""
+def play(
+    model, env_kwargs: dict, seed: int, choices: bool, duplicates: list | None = None
+) -> tuple[dict, dict, dict]:
+    """One episode: each robot's path, its chosen target per step (IDRL) and the scene.
+
+    :param duplicates: if given, gets per step with two or more robots driving and two or
+        more targets unreached a pair (two robots chose one target, two robots' nearest
+        unreached target is one).
+    """
     env = envs.make("idrl_navigation_v0", **env_kwargs, record_trajectories=True)
     obs, _ = env.reset(seed=seed)
     chosen: dict[str, list[int]] = {a: [] for a in env.possible_agents}
@@ -49,11 +60,26 @@ def play(model, env_kwargs: dict, seed: int, choices: bool) -> tuple[dict, dict,
                 target, _, _ = model.policy.act(th.as_tensor(batch, dtype=th.float32))
                 for a, t in zip(agents, target.tolist(), strict=True):
                     chosen[a].append(int(t))
+                free = np.flatnonzero(~env.reached)
+                if duplicates is not None and len(agents) > 1 and free.size > 1:
+                    duplicates.append((_shared(target.tolist()), _shared(nearest(env, agents))))
             actions, _ = model.predict(batch, deterministic=True)
             obs, _, terms, truncs, infos = env.step(dict(zip(agents, actions, strict=True)))
             finals.update({a: infos[a] for a in agents if terms[a] or truncs[a]})
     scene = next(iter(finals.values()))["scene"]
     return finals, chosen, scene
+
+
+def nearest(env, agents: list[str]) -> list[int]:
+    """Each of ``agents``' nearest unreached target, from the env's state."""
+    rows = [env.possible_agents.index(a) for a in agents]
+    d = np.hypot(*(env.pose[rows, None, :2] - env.targets[None]).transpose(2, 0, 1))
+    d[:, env.reached] = np.inf
+    return d.argmin(axis=1).tolist()
+
+
+def _shared(targets: list[int]) -> bool:
+    return len(set(targets)) < len(targets)
 
 
 HELD = 10
@@ -82,15 +108,19 @@ def reversals(chosen: dict[str, list[int]]) -> int:
 
 def choice_counts(model, env_kwargs: dict, seeds: range) -> dict[str, float]:
     """Per test episode, means over ``seeds``: changes of target (all robots), A-B-A
-    reversals among them, switches held 10+ steps, and the arrival rate."""
-    rows = []
+    reversals among them, switches held 10+ steps, and the arrival rate; over the steps
+    of all of them with a choice to share (:func:`play`), the share on which two robots
+    chose one target, and on which two robots' nearest unreached target is one."""
+    rows, duplicates = [], []
     for seed in seeds:
-        finals, chosen, _ = play(model, env_kwargs, seed, True)
+        finals, chosen, _ = play(model, env_kwargs, seed, True, duplicates)
         info = next(iter(finals.values()))
         rows.append((switches(chosen), reversals(chosen), switches(chosen, HELD),
                      info["arrival_rate"], info["steps"]))  # fmt: skip
     mean = np.mean(rows, axis=0)
-    return dict(zip(["changes", "reversals", "held", "arrival", "steps"], mean, strict=True))
+    counts = dict(zip(["changes", "reversals", "held", "arrival", "steps"], mean, strict=True))
+    shared = np.mean(duplicates, axis=0) if duplicates else (np.nan, np.nan)
+    return counts | {"shared": shared[0], "shared_nearest": shared[1]}
 
 
 def counts_table(counts: dict[str, dict[str, float]], seeds: range) -> str:
@@ -101,14 +131,20 @@ def counts_table(counts: dict[str, dict[str, float]], seeds: range) -> str:
         f"means over the {len(seeds)} test episodes {seeds.start}...{seeds.stop - 1} (U(1, 2) m"
         ", 3 robots), the target-selection network's greedy choice read at every step; a "
         f"change counts each robot's every change, a reversal one straight back to the target "
-        f"before (A-B-A), a held switch one kept {HELD}+ steps.",
+        f"before (A-B-A), a held switch one kept {HELD}+ steps. Same target: the share of "
+        "the steps with two or more robots driving and two or more targets unreached on "
+        "which two robots chose one target; nearest rule: on the same steps, the share on "
+        "which two robots' nearest unreached target is one (the scripted greedy's choice "
+        "without its claims). A choice that splits the targets sits below the rule.",
         "",
-        "| agent | changes of target | of them A-B-A | held switches | steps | arrival |",
-        "|---|---|---|---|---|---|",
+        "| agent | changes of target | of them A-B-A | held switches | steps | arrival "
+        "| same target | nearest rule, same steps |",
+        "|---|---|---|---|---|---|---|---|",
     ]
     for name, c in counts.items():
         lines.append(f"| {name} | {c['changes']:.1f} | {c['reversals']:.1f} | {c['held']:.2f} "
-                     f"| {c['steps']:.0f} | {c['arrival']:.3f} |")  # fmt: skip
+                     f"| {c['steps']:.0f} | {c['arrival']:.3f} | {c['shared']:.3f} "
+                     f"| {c['shared_nearest']:.3f} |")  # fmt: skip
     return "\n".join(lines) + "\n"
 
 
@@ -118,15 +154,18 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--out", default=str(ROOT / "results"), help="results folder")
     p.add_argument("--ddpg", default=DDPG_AGENT, help="the DDPG agent beside IDRL")
     p.add_argument("--switch", default=SWITCH_AGENT, help="IDRL trained with a switch cost")
+    p.add_argument("--dist", default=DIST_AGENT, help="the switch-cost IDRL, Q_ts given distances")
     p.add_argument("--count", type=int, default=50, help="test episodes the table counts over")
     args = p.parse_args(argv)
     exp = get_experiment("idrl", "idrl_small")
     switch_exp = get_experiment("idrl", "idrl_small_switch")
     ddpg_exp = get_experiment("ddpg", "idrl_ddpg_small")
+    dist_exp = get_experiment("idrl", "idrl_small_switch_dist")
     try:
         idrl, _ = load_agent("idrl", ROOT / IDRL_AGENT, False, exp.env_id, exp.env_kwargs)
         costly, _ = load_agent("idrl", ROOT / args.switch, False, exp.env_id, switch_exp.env_kwargs)
         ddpg, _ = load_agent("ddpg", ROOT / args.ddpg, False, exp.env_id, ddpg_exp.env_kwargs)
+        dist, _ = load_agent("idrl", ROOT / args.dist, False, exp.env_id, dist_exp.env_kwargs)
     except (ValueError, FileNotFoundError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
@@ -186,6 +225,9 @@ def main(argv: list[str] | None = None) -> int:
         "IDRL (idrl_small)": choice_counts(idrl, exp.env_kwargs, seeds),
         "IDRL, switch cost 1 (idrl_small_switch)": choice_counts(
             costly, switch_exp.env_kwargs, seeds
+        ),
+        "IDRL, switch cost 1, Q_ts given distances (idrl_small_switch_dist)": choice_counts(
+            dist, dist_exp.env_kwargs, seeds
         ),
     }
     table = Path(args.out) / "tables" / "seed000_idrl_switching.md"
