@@ -360,9 +360,10 @@ notes: 'Two readings of the slides'' DDPG baseline. The flat one (rows "DDPG, ta
   slides'' 0.98 / 0.95 stay out of reach. In the factors analysis the learned choice of these agents
   adds arrival over the nearest free target with the same steering (0.943 against 0.920, 0.947 against
   0.930) but still costs time (28.0 s against 24.4 s, 27.7 s against 26.5 s), and it still picks the
-  nearest free target in only 55-56% of the robot-steps with a choice. A probe of 30 test episodes an
-  agent (not in results/) counted the steps on which two robots chose the same target: 0.55 of them
-  against 0.55 had each robot taken its nearest target on the same steps (U(3, 4) m), 0.47 against 0.45
-  (U(1, 2) m): Q_ts has not learned to split the targets between the robots, our reading being credit
-  assignment: every robot is paid the team''s -1 a step, so a choice''s value differs little between
-  targets.'
+  nearest free target in only 55-56% of the robot-steps with a choice. On the steps with two or more robots
+  driving and two or more targets unreached, two robots head for the same target in 0.893 of them,
+  against 0.861 had each taken its nearest unreached target on the same steps (results/tables/seed000_idrl_switching.md,
+  50 test episodes, U(1, 2) m; the switch cost alone: 0.928 against 0.881): Q_ts has not learned to
+  split the targets between the robots, our reading being credit assignment: every robot is paid the
+  team''s -1 a step, so a choice that duplicates another robot''s costs the chooser nothing of its own
+  (the next try, c_target in zoo_configs/idrl.yml, pays the robot that reaches a target first).'
