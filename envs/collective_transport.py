@@ -63,6 +63,7 @@ from envs.core.metrics import Metric
 from envs.core.params import check_choice, check_ranges
 from envs.core.render import COLOURS, Canvas
 from envs.core.sensors import RayScanner
+from envs.core.shaping import shaping_term
 from envs.core.world import World
 
 LAYOUTS = ("baseline", "obstacles", "nonconvex", "nonconvex_random", "nonconvex_narrow")
@@ -351,7 +352,7 @@ class CollectiveTransportEnv(StudyParallelEnv):
                 break
         if self.params.shaping:
             after = 0.0 if self._success else self._potential()
-            reward += shaping_term(self._phi, after, self.params.shaping_gamma)
+            reward += float(shaping_term(self._phi, after, self.params.shaping_gamma))
             self._phi = after
         self._team_reward = reward
         if self.n_heard:
@@ -514,13 +515,6 @@ def reward_tick(before, after, goal, r_tick, w_align) -> float:
     if moved < 1e-6 or away < 1e-12:
         return r_tick
     return r_tick + w_align * (dx * gx + dy * gy) / (moved * away)
-
-
-def shaping_term(potential: float, next_potential: float, gamma: float) -> float:
-    """Potential-based shaping, F = gamma Phi(s') - Phi(s) (Ng, Harada and Russell 1999,
-    eq. 2; Phi = 0 at the goal, a terminal state): adding F to every reward leaves the
-    optimal policies unchanged."""
-    return gamma * next_potential - potential
 
 
 def detour_points(pocket: np.ndarray | None, clearance: float) -> np.ndarray:

@@ -51,7 +51,12 @@ announcement (one-hot), so that a stateless policy can learn to keep its choice.
 ``c_target`` (beyond the slides, issue 16) pays a robot on the step it reaches a target
 nobody had reached: the team's -1 a step gives every robot the same reward whichever
 target it chose, so a choice that duplicates another robot's costs the chooser nothing
-of its own.
+of its own. ``shaping`` (beyond the slides, issue 16: the flat learners are paid nothing
+for approaching a target) adds potential-based shaping to each robot's reward, Phi minus
+the robot's distance to its target in steps at full speed (its assigned target under
+``random`` assignment, else the nearest unreached one; 0 once there is none), so that
+driving straight at it earns about ``shaping`` a step and the optimal policies stay the
+slides'.
 """
 
 import math
@@ -69,6 +74,7 @@ from envs.core.params import check_choice, check_flag, check_ranges
 from envs.core.render import COLOURS, Canvas
 from envs.core.robots import CircleRobot
 from envs.core.sensors import RayScanner, clearance
+from envs.core.shaping import shaping_term
 from envs.core.units import DT
 from envs.core.world import World
 
@@ -129,6 +135,9 @@ class IDRLParams:
         module docstring).
     :param c_target: reward to a robot on the step it reaches a target nobody had reached
         (0: none, the slides).
+    :param shaping: weight of the potential-based shaping term (module docstring; 0: none,
+        the slides).
+    :param shaping_gamma: the discount of the shaping term; set it to the learner's gamma.
     """
 
     n_robots: int = 3
@@ -153,6 +162,8 @@ class IDRLParams:
     switch_cost: float = 0.0
     episode_end: str = "team"
     c_target: float = 0.0
+    shaping: float = 0.0
+    shaping_gamma: float = 0.99
 
     def __post_init__(self) -> None:
         check_choice("obstacle_size", self.obstacle_size, sorted(OBSTACLE_SIZES))
@@ -165,7 +176,8 @@ class IDRLParams:
             "robot_radius": (0.01, 5.0), "target_radius": (0.01, 5.0), "n_beams": (1, 360),
             "beam_range": (0.1, 100.0), "d_r": (0.0, 100.0), "d_e": (0.0, 100.0),
             "c1": (0.0, 1e6), "c2": (0.0, 1e6), "c3": (0.0, 1e6), "clearance": (0.0, 50.0),
-            "switch_cost": (0.0, 1e6), "c_target": (0.0, 1e6),
+            "switch_cost": (0.0, 1e6), "c_target": (0.0, 1e6), "shaping": (0.0, 100.0),
+            "shaping_gamma": (0.0, 1.0),
         }  # fmt: skip
         check_ranges(self, ranges, whole=("n_robots", "n_targets", "n_obstacles", "n_beams"))
         if self.target_assignment == "random" and self.n_targets != self.n_robots:
@@ -200,6 +212,7 @@ class IDRLNavigationEnv(StudyParallelEnv):
             {"target_assignment": "random"}, {"share_choices": True},
             {"episode_end": "robot"}, {"episode_end": "robot", "target_assignment": "random"},
             {"switch_cost": 1.0}, {"c_target": 10.0},
+            {"target_assignment": "random", "shaping": 1.0},
         ]  # fmt: skip
 
     def setup(self) -> None:
@@ -299,6 +312,7 @@ class IDRLNavigationEnv(StudyParallelEnv):
         self.steps, self.collisions, self.last_arrival = 0, 0, 0.0
         self.agents = self.possible_agents[:]
         self._was_reset = True
+        self._phi = self._potential()
         obs = self._observe(list(range(n)))
         if self.record_trajectories:
             self.paths = [[self.pose[i, :2].copy()] for i in range(n)]
@@ -419,9 +433,27 @@ class IDRLNavigationEnv(StudyParallelEnv):
         rewards = (-1.0 - p.c2 * near_robots - p.c3 * near_obstacles)[live]
         rewards -= p.switch_cost * self._switched
         rewards += p.c_target * self._first
+        if p.shaping:
+            after = np.zeros(p.n_robots) if self.reached.all() else self._potential()
+            rewards += shaping_term(self._phi, after, p.shaping_gamma)[live]
+            self._phi = after
         if self.reached.all():
             rewards += p.c1
         return rewards
+
+    def _potential(self) -> np.ndarray:
+        """Per robot, Phi of the shaping term: minus ``shaping`` times its distance to its
+        target in steps at full speed (0 without a target)."""
+        p = self.params
+        if not p.shaping:
+            return np.zeros(p.n_robots)
+        d = np.hypot(*(self.pose[:, None, :2] - self.targets[None]).transpose(2, 0, 1))
+        done = self.reached[None, :]
+        if p.target_assignment == "random":
+            d = d[np.arange(p.n_robots), self.assigned][:, None]
+            done = self.reached[self.assigned][:, None]
+        d = np.where(done, np.inf, d).min(axis=1)
+        return -p.shaping * np.where(np.isfinite(d), d, 0.0) / (p.speed * DT)
 
     def _outcomes(self, live: list[int]) -> list[str | None]:
         complete = bool(self.reached.all())

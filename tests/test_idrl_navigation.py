@@ -243,3 +243,32 @@ def test_c_target_pays_the_robot_reaching_a_target_first_and_only_once():
 def test_c_target_out_of_range_is_refused_by_name():
     with pytest.raises(ValueError, match="c_target"):
         envs.make(ENV, c_target=-1.0)
+
+
+@pytest.mark.parametrize("assignment", ["free", "random"])
+def test_shaping_adds_gamma_phi_next_minus_phi_of_the_distance_to_the_target(assignment):
+    targets = [[10.0, 5.0], [5.0, 20.0], [25.0, 25.0]]
+    poses = [[5, 5, 0], [5, 10, np.pi / 2], [20, 20, 0]]
+    env = hand_made(poses, targets=targets, target_assignment=assignment, shaping=2.0,
+                    shaping_gamma=0.9)  # fmt: skip
+    plain = hand_made(poses, targets=targets, target_assignment=assignment)
+
+    def phi(e):
+        d = np.hypot(*(e.pose[:, None, :2] - e.targets[None]).transpose(2, 0, 1))
+        if assignment == "random":
+            return -2.0 * d[np.arange(3), e.assigned] / 0.1
+        return -2.0 * np.where(e.reached[None], np.inf, d).min(axis=1) / 0.1
+
+    before = phi(env)
+    _, rew, *_ = env.step({a: np.zeros(1) for a in env.agents})
+    _, base, *_ = plain.step({a: np.zeros(1) for a in plain.agents})
+    np.testing.assert_array_equal(env.pose, plain.pose)  # the same physics
+    extra = np.array([rew[a] - base[a] for a in env.agents])
+    np.testing.assert_allclose(extra, 0.9 * phi(env) - before, atol=1e-9)
+    if assignment == "free":  # robots 0 and 1 drive straight at their nearest target
+        assert extra[0] == pytest.approx(0.9 * (-2.0 * 49) + 2.0 * 50)  # 5 m, then 4.9 m
+
+
+def test_shaping_gamma_out_of_range_is_refused_by_name():
+    with pytest.raises(ValueError, match="shaping_gamma"):
+        envs.make(ENV, shaping=1.0, shaping_gamma=2.0)

@@ -109,3 +109,17 @@ idrl_ddpg_small_robot: &idrl_ddpg_robot
 idrl_ddpg_large_robot:
   <<: *idrl_ddpg_robot
   env_kwargs: {obstacle_size: "3-4", target_assignment: random, episode_end: robot}
+
+# idrl_ddpg_* with one change (issue 16, beyond the slides): potential-based shaping of each
+# robot's reward by its distance to its target (the env's shaping, Phi minus the distance in
+# steps at 1 m/s, learned at the shaping's gamma): driving straight at the target earns about
+# 1 a step against the -1 time cost. Under warm-up's random steering robots reach 0.125
+# targets an episode and never see C1, so the slides' reward alone gives the flat learner
+# nothing to climb; shaping leaves the slides' optimal policies unchanged.
+idrl_ddpg_small_shaped: &idrl_ddpg_shaped
+  <<: *idrl_ddpg
+  env_kwargs: {obstacle_size: "1-2", target_assignment: random, shaping: 1.0, shaping_gamma: 0.99}
+
+idrl_ddpg_large_shaped:
+  <<: *idrl_ddpg_shaped
+  env_kwargs: {obstacle_size: "3-4", target_assignment: random, shaping: 1.0, shaping_gamma: 0.99}
