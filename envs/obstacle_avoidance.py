@@ -100,6 +100,11 @@ METRICS = (
 PAIRS = ("fixed", "random")
 OUTCOME_OF_CODE = (None, "success", "collision")
 COLLISION_RULES = ("end", "stop")
+GOAL_HEADING = slice(-6, -4)
+"""Where cos and sin of the heading sit in the goal variant's ``observation`` (its last six
+components: cos, sin, v, w, then the room-frame position x, y)."""
+GOAL_POSITION = slice(-2, None)
+"""The room-frame position [m] in the goal variant's ``observation``."""
 
 
 @dataclass(frozen=True)

@@ -54,3 +54,35 @@ def test_ego_grid_cnn_sees_a_far_pattern_alike_wherever_it_lies():
     assert not torch.allclose(dense[0], dense[1])
     with pytest.raises(ValueError, match="side odd"):
         EgoGridCNN(gymnasium.spaces.Box(0.0, 1.0, (4, 20, 20)))
+
+
+def test_goal_frame_extractor_gives_the_goals_distance_and_bearing_in_the_robot_frame():
+    import math
+
+    import numpy as np
+
+    from envs.obstacle_avoidance import GOAL_HEADING, GOAL_POSITION
+    from experiments.policies import GoalFrameExtractor
+
+    env = envs.make("swarmzoo/ObstacleAvoidanceGoal-v0", pairs="random")
+    obs, _ = env.reset(seed=4)
+    extractor = GoalFrameExtractor(env.observation_space)
+    batch = {k: torch.as_tensor(v)[None] for k, v in obs.items()}
+    features = extractor(batch)[0].numpy()
+    own = obs["observation"]
+    x, y = own[GOAL_POSITION]
+    phi = math.atan2(own[GOAL_HEADING][1], own[GOAL_HEADING][0])
+    gx, gy = obs["desired_goal"]
+    diagonal = math.hypot(*env.observation_space["desired_goal"].high)
+    bearing = math.atan2(gy - y, gx - x) - phi
+    assert features.shape == (extractor.features_dim,) == (own.shape[0] - 2 + 3,)
+    np.testing.assert_allclose(features[: own.shape[0] - 2], own[:-2])
+    np.testing.assert_allclose(
+        features[-3:],
+        [math.hypot(gx - x, gy - y) / diagonal, math.cos(bearing), math.sin(bearing)],
+        atol=1e-5,
+    )
+    # a relabelled goal 1 m straight ahead of the robot
+    ahead = torch.as_tensor([x + math.cos(phi), y + math.sin(phi)], dtype=torch.float32)[None]
+    relabelled = extractor(batch | {"desired_goal": ahead})[0].numpy()
+    np.testing.assert_allclose(relabelled[-3:], [1 / diagonal, 1.0, 0.0], atol=1e-5)

@@ -61,6 +61,15 @@ oa_td3_her_random:
   <<: *oa_td3_her
   env_kwargs: {pairs: random}
 
+# oa_td3_her_random with one change (issue 18): the goal's distance and bearing in the robot
+# frame, computed inside the network from the Dict observation, so after HER relabels the goal
+# (experiments/policies/goal_frame.py); the room-frame position and goal in metres leave the
+# rotation into the robot's frame to be learned, where v0 hands TD3 the bearing.
+oa_td3_her_random_frame:
+  <<: *oa_td3_her
+  env_kwargs: {pairs: random}
+  policy_kwargs: "dict(net_arch=[200, 100], features_extractor_class=GoalFrameExtractor)"
+
 # Seed 000, beyond the slides: TD3 in DDPG's setting (random targets in advance).
 idrl_td3_small:
   env: idrl_navigation_v0
