@@ -10,7 +10,7 @@ DDPG on a ``Discrete`` env is refused by name before anything is built
 from dataclasses import dataclass
 
 from gymnasium import spaces
-from sb3_contrib import TQC, MaskablePPO, RecurrentPPO
+from sb3_contrib import QRDQN, TQC, MaskablePPO, RecurrentPPO
 from stable_baselines3 import A2C, DDPG, DQN, PPO, SAC, TD3
 
 from experiments.algos import ACTION_SPACES, ALGO_CLASSES
@@ -43,6 +43,7 @@ ALGOS: dict[str, AlgoEntry] = {
         RecurrentPPO, (spaces.Box, spaces.Discrete, spaces.MultiDiscrete, spaces.MultiBinary)
     ),
     "tqc": AlgoEntry(TQC, (spaces.Box,)),
+    "qrdqn": AlgoEntry(QRDQN, (spaces.Discrete,)),
     "ppo_mask": AlgoEntry(MaskablePPO, (spaces.Discrete, spaces.MultiDiscrete, spaces.MultiBinary)),
 }
 
