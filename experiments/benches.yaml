@@ -27,6 +27,7 @@
   peer: mpe2 simple_spread_v3 (N=3)
   train:
     - {algo: idrl, exp: idrl_small}
+    - {algo: idrl, exp: idrl_small_switch_dist_16env, against: idrl idrl_small}  # 16 copies, batch 512
 - env: swarm_coverage_v0
   env_kwargs: {map_name: fig4, view: absolute}
   peer: mpe2 simple_spread_v3 (N=3)

@@ -79,6 +79,16 @@ idrl_large_switch_dist_first:
   <<: *idrl_dist
   env_kwargs: {obstacle_size: "3-4", switch_cost: 1.0, c_target: 20.0}
 
+# Learning per CPU-second (issue 15's lever on IDRL): idrl_small_switch_dist with 16 env
+# copies (48 robots a step) and two gradient steps of batch 512 a step, a quarter of the
+# gradient steps at twice the batch (each transition sampled about 21 times, not 43); the
+# rest as there. make bench measures its agent-steps/s beside idrl_small's; a training
+# beside idrl_small_switch_dist's rows says whether it learns as much per agent-step.
+idrl_small_switch_dist_16env:
+  <<: *idrl_dist
+  n_envs: 16
+  batch_size: 512
+
 # idrl_small_switch under the per-robot reading (issue 16; the env's episode_end, one
 # change): a robot's own episode, and its time cost, ends at a target it may claim, so
 # Q_ts is paid for a target the robot reaches before the others. Read against
