@@ -48,6 +48,31 @@ rows:
     failure: 0.0
   paper_std:
     team_reward: 158.1
+- row: '1c. baseline, DQN + recipe + cos(goal angle) (beyond, issue 15)'
+  experiment: ct_dqn_baseline_dueling_progress_cos
+  algo: dqn
+  agent: results/trained_agents/dqn/ct_dqn_baseline_dueling_progress_cos_1/best_model.zip
+- row: '1c. baseline, DQN + recipe + cos(goal angle) (beyond, issue 15): training seed 1'
+  experiment: ct_dqn_baseline_dueling_progress_cos
+  algo: dqn
+  agent: results/trained_agents/dqn/ct_dqn_baseline_dueling_progress_cos_2/best_model.zip
+- row: '1c. baseline, DQN + recipe + cos(goal angle) (beyond, issue 15): training seed 2'
+  experiment: ct_dqn_baseline_dueling_progress_cos
+  algo: dqn
+  agent: results/trained_agents/dqn/ct_dqn_baseline_dueling_progress_cos_3/best_model.zip
+- row: '1c. baseline, DQN + recipe + cos(goal angle) (beyond, issue 15): 3 training seeds'
+  experiment: ct_dqn_baseline_dueling_progress_cos
+  algo: dqn
+  agent: results/trained_agents/dqn/ct_dqn_baseline_dueling_progress_cos_1/best_model.zip
+  pool:
+  - '1c. baseline, DQN + recipe + cos(goal angle) (beyond, issue 15)'
+  - '1c. baseline, DQN + recipe + cos(goal angle) (beyond, issue 15): training seed 1'
+  - '1c. baseline, DQN + recipe + cos(goal angle) (beyond, issue 15): training seed 2'
+  paper:
+    team_reward: -1787.7
+    failure: 0.0
+  paper_std:
+    team_reward: 158.1
 - row: '2. baseline, DDQN + recipe'
   curve_label: 'DDQN, seed 0'
   experiment: ct_ddqn_baseline_dueling_progress
@@ -128,6 +153,31 @@ rows:
   - '4. 2 obstacles, DDQN + recipe'
   - '4. 2 obstacles, DDQN + recipe: training seed 1'
   - '4. 2 obstacles, DDQN + recipe: training seed 2'
+  paper:
+    team_reward: -2187.8
+    failure: 0.032
+  paper_std:
+    team_reward: 1522.3
+- row: '4c. 2 obstacles, DDQN + recipe + cos(goal angle) (beyond, issue 15)'
+  experiment: ct_ddqn_obstacles_dueling_progress_cos
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_obstacles_dueling_progress_cos_1/best_model.zip
+- row: '4c. 2 obstacles, DDQN + recipe + cos(goal angle) (beyond, issue 15): training seed 1'
+  experiment: ct_ddqn_obstacles_dueling_progress_cos
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_obstacles_dueling_progress_cos_2/best_model.zip
+- row: '4c. 2 obstacles, DDQN + recipe + cos(goal angle) (beyond, issue 15): training seed 2'
+  experiment: ct_ddqn_obstacles_dueling_progress_cos
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_obstacles_dueling_progress_cos_3/best_model.zip
+- row: '4c. 2 obstacles, DDQN + recipe + cos(goal angle) (beyond, issue 15): 3 training seeds'
+  experiment: ct_ddqn_obstacles_dueling_progress_cos
+  algo: ddqn
+  agent: results/trained_agents/ddqn/ct_ddqn_obstacles_dueling_progress_cos_1/best_model.zip
+  pool:
+  - '4c. 2 obstacles, DDQN + recipe + cos(goal angle) (beyond, issue 15)'
+  - '4c. 2 obstacles, DDQN + recipe + cos(goal angle) (beyond, issue 15): training seed 1'
+  - '4c. 2 obstacles, DDQN + recipe + cos(goal angle) (beyond, issue 15): training seed 2'
   paper:
     team_reward: -2187.8
     failure: 0.032
@@ -335,6 +385,32 @@ claims:
   a: '7. 2 obstacles, DDQN + horizon + recipe, undirected (neighbour) messages: 3 training seeds'
   b: '5. 2 obstacles, DDQN + horizon + recipe: 3 training seeds'
   holds_if: a not better than b
+- claim: 'issue 15''s target, not the paper''s: the baseline DQN fails <= 5% of the test episodes (the recipe; 3 training seeds)'
+  metric: failure
+  a: '1. baseline, DQN + recipe: 3 training seeds'
+  holds_if: a <= 0.05
+- claim: 'issue 15''s target, not the paper''s: the baseline DQN fails <= 5% of the test episodes (the recipe + cos(goal angle); 3 training seeds)'
+  metric: failure
+  a: '1c. baseline, DQN + recipe + cos(goal angle) (beyond, issue 15): 3 training seeds'
+  holds_if: a <= 0.05
+- claim: 'issue 15''s target, not the paper''s: the 2-obstacle DDQN fails <= 10% of the test episodes (the recipe; 3 training seeds)'
+  metric: failure
+  a: '4. 2 obstacles, DDQN + recipe: 3 training seeds'
+  holds_if: a <= 0.1
+- claim: 'issue 15''s target, not the paper''s: the 2-obstacle DDQN fails <= 10% of the test episodes (the recipe + cos(goal angle); 3 training seeds)'
+  metric: failure
+  a: '4c. 2 obstacles, DDQN + recipe + cos(goal angle) (beyond, issue 15): 3 training seeds'
+  holds_if: a <= 0.1
+- claim: 'beyond the paper: cos(goal angle) in the observation lowers the 2-obstacle DDQN''s failure (3 training seeds against 3)'
+  metric: failure
+  a: '4c. 2 obstacles, DDQN + recipe + cos(goal angle) (beyond, issue 15): 3 training seeds'
+  b: '4. 2 obstacles, DDQN + recipe: 3 training seeds'
+  holds_if: a better than b
+- claim: 'beyond the paper: cos(goal angle) in the observation lowers the baseline DQN''s failure (3 training seeds against 3)'
+  metric: failure
+  a: '1c. baseline, DQN + recipe + cos(goal angle) (beyond, issue 15): 3 training seeds'
+  b: '1. baseline, DQN + recipe: 3 training seeds'
+  holds_if: a better than b
 notes: >-
   Issue 15's recipe for the transport learners, found by diagnosis (zoo_configs/ddqn.yml
   says each step): the baseline DDQN of Table I (row 2) learns and then loses it, and the

@@ -1,0 +1,10 @@
+algo: dqn
+completed: true
+cpu: x86_64
+env: collective_transport_v0
+experiment: ct_dqn_baseline_dueling_progress_cos
+n_timesteps: 8000000
+resumed_from: null
+seed: 1
+torch_threads: 1
+wall_time_s: 2172.3
