@@ -78,7 +78,7 @@ LAST ?= 20
 select-checkpoint: $(STAMP)
 	$(PY) -m experiments.select_checkpoint --algo $(ALGO) --env $(EXP) --run $(RUN) --last $(LAST) $(ARGS)
 
-# A shipped agent is its run folder without the checkpoints (kept small; best_model.zip,
+# A shipped agent is its run folder without the checkpoints and replay buffer (kept small; best_model.zip,
 # EvalCallback's or select-checkpoint's, is kept); a run that
 # stopped early (train_info.yml: completed: false) is refused.
 ship:
@@ -86,7 +86,7 @@ ship:
 	@if grep -q "^completed: false" $(RUN)/train_info.yml; then \
 	  echo "error: $(RUN) did not complete ($$(grep stopped_by $(RUN)/train_info.yml)); resume it with -i"; exit 1; fi
 	d=results/trained_agents/$$(basename $$(dirname $(RUN)))/$(or $(SHIP_AS),$$(basename $(RUN))); \
-	  mkdir -p $$d && cp -r $$(ls -d $(RUN)/* | grep -v -e rl_model_) $$d/ && echo "shipped $$d"
+	  mkdir -p $$d && cp -r $$(ls -d $(RUN)/* | grep -v -e rl_model_ -e replay_buffer) $$d/ && echo "shipped $$d"
 
 enjoy: $(STAMP)
 	$(PY) -m experiments.enjoy --algo $(ALGO) --env $(EXP) $(ARGS)
@@ -156,12 +156,12 @@ tune: $(STAMP)
 
 SHIPPED := ppo:nav_circle3_fig6_1 ppo:nav_circle1_empty ppo:nav_car1_corridor ppo:nav_car2_random \
 	ppo:nav_circle4_difficult td3:oa_td3_random idrl:idrl_small
-SAMPLED := ppo:cov_fig4 ppo:cov_random
+SAMPLED := ppo:cov_fig4 ppo:cov_random ppo:cov_fig4_ego
 # seed 002's episodes run to 4500 ticks: every 10th frame; its learners play their best
 # checkpoint of training seed 0 (make select-checkpoint)
 LONG := transport_field:ct_field_nonconvex
 BEST := dqn:ct_dqn_baseline ddqn:ct_ddqn_obstacles ddqn:ct_ddqn_nonconvex message_ddqn:ct_msg_undirected_nonconvex \
-	ddqn:ct_ddqn_nonconvex_shaped ddqn:ct_ddqn_baseline_dueling_progress
+	ddqn:ct_ddqn_nonconvex_shaped ddqn:ct_ddqn_baseline_dueling_progress ddqn:ct_ddqn_obstacles_dueling_progress_cos
 gifs: $(STAMP)
 	for e in $(SHIPPED); do $(PY) -m experiments.enjoy --algo $${e%%:*} --env $${e#*:} || exit 1; done
 	for e in $(SAMPLED); do $(PY) -m experiments.enjoy --algo $${e%%:*} --env $${e#*:} --stochastic || exit 1; done

@@ -66,6 +66,19 @@ def save_model_atomic(model, path: Path) -> None:
     os.replace(tmp, path)
 
 
+REPLAY_BUFFER = "replay_buffer.pkl"
+"""An off-policy run stopped before its end keeps its replay buffer beside its model (the RL
+Zoo's --save-replay-buffer), so that ``-i`` resumes with the transitions it had."""
+
+
+def save_replay_buffer_atomic(model, path: Path) -> None:
+    """``model.save_replay_buffer`` to a temporary file beside ``path``, then rename it."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.stem}.tmp.pkl")
+    model.save_replay_buffer(tmp)
+    os.replace(tmp, path)
+
+
 def save_normalizer_atomic(venv: VecNormalize, path: Path) -> None:
     """``VecNormalize.save`` to a temporary file beside ``path``, then rename it over ``path``."""
     path.parent.mkdir(parents=True, exist_ok=True)

@@ -23,11 +23,13 @@ from stable_baselines3.common.vec_env import VecNormalize
 
 from experiments import cli
 from experiments.agents import (
+    REPLAY_BUFFER,
     load_model,
     make_run_dir,
     normalizer_path,
     save_model_atomic,
     save_normalizer_atomic,
+    save_replay_buffer_atomic,
     write_yaml_atomic,
 )
 from experiments.config import ConfigError, get_experiment, with_overrides
@@ -71,7 +73,7 @@ def _resume(args, venv, tb_log):
         old, new = getattr(saved, name, None), getattr(venv, name)
         if getattr(old, "shape", None) == getattr(new, "shape", None) and type(old) is type(new):
             custom[name] = new
-    return load_model(
+    model = load_model(
         args.algo,
         Path(args.trained_agent),
         env=venv,
@@ -79,6 +81,13 @@ def _resume(args, venv, tb_log):
         verbose=args.verbose,
         custom_objects=custom,
     )
+    buffer = Path(args.trained_agent).with_name(REPLAY_BUFFER)
+    final = Path(args.trained_agent).parent / f"{args.exp}.zip"  # not an earlier checkpoint
+    if buffer.is_file() and Path(args.trained_agent) == final:
+        model.load_replay_buffer(buffer)
+        steps, slots = model.replay_buffer.size(), model.replay_buffer.n_envs
+        print(f"resumed with the replay buffer of {buffer} ({steps} steps of {slots} slots)")
+    return model
 
 
 def train(args: argparse.Namespace) -> Path:
@@ -160,6 +169,8 @@ def train(args: argparse.Namespace) -> Path:
         raise
     finally:
         save_model_atomic(model, run_dir / f"{exp.name}.zip")
+        if stopped_by and getattr(model, "replay_buffer", None) is not None:
+            save_replay_buffer_atomic(model, run_dir / REPLAY_BUFFER)
         if exp.normalize is not None:
             save_normalizer_atomic(venv, params_dir / "vecnormalize.pkl")
         write_yaml_atomic(

@@ -207,3 +207,29 @@ def test_resumed_from_is_recorded_relative_to_the_checkout(tmp_path):
     assert train.repo_relative(str(inside)) == "results/trained_agents/ppo/x_1/x.zip"
     assert train.repo_relative(str(tmp_path / "x.zip")) == str(tmp_path / "x.zip")
     assert train.repo_relative(None) is None
+
+
+def test_an_interrupted_off_policy_run_keeps_its_replay_buffer_for_resuming(
+    tmp_path, monkeypatch, capsys
+):
+    from stable_baselines3 import DQN
+
+    learn = DQN.learn
+
+    def interrupted(self, *args, **kwargs):
+        learn(self, *args, **kwargs)
+        raise KeyboardInterrupt
+
+    dqn = ["--algo", "dqn", "--env", "ct_dqn_baseline", "--no-progress", "-v", "0",
+           "--eval-freq", "-1", "--save-freq", "-1", "-f", str(tmp_path)]  # fmt: skip
+    monkeypatch.setattr(DQN, "learn", interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        train.main([*dqn, "-n", "64"])
+    run = tmp_path / "dqn" / "ct_dqn_baseline_1"
+    assert (run / agents.REPLAY_BUFFER).is_file()
+    monkeypatch.setattr(DQN, "learn", learn)
+    assert train.main([*dqn, "-n", "64", "-i", str(run / "ct_dqn_baseline.zip")]) == 0
+    assert "(2 steps of 32 slots)" in capsys.readouterr().out  # 64 agent-steps, 8 copies x 4
+    resumed = load_model("dqn", tmp_path / "dqn" / "ct_dqn_baseline_2" / "ct_dqn_baseline.zip")
+    assert resumed.num_timesteps >= 128  # the first run's steps and the second's
+    assert not (tmp_path / "dqn" / "ct_dqn_baseline_2" / agents.REPLAY_BUFFER).exists()

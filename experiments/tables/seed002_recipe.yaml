@@ -484,4 +484,21 @@ notes: >-
   test episodes where seeds 0 and 1 fail all of them); undirected messages 0, 18, 9, 55,
   55, 30, 34, 38, 54, 48%, 0% in every tenth, and 0% in tenths 1-8, then 7, 11% (seed 2,
   failing every test episode). Which message row learns to carry swaps between the seeds: a seed lottery as
-  far as measured.
+  far as measured. Rows 1c and 4c (beyond the paper) are rows 1 and 4 with one change, cos(goal angle) appended to each
+  robot's observation (the env's goal_cos; zoo_configs/dqn.yml ct_dqn_baseline_dueling_progress_cos,
+  zoo_configs/ddqn.yml ct_ddqn_obstacles_dueling_progress_cos): the front robot's goal angle sits at the
+  +-pi wrap, where it flips sign under the slightest turn while its role, reversing, does not, and a
+  wheel speed of v_max cos(goal angle) is the whole policy of a scripted team that succeeds on every
+  seed. Trained from seeds 0, 1 and 2 (8M agent-steps; DQN 1592, 2172 and 1696 s, DDQN 1769, 1797 and
+  2235 s, beside three to five other trainings), every training carries the object home early and
+  keeps it: training arrivals by tenths, DQN seeds 0, 1, 2 64, 98, then 100%; 92, then 100%; 85, then
+  100% (row 1: 0, 0, 36, 90, 91, 99, ...; 14, 17, 55, 43, 62, 78, 94, ...; 7, 22, 73, 40, 56, 75, 45,
+  45, 50, 79%), 2-obstacle DDQN 21, 62, 88, then 93-99%; 75, then 93-99%; 78, then 95-98% (row 4: 0%
+  in every tenth; 41, 81, 72, 79, 81, then 90-96%; 19, 75, 17, 13, 68, then 88-95%). At test the baseline DQN fails 0%, 8.75% and 0% (pooled 2.92%, issue 15's
+  target of 5% met, where row 1 fails 10.8%) with a pooled team reward of -1286 (the paper's DQN -1788),
+  and the 2-obstacle DDQN 2.5%, 1.25% and 1.25% (pooled 1.67%, within the interval of the paper's 3.2%;
+  issue 15's 10% met on every seed, where row 4 fails 37.1%) with -1846 (the paper's -2188). Both rows'
+  intervals lie wholly below their recipe rows' (the two claims marked beyond the paper). Not tried:
+  the change on the other rows (the DDQN baseline, horizon learning, messages, the V), which would need
+  their 12 trainings again. results/figures/ct_ddqn_obstacles_dueling_progress_cos.gif (make gifs) plays
+  row 4c's seed-0 agent on its first seeded episode: the team carries the object home in 1722 ticks.
