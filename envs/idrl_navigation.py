@@ -55,8 +55,8 @@ of its own. ``shaping`` (beyond the slides, issue 16: the flat learners are paid
 for approaching a target) adds potential-based shaping to each robot's reward, Phi minus
 the robot's distance to its target in steps at full speed (its assigned target under
 ``random`` assignment, else the nearest unreached one; 0 once there is none), so that
-driving straight at it earns about ``shaping`` a step and the optimal policies stay the
-slides'.
+driving straight at it earns ``shaping`` times gamma a step more than standing still, and
+the optimal policies stay the slides'.
 """
 
 import math

@@ -112,8 +112,8 @@ idrl_ddpg_large_robot:
 
 # idrl_ddpg_* with one change (issue 16, beyond the slides): potential-based shaping of each
 # robot's reward by its distance to its target (the env's shaping, Phi minus the distance in
-# steps at 1 m/s, learned at the shaping's gamma): driving straight at the target earns about
-# 1 a step against the -1 time cost. Under warm-up's random steering robots reach 0.125
+# steps at 1 m/s, learned at the shaping's gamma): driving straight at the target earns 0.99
+# a step more than standing still, against the -1 time cost. Under warm-up's random steering robots reach 0.125
 # targets an episode and never see C1, so the slides' reward alone gives the flat learner
 # nothing to climb; shaping leaves the slides' optimal policies unchanged.
 idrl_ddpg_small_shaped: &idrl_ddpg_shaped
