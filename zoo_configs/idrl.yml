@@ -79,6 +79,14 @@ idrl_large_switch_dist_first:
   <<: *idrl_dist
   env_kwargs: {obstacle_size: "3-4", switch_cost: 1.0, c_target: 20.0}
 
+# idrl_small_switch_dist with one change (issue 16): the env's potential-based shaping
+# (Phi minus the distance to the nearest unreached target in steps at 1 m/s), the shaping
+# under which the flat DDPG learns (zoo_configs/ddpg.yml idrl_ddpg_small_shaped), so that the
+# slides' IDRL-against-DDPG claims can be checked with both given it.
+idrl_small_switch_dist_shaped:
+  <<: *idrl_dist
+  env_kwargs: {obstacle_size: "1-2", switch_cost: 1.0, shaping: 1.0, shaping_gamma: 0.99}
+
 # Learning per CPU-second (issue 15's lever on IDRL): idrl_small_switch_dist with 16 env
 # copies (48 robots a step) and two gradient steps of batch 512 a step, a quarter of the
 # gradient steps at twice the batch (each transition sampled about 21 times, not 43); the
