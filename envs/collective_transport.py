@@ -60,7 +60,7 @@ from envs.core.assembly import GripParams, GrippedAssembly
 from envs.core.base import StudyParallelEnv, parallel_metadata
 from envs.core.factories import pettingzoo_factories
 from envs.core.metrics import Metric
-from envs.core.params import check_choice, check_ranges
+from envs.core.params import check_choice, check_flag, check_ranges
 from envs.core.render import COLOURS, Canvas
 from envs.core.sensors import RayScanner
 from envs.core.shaping import shaping_term
@@ -160,8 +160,7 @@ class TransportParams:
             "hold": (1, 100), "shaping": (0.0, 100.0), "shaping_gamma": (0.0, 1.0),
         }  # fmt: skip
         check_ranges(self, ranges, whole=("max_steps", "n_proximity", "hold"))
-        if not isinstance(self.goal_cos, bool):
-            raise ValueError(f"goal_cos must be True or False, got {self.goal_cos!r}")
+        check_flag("goal_cos", self.goal_cos)
 
 
 def v_pocket(centre: np.ndarray, facing: float) -> np.ndarray:
