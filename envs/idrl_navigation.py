@@ -411,7 +411,8 @@ class IDRLNavigationEnv(StudyParallelEnv):
         self.steps += 1
         before = self.reached.copy()
         self._arrived = self._arrivals(before, moving)[live]
-        self._first = first_reachers(self.pose, self.targets, before, p.target_radius)[live]
+        if p.c_target:
+            self._first = first_reachers(self.pose, self.targets, before, p.target_radius)[live]
         self.reached |= targets_reached(self.pose, self.targets, p.target_radius)
         if self.reached.any() and not np.array_equal(before, self.reached):
             self.last_arrival = self.steps * DT
@@ -432,7 +433,8 @@ class IDRLNavigationEnv(StudyParallelEnv):
         )
         rewards = (-1.0 - p.c2 * near_robots - p.c3 * near_obstacles)[live]
         rewards -= p.switch_cost * self._switched
-        rewards += p.c_target * self._first
+        if p.c_target:
+            rewards += p.c_target * self._first
         if p.shaping:
             after = np.zeros(p.n_robots) if self.reached.all() else self._potential()
             rewards += shaping_term(self._phi, after, p.shaping_gamma)[live]
