@@ -7,7 +7,9 @@ Writes ``<folder>/<algo>/<exp>_<N>/``: ``<exp>.zip``, ``<exp>/config.yml``,
 ``<exp>/args.yml``, ``<exp>/vecnormalize.pkl`` when normalising, ``evaluations.npz``,
 monitor CSVs, checkpoints ``rl_model_<steps>_steps.zip``, ``best_model.zip``
 and ``train_info.yml`` (wall time, steps). ``-i`` resumes from a saved model
-(and its VecNormalize statistics).
+(and its VecNormalize statistics). A run stopped early, by an interruption or by
+``--max-wall-time``, also saves an off-policy learner's ``replay_buffer.pkl`` beside
+``<exp>.zip``; ``-i <run>/<exp>.zip -n <remaining>`` resumes it with that buffer.
 """
 
 import argparse
@@ -22,6 +24,7 @@ from stable_baselines3.common.logger import configure
 from stable_baselines3.common.vec_env import VecNormalize
 
 from experiments import cli
+from experiments.callbacks import StopTrainingOnWallTime
 from experiments.agents import (
     REPLAY_BUFFER,
     load_model,
@@ -55,12 +58,18 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
         "--eval-freq", type=int, default=100_000, help="evaluate every N steps, -1 never"
     )
     p.add_argument("--eval-episodes", type=int, default=20, help="episodes per evaluation")
+    p.add_argument(
+        "--max-wall-time", type=float, default=0.0,
+        help="stop after this many seconds and save for -i to resume (0: no limit)",
+    )  # fmt: skip
     p.add_argument("--no-progress", action="store_true", help="hide the progress bar")
     p.add_argument("-v", "--verbose", type=int, default=1, help="SB3 verbosity")
     args = p.parse_args(argv)
     if args.n_timesteps == 0 or args.n_timesteps < -1:
         p.error("--n-timesteps must be positive (or -1 for the config's)")
     cli.check_positive(p, args, "eval_episodes", "num_threads")
+    if args.max_wall_time < 0:
+        p.error("--max-wall-time must be 0 (no limit) or positive")
     return args
 
 
@@ -138,6 +147,10 @@ def train(args: argparse.Namespace) -> Path:
                 verbose=0,
             )
         )
+    wall_clock = None
+    if args.max_wall_time > 0:
+        wall_clock = StopTrainingOnWallTime(args.max_wall_time)
+        callbacks.append(wall_clock)
     tb_log = args.tensorboard_log or None
     if args.trained_agent:
         model = _resume(args, venv, tb_log)
@@ -164,6 +177,8 @@ def train(args: argparse.Namespace) -> Path:
             reset_num_timesteps=not args.trained_agent,
         )
         stopped_by = None
+        if wall_clock is not None and wall_clock.reached:
+            stopped_by = f"the wall-clock limit of {args.max_wall_time:g} s"
     except BaseException as exc:  # saved below all the same, so that -i can resume it
         stopped_by = f"{type(exc).__name__}: {exc}"
         raise

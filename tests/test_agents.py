@@ -233,3 +233,26 @@ def test_an_interrupted_off_policy_run_keeps_its_replay_buffer_for_resuming(
     resumed = load_model("dqn", tmp_path / "dqn" / "ct_dqn_baseline_2" / "ct_dqn_baseline.zip")
     assert resumed.num_timesteps >= 128  # the first run's steps and the second's
     assert not (tmp_path / "dqn" / "ct_dqn_baseline_2" / agents.REPLAY_BUFFER).exists()
+
+
+def test_a_run_past_its_wall_clock_limit_stops_and_keeps_its_replay_buffer(tmp_path):
+    dqn = ["--algo", "dqn", "--env", "ct_dqn_baseline", "--no-progress", "-v", "0",
+           "--eval-freq", "-1", "--save-freq", "-1", "-f", str(tmp_path)]  # fmt: skip
+    assert train.main([*dqn, "-n", "100000", "--max-wall-time", "1e-9"]) == 0
+    run = tmp_path / "dqn" / "ct_dqn_baseline_1"
+    info = yaml.safe_load((run / "train_info.yml").read_text())
+    assert info["completed"] is False
+    assert info["stopped_by"] == "the wall-clock limit of 1e-09 s"
+    assert info["n_timesteps"] < 100000
+    assert (run / agents.REPLAY_BUFFER).is_file()
+    assert (run / "ct_dqn_baseline.zip").is_file()
+
+
+def test_a_negative_wall_clock_limit_is_refused(capsys):
+    with pytest.raises(SystemExit):
+        train.parse_args([*EXP, "--max-wall-time", "-5"])
+    assert "--max-wall-time must be 0" in capsys.readouterr().err
+    from experiments.callbacks import StopTrainingOnWallTime
+
+    with pytest.raises(ValueError, match="max_seconds"):
+        StopTrainingOnWallTime(0)
