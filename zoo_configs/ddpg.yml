@@ -119,6 +119,7 @@ idrl_ddpg_large_robot:
 idrl_ddpg_small_shaped: &idrl_ddpg_shaped
   <<: *idrl_ddpg
   env_kwargs: {obstacle_size: "1-2", target_assignment: random, shaping: 1.0, shaping_gamma: 0.99}
+  n_timesteps: !!float 6e5
 
 idrl_ddpg_large_shaped:
   <<: *idrl_ddpg_shaped

@@ -87,6 +87,10 @@ idrl_small_switch_dist_shaped:
   <<: *idrl_dist
   env_kwargs: {obstacle_size: "1-2", switch_cost: 1.0, shaping: 1.0, shaping_gamma: 0.99}
 
+idrl_large_switch_dist_shaped:
+  <<: *idrl_dist
+  env_kwargs: {obstacle_size: "3-4", switch_cost: 1.0, shaping: 1.0, shaping_gamma: 0.99}
+
 # Learning per CPU-second (issue 15's lever on IDRL): idrl_small_switch_dist with 16 env
 # copies (48 robots a step) and two gradient steps of batch 512 a step, a quarter of the
 # gradient steps at twice the batch (each transition sampled about 21 times, not 43); the

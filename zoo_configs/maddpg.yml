@@ -25,3 +25,27 @@ maddpg_small: &maddpg
 maddpg_large:
   <<: *maddpg
   env_kwargs: {obstacle_size: "3-4"}
+
+# maddpg_* with one change (issue 16, beyond the slides), as zoo_configs/ddpg.yml
+# idrl_ddpg_*_shaped for the flat DDPG: the env's potential-based shaping, Phi minus the
+# distance to the nearest unreached target in steps at 1 m/s (no targets are assigned), at the
+# learner's gamma; 0.6M agent-steps, the shaped DDPG's budget (0.4x the unshaped rows').
+maddpg_small_shaped: &maddpg_shaped
+  <<: *maddpg
+  env_kwargs: {obstacle_size: "1-2", shaping: 1.0, shaping_gamma: 0.99}
+  n_timesteps: !!float 6e5
+
+maddpg_large_shaped:
+  <<: *maddpg_shaped
+  env_kwargs: {obstacle_size: "3-4", shaping: 1.0, shaping_gamma: 0.99}
+
+# maddpg_*_shaped with one change: each robot given one target at random in advance, as the
+# flat DDPG (idrl_ddpg_*_shaped) is, so its shaping follows the robot's own target; without
+# an assignment every robot's nearest unreached target can be the same one.
+maddpg_small_shaped_assigned: &maddpg_shaped_assigned
+  <<: *maddpg_shaped
+  env_kwargs: {obstacle_size: "1-2", target_assignment: random, shaping: 1.0, shaping_gamma: 0.99}
+
+maddpg_large_shaped_assigned:
+  <<: *maddpg_shaped_assigned
+  env_kwargs: {obstacle_size: "3-4", target_assignment: random, shaping: 1.0, shaping_gamma: 0.99}

@@ -1,0 +1,17 @@
+algo: ddpg
+conf_file: null
+env_kwargs: null
+eval_episodes: 20
+eval_freq: -1
+exp: idrl_ddpg_small_shaped
+folder: logs
+hyperparams: null
+n_timesteps: -1
+no_progress: true
+num_threads: 1
+save_freq: 200000
+seed: 0
+tensorboard_log: ''
+trained_agent: ''
+vec_env_cpus: 0
+verbose: 0
