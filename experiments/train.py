@@ -24,7 +24,6 @@ from stable_baselines3.common.logger import configure
 from stable_baselines3.common.vec_env import VecNormalize
 
 from experiments import cli
-from experiments.callbacks import StopTrainingOnWallTime
 from experiments.agents import (
     REPLAY_BUFFER,
     load_model,
@@ -35,6 +34,7 @@ from experiments.agents import (
     save_replay_buffer_atomic,
     write_yaml_atomic,
 )
+from experiments.callbacks import StopTrainingOnWallTime
 from experiments.config import ConfigError, get_experiment, with_overrides
 from experiments.paths import ROOT
 from experiments.registry import get_algo

@@ -41,7 +41,8 @@ maddpg_large_shaped:
 
 # maddpg_*_shaped with one change: each robot given one target at random in advance, as the
 # flat DDPG (idrl_ddpg_*_shaped) is, so its shaping follows the robot's own target; without
-# an assignment every robot's nearest unreached target can be the same one.
+# an assignment every robot's nearest unreached target can be the same one (a probe: at the
+# reset of 500 seeded episodes, two robots or more share their nearest target in 83.8%).
 maddpg_small_shaped_assigned: &maddpg_shaped_assigned
   <<: *maddpg_shaped
   env_kwargs: {obstacle_size: "1-2", target_assignment: random, shaping: 1.0, shaping_gamma: 0.99}

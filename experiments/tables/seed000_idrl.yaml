@@ -91,6 +91,78 @@ claims:
   a: 'U(3, 4) m, beyond: IDRL with the switch cost, Q_ts given each target''s distances (issue 16): 3 training seeds'
   b: 'U(3, 4) m: greedy nearest free target, scripted (no learning)'
   holds_if: a <= b
+- claim: 'Issue 16''s target: the shaped DDPG (3 training seeds) reaches the slides'' DDPG arrival, U(1, 2) m'
+  metric: arrival
+  a: 'U(1, 2) m, beyond: DDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16): 3 training seeds'
+  holds_if: a >= 0.82
+- claim: 'Issue 16''s target: the shaped MADDPG (training seed 0) reaches the slides'' MADDPG arrival, U(1, 2) m'
+  metric: arrival
+  a: 'U(1, 2) m, beyond: MADDPG, steering only, the reward shaped by the distance to the nearest unreached target (issue 16)'
+  holds_if: a >= 0.56
+- claim: 'IDRL''s arrival rate is at least 16% above DDPG''s, U(1, 2) m, both learned: IDRL (switch cost, distances) and the shaped DDPG, 3 training seeds each'
+  metric: arrival
+  a: 'U(1, 2) m, beyond: IDRL with the switch cost, Q_ts given each target''s distances (issue 16): 3 training seeds'
+  b: 'U(1, 2) m, beyond: DDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16): 3 training seeds'
+  holds_if: a >= 1.16 * b
+- claim: 'IDRL''s maximum navigation time is at least 15% below DDPG''s, U(1, 2) m, both learned: IDRL (switch cost, distances) and the shaped DDPG, 3 training seeds each'
+  metric: max_time
+  a: 'U(1, 2) m, beyond: IDRL with the switch cost, Q_ts given each target''s distances (issue 16): 3 training seeds'
+  b: 'U(1, 2) m, beyond: DDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16): 3 training seeds'
+  holds_if: a <= 0.85 * b
+- claim: 'Issue 16''s target: the shaped DDPG (3 training seeds) reaches the slides'' DDPG arrival, U(3, 4) m'
+  metric: arrival
+  a: 'U(3, 4) m, beyond: DDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16): 3 training seeds'
+  holds_if: a >= 0.76
+- claim: 'Issue 16''s target: the shaped MADDPG (training seed 0) reaches the slides'' MADDPG arrival, U(3, 4) m'
+  metric: arrival
+  a: 'U(3, 4) m, beyond: MADDPG, steering only, the reward shaped by the distance to the nearest unreached target (issue 16)'
+  holds_if: a >= 0.49
+- claim: 'IDRL''s arrival rate is at least 16% above DDPG''s, U(3, 4) m, both learned: IDRL (switch cost, distances) and the shaped DDPG, 3 training seeds each'
+  metric: arrival
+  a: 'U(3, 4) m, beyond: IDRL with the switch cost, Q_ts given each target''s distances (issue 16): 3 training seeds'
+  b: 'U(3, 4) m, beyond: DDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16): 3 training seeds'
+  holds_if: a >= 1.16 * b
+- claim: 'IDRL''s maximum navigation time is at least 15% below DDPG''s, U(3, 4) m, both learned: IDRL (switch cost, distances) and the shaped DDPG, 3 training seeds each'
+  metric: max_time
+  a: 'U(3, 4) m, beyond: IDRL with the switch cost, Q_ts given each target''s distances (issue 16): 3 training seeds'
+  b: 'U(3, 4) m, beyond: DDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16): 3 training seeds'
+  holds_if: a <= 0.85 * b
+- claim: 'Issue 16''s target: the shaped MADDPG with targets assigned in advance (training seed 0) reaches the slides'' MADDPG arrival, U(1, 2) m'
+  metric: arrival
+  a: 'U(1, 2) m, beyond: MADDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16)'
+  holds_if: a >= 0.56
+- claim: 'Issue 16''s target: the shaped IDRL (switch cost, distances; training seed 0) reaches the slides'' IDRL arrival, U(1, 2) m'
+  metric: arrival
+  a: 'U(1, 2) m, beyond: IDRL with the switch cost, Q_ts given each target''s distances, the reward shaped by the distance to the nearest unreached target (issue 16)'
+  holds_if: a >= 0.98
+- claim: 'IDRL''s arrival rate is at least 16% above DDPG''s, U(1, 2) m, both shaped: IDRL (switch cost, distances; training seed 0) and the flat DDPG (3 training seeds)'
+  metric: arrival
+  a: 'U(1, 2) m, beyond: IDRL with the switch cost, Q_ts given each target''s distances, the reward shaped by the distance to the nearest unreached target (issue 16)'
+  b: 'U(1, 2) m, beyond: DDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16): 3 training seeds'
+  holds_if: a >= 1.16 * b
+- claim: 'IDRL''s maximum navigation time is at least 15% below DDPG''s, U(1, 2) m, both shaped: IDRL (switch cost, distances; training seed 0) and the flat DDPG (3 training seeds)'
+  metric: max_time
+  a: 'U(1, 2) m, beyond: IDRL with the switch cost, Q_ts given each target''s distances, the reward shaped by the distance to the nearest unreached target (issue 16)'
+  b: 'U(1, 2) m, beyond: DDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16): 3 training seeds'
+  holds_if: a <= 0.85 * b
+- claim: 'Issue 16''s target: the shaped MADDPG with targets assigned in advance (training seed 0) reaches the slides'' MADDPG arrival, U(3, 4) m'
+  metric: arrival
+  a: 'U(3, 4) m, beyond: MADDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16)'
+  holds_if: a >= 0.49
+- claim: 'Issue 16''s target: the shaped IDRL (switch cost, distances; training seed 0) reaches the slides'' IDRL arrival, U(3, 4) m'
+  metric: arrival
+  a: 'U(3, 4) m, beyond: IDRL with the switch cost, Q_ts given each target''s distances, the reward shaped by the distance to the nearest unreached target (issue 16)'
+  holds_if: a >= 0.95
+- claim: 'IDRL''s arrival rate is at least 16% above DDPG''s, U(3, 4) m, both shaped: IDRL (switch cost, distances; training seed 0) and the flat DDPG (3 training seeds)'
+  metric: arrival
+  a: 'U(3, 4) m, beyond: IDRL with the switch cost, Q_ts given each target''s distances, the reward shaped by the distance to the nearest unreached target (issue 16)'
+  b: 'U(3, 4) m, beyond: DDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16): 3 training seeds'
+  holds_if: a >= 1.16 * b
+- claim: 'IDRL''s maximum navigation time is at least 15% below DDPG''s, U(3, 4) m, both shaped: IDRL (switch cost, distances; training seed 0) and the flat DDPG (3 training seeds)'
+  metric: max_time
+  a: 'U(3, 4) m, beyond: IDRL with the switch cost, Q_ts given each target''s distances, the reward shaped by the distance to the nearest unreached target (issue 16)'
+  b: 'U(3, 4) m, beyond: DDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16): 3 training seeds'
+  holds_if: a <= 0.85 * b
 rows:
 - row: 'U(1, 2) m: IDRL'
   experiment: idrl_small
@@ -272,6 +344,120 @@ rows:
   - 'U(3, 4) m, beyond: IDRL with the switch cost, Q_ts given each target''s distances (issue 16)'
   - 'U(3, 4) m, beyond: IDRL with the switch cost, Q_ts given each target''s distances (issue 16): training seed 1'
   - 'U(3, 4) m, beyond: IDRL with the switch cost, Q_ts given each target''s distances (issue 16): training seed 2'
+- row: 'U(1, 2) m, beyond: DDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16)'
+  curve_label: 'idrl_ddpg_small_shaped, seed 0'
+  experiment: idrl_ddpg_small_shaped
+  algo: ddpg
+  agent: results/trained_agents/ddpg/idrl_ddpg_small_shaped_1/idrl_ddpg_small_shaped.zip
+  trajectories: 0
+- row: 'U(1, 2) m, beyond: DDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16): training seed 1'
+  curve_label: 'idrl_ddpg_small_shaped, seed 1'
+  experiment: idrl_ddpg_small_shaped
+  algo: ddpg
+  agent: results/trained_agents/ddpg/idrl_ddpg_small_shaped_2/idrl_ddpg_small_shaped.zip
+  trajectories: 0
+- row: 'U(1, 2) m, beyond: DDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16): training seed 2'
+  curve_label: 'idrl_ddpg_small_shaped, seed 2'
+  experiment: idrl_ddpg_small_shaped
+  algo: ddpg
+  agent: results/trained_agents/ddpg/idrl_ddpg_small_shaped_3/idrl_ddpg_small_shaped.zip
+  trajectories: 0
+- row: 'U(1, 2) m, beyond: DDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16): 3 training seeds'
+  experiment: idrl_ddpg_small_shaped
+  algo: ddpg
+  agent: results/trained_agents/ddpg/idrl_ddpg_small_shaped_1/idrl_ddpg_small_shaped.zip
+  trajectories: 0
+  pool:
+  - 'U(1, 2) m, beyond: DDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16)'
+  - 'U(1, 2) m, beyond: DDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16): training seed 1'
+  - 'U(1, 2) m, beyond: DDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16): training seed 2'
+  paper:
+    arrival: 0.82
+    max_time: 48.62
+- row: 'U(1, 2) m, beyond: MADDPG, steering only, the reward shaped by the distance to the nearest unreached target (issue 16)'
+  curve_label: 'maddpg_small_shaped, seed 0'
+  experiment: maddpg_small_shaped
+  algo: maddpg
+  agent: results/trained_agents/maddpg/maddpg_small_shaped_1/maddpg_small_shaped.zip
+  trajectories: 0
+  paper:
+    arrival: 0.56
+    max_time: 50.72
+- row: 'U(3, 4) m, beyond: DDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16)'
+  curve_label: 'idrl_ddpg_large_shaped, seed 0'
+  experiment: idrl_ddpg_large_shaped
+  algo: ddpg
+  agent: results/trained_agents/ddpg/idrl_ddpg_large_shaped_1/idrl_ddpg_large_shaped.zip
+  trajectories: 0
+- row: 'U(3, 4) m, beyond: DDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16): training seed 1'
+  curve_label: 'idrl_ddpg_large_shaped, seed 1'
+  experiment: idrl_ddpg_large_shaped
+  algo: ddpg
+  agent: results/trained_agents/ddpg/idrl_ddpg_large_shaped_2/idrl_ddpg_large_shaped.zip
+  trajectories: 0
+- row: 'U(3, 4) m, beyond: DDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16): training seed 2'
+  curve_label: 'idrl_ddpg_large_shaped, seed 2'
+  experiment: idrl_ddpg_large_shaped
+  algo: ddpg
+  agent: results/trained_agents/ddpg/idrl_ddpg_large_shaped_3/idrl_ddpg_large_shaped.zip
+  trajectories: 0
+- row: 'U(3, 4) m, beyond: DDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16): 3 training seeds'
+  experiment: idrl_ddpg_large_shaped
+  algo: ddpg
+  agent: results/trained_agents/ddpg/idrl_ddpg_large_shaped_1/idrl_ddpg_large_shaped.zip
+  trajectories: 0
+  pool:
+  - 'U(3, 4) m, beyond: DDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16)'
+  - 'U(3, 4) m, beyond: DDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16): training seed 1'
+  - 'U(3, 4) m, beyond: DDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16): training seed 2'
+  paper:
+    arrival: 0.76
+    max_time: 49.05
+- row: 'U(3, 4) m, beyond: MADDPG, steering only, the reward shaped by the distance to the nearest unreached target (issue 16)'
+  curve_label: 'maddpg_large_shaped, seed 0'
+  experiment: maddpg_large_shaped
+  algo: maddpg
+  agent: results/trained_agents/maddpg/maddpg_large_shaped_1/maddpg_large_shaped.zip
+  trajectories: 0
+  paper:
+    arrival: 0.49
+    max_time: 50.99
+- row: 'U(1, 2) m, beyond: MADDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16)'
+  curve_label: 'maddpg_small_shaped_assigned, seed 0'
+  experiment: maddpg_small_shaped_assigned
+  algo: maddpg
+  agent: results/trained_agents/maddpg/maddpg_small_shaped_assigned_1/maddpg_small_shaped_assigned.zip
+  trajectories: 0
+  paper:
+    arrival: 0.56
+    max_time: 50.72
+- row: 'U(1, 2) m, beyond: IDRL with the switch cost, Q_ts given each target''s distances, the reward shaped by the distance to the nearest unreached target (issue 16)'
+  curve_label: 'idrl_small_switch_dist_shaped, seed 0'
+  experiment: idrl_small_switch_dist_shaped
+  algo: idrl
+  agent: results/trained_agents/idrl/idrl_small_switch_dist_shaped_1/idrl_small_switch_dist_shaped.zip
+  trajectories: 0
+  paper:
+    arrival: 0.98
+    max_time: 41.34
+- row: 'U(3, 4) m, beyond: MADDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16)'
+  curve_label: 'maddpg_large_shaped_assigned, seed 0'
+  experiment: maddpg_large_shaped_assigned
+  algo: maddpg
+  agent: results/trained_agents/maddpg/maddpg_large_shaped_assigned_1/maddpg_large_shaped_assigned.zip
+  trajectories: 0
+  paper:
+    arrival: 0.49
+    max_time: 50.99
+- row: 'U(3, 4) m, beyond: IDRL with the switch cost, Q_ts given each target''s distances, the reward shaped by the distance to the nearest unreached target (issue 16)'
+  curve_label: 'idrl_large_switch_dist_shaped, seed 0'
+  experiment: idrl_large_switch_dist_shaped
+  algo: idrl
+  agent: results/trained_agents/idrl/idrl_large_switch_dist_shaped_1/idrl_large_switch_dist_shaped.zip
+  trajectories: 0
+  paper:
+    arrival: 0.95
+    max_time: 41.86
 notes: 'Two readings of the slides'' DDPG baseline. The flat one (rows "DDPG, targets assigned at
   random", zoo_configs/ddpg.yml) learns all the steering from the slides'' reward and reaches 0.097 /
   0.115 of the targets; under the per-robot episode end (a robot''s episode, and its time cost, ends at

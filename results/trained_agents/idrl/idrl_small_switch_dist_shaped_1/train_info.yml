@@ -1,0 +1,10 @@
+algo: idrl
+completed: true
+cpu: x86_64
+env: idrl_navigation_v0
+experiment: idrl_small_switch_dist_shaped
+n_timesteps: 1500000
+resumed_from: null
+seed: 0
+torch_threads: 1
+wall_time_s: 3644.7
