@@ -552,4 +552,25 @@ notes: 'Two readings of the slides'' DDPG baseline. The flat one (rows "DDPG, ta
   50 test episodes, U(1, 2) m; the switch cost alone: 0.928 against 0.881): Q_ts has not learned to
   split the targets between the robots, our reading being credit assignment: every robot is paid the
   team''s -1 a step, so a choice that duplicates another robot''s costs the chooser nothing of its own
-  (the next try, c_target in zoo_configs/idrl.yml, pays the robot that reaches a target first).'
+  (the next try, c_target in zoo_configs/idrl.yml, pays the robot that reaches a target first).
+
+  The shaped rows (issue 16, beyond the slides): the env''s potential-based shaping adds gamma
+  Phi(s'') - Phi(s) to each robot''s reward, Phi being minus its distance to its target (the
+  assigned one, else the nearest unreached) in steps at 1 m/s, learned at gamma 0.99; it leaves
+  the slides'' optimal policies unchanged (Ng et al. 1999), so the env''s default stays the slides''
+  reward and every shaped row names it in its experiment. The flat DDPG (idrl_ddpg_*_shaped,
+  0.6M agent-steps, 0.4x the unshaped rows'' budget, 586-620 s each two at a time) learns on every
+  training seed: arrival 0.997 / 0.987 / 0.989 (pooled 0.991; slides 0.82) on U(1, 2) m, 0.926 /
+  0.855 / 0.922 (pooled 0.901; slides 0.76) on U(3, 4) m, with collisions in 8.5% of the episodes
+  pooled on either size (the distance IDRL: 50.1% / 64.2% pooled). MADDPG shaped towards the nearest unreached target
+  (maddpg_*_shaped, steering only as the slides'') reaches 0.201 / 0.359: every robot is pulled to
+  its nearest target, often the same one; with one change, targets assigned in advance as the
+  flat DDPG''s are (maddpg_*_shaped_assigned), 0.733 / 0.549 (slides 0.56 / 0.49), training seed 0
+  each, 0.6M agent-steps. IDRL with the same shaping (idrl_*_switch_dist_shaped, seed 0, 1.5M)
+  reaches 0.951 / 0.813, no more than unshaped (0.952 / 0.912 pooled), below the slides'' 0.98 /
+  0.95. So against a DDPG that learned, the slides'' claims do not hold here: IDRL''s arrival is
+  0.96x / 1.01x the shaped DDPG''s (the slides: at least 1.16x) and its time 0.92x / 0.76x (at most
+  0.85x: holds on U(3, 4) m only), the unshaped IDRL against the shaped DDPG, 3 training seeds
+  each; the shaped IDRL of seed 0 does no better. Our reading: with straight steering as a prior
+  and a learned avoidance, IDRL''s structure gives the arrival a flat learner earns from a dense
+  signal, and IDRL collides in half its episodes or more where the shaped DDPG rarely does.'
