@@ -42,6 +42,12 @@ oa_ddpg_fixed_goal100:
   <<: *oa_ddpg
   env_kwargs: {pairs: fixed, r_goal: 100.0}
 
+# oa_ddpg_fixed with one change (issue 18): 5x the budget, 1e6 agent-steps (the paper trained
+# 75,000 episodes; ours 2e5 steps, about 1,000 episodes of at most 400 steps).
+oa_ddpg_fixed_long:
+  <<: *oa_ddpg
+  n_timesteps: !!float 1e6
+
 swarmzoo/ObstacleAvoidance-v0:     # the RL Zoo's own key: the same as oa_ddpg_fixed
   n_timesteps: !!float 2e5
   policy: MlpPolicy

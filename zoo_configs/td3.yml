@@ -61,6 +61,13 @@ oa_td3_her_random:
   <<: *oa_td3_her
   env_kwargs: {pairs: random}
 
+# oa_td3_her_fixed with one change (issue 18): a collision stops the robot instead of ending
+# the episode (the env's collision='stop', beyond the paper; each hit still pays 50), so an
+# early crash no longer ends the costs, and the episode runs on to the goal or the timeout.
+oa_td3_her_fixed_stop:
+  <<: *oa_td3_her
+  env_kwargs: {pairs: fixed, collision: stop}
+
 # oa_td3_her_random with one change (issue 18): the goal's distance and bearing in the robot
 # frame, computed inside the network from the Dict observation, so after HER relabels the goal
 # (experiments/policies/goal_frame.py); the room-frame position and goal in metres leave the
