@@ -56,6 +56,26 @@ def test_ego_grid_cnn_sees_a_far_pattern_alike_wherever_it_lies():
         EgoGridCNN(gymnasium.spaces.Box(0.0, 1.0, (4, 20, 20)))
 
 
+def test_ego_grid_cnn_with_directions_tells_where_a_far_patch_lies():
+    """The far patch of the test above, 8 cells left of the robot's column or on it: alike
+    without ``directions`` (global pooling), told apart with them."""
+    import gymnasium
+
+    from experiments.policies import EgoGridCNN
+
+    space = gymnasium.spaces.Box(0.0, 1.0, (4, 39, 39))
+    scenes = torch.zeros(2, 4, 39, 39)
+    scenes[0, 3, 4:7, 12:15] = 1.0
+    scenes[1, 3, 4:7, 20:23] = 1.0
+    torch.manual_seed(0)
+    plain = EgoGridCNN(space)(scenes)
+    torch.testing.assert_close(plain[0], plain[1])
+    torch.manual_seed(0)
+    directed = EgoGridCNN(space, directions=True)(scenes)
+    assert directed.shape == (2, 128)
+    assert not torch.allclose(directed[0], directed[1])
+
+
 def test_goal_frame_extractor_gives_the_goals_distance_and_bearing_in_the_robot_frame():
     import math
 

@@ -190,6 +190,17 @@ cov_fig4_ego:                     # the paper's recipe: one map, 1500 episodes
   env_kwargs: {map_name: fig4, view: egocentric, view_size: 25}
   policy_kwargs: "dict(features_extractor_class=EgoGridCNN, net_arch=[])"
 
+# cov_fig4_ego with one change (issue 17): EgoGridCNN's `directions`, the last feature map
+# pooled over each half of the window beyond the robot's row and column. Why (make
+# coverage-diagnosis COV_EXP=cov_fig4_ego): cov_fig4_ego never completes a map; its last
+# 121-221 of 500 steps cover no new cell, 25-43% of its moves then undo the one before, and
+# the nearest uncovered cell is a median 2-9 cells away, in view (+-12) but beyond the
+# centre read-out's reach (about +-6), where global pooling keeps no direction.
+cov_fig4_ego_dir:
+  <<: *coverage
+  env_kwargs: {map_name: fig4, view: egocentric, view_size: 25}
+  policy_kwargs: "dict(features_extractor_class=EgoGridCNN, features_extractor_kwargs=dict(directions=True), net_arch=[])"
+
 cov_random_ego:                   # a new random map every episode, a longer budget
   <<: *coverage
   env_kwargs: {map_name: random, view: egocentric, view_size: 25}

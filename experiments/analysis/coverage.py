@@ -15,7 +15,12 @@ seeded per episode; ``--deterministic`` for the greedy ones), written to
   as it was, so a policy without memory repeats it: stuck);
 - the same completion with refused moves masked at test time (the policy's distribution
   renormalised over the moves that stay on the grid and out of obstacles), which says
-  how much of the gap the refusals explain.
+  how much of the gap the refusals explain;
+- where an episode stalls: the steps after the team's last new cell, and over those
+  steps the share of moves that undo the robot's previous move (pacing to and fro) and
+  the median distance from a robot to the nearest uncovered free cell (Chebyshev, in
+  cells: the egocentric window reaches ``view_size // 2``). An agent that never
+  completes a map, with its missing cells in view, paces where it cannot see them.
 """
 
 import sys
@@ -32,6 +37,8 @@ from experiments.config import ConfigError
 
 WAIT = 0
 MAPS = ("fig4", *TEST_MAPS)
+OPPOSITE = np.array([WAIT, 2, 1, 4, 3])
+"""The action that undoes each action (wait undoes nothing)."""
 
 
 def refused(env, actions: np.ndarray) -> np.ndarray:
@@ -42,6 +49,25 @@ def refused(env, actions: np.ndarray) -> np.ndarray:
     off = (target[:, 0] < 0) | (target[:, 0] >= rows) | (target[:, 1] < 0) | (target[:, 1] >= cols)
     inside = np.clip(target, 0, [rows - 1, cols - 1])
     return off | env.obstacles[inside[:, 0], inside[:, 1]]
+
+
+def reversals(actions: np.ndarray, previous: np.ndarray, moved: np.ndarray) -> np.ndarray:
+    """Per robot, whether it moved back where its previous move came from.
+
+    :param actions: this step's actions (n,).
+    :param previous: each robot's last action that moved it (-1 before its first move).
+    :param moved: whether this step's action moved the robot (n,).
+    """
+    return moved & (actions != WAIT) & (OPPOSITE[actions] == previous)
+
+
+def nearest_uncovered(env) -> np.ndarray:
+    """Per robot, the Chebyshev distance [cells] to the nearest free cell no robot has
+    covered yet (NaN when every cell is covered)."""
+    cells = np.argwhere((env.owner == 0) & ~env.obstacles)
+    if len(cells) == 0:
+        return np.full(len(env.pos), np.nan)
+    return np.abs(env.pos[:, None, :] - cells[None]).max(axis=2).min(axis=1).astype(float)
 
 
 def legal_mask(env) -> np.ndarray:
@@ -72,13 +98,20 @@ def play(model, env, seed: int, mask: bool, deterministic: bool) -> dict:
     n = len(names)
     steps = refusals = 0
     run, last, runs = np.zeros(n, dtype=int), np.full(n, -1), []
+    previous = np.full(n, -1)
+    covered, back, distance = [], [], []  # per step: team cells, reversals, distances
     info = {}
     while env.agents:
         batch = np.stack([obs[a] for a in names])
         actions = choose(model, batch, legal_mask(env) if mask else None, deterministic)
         before = env.pos.copy()
         obs, _, _, _, infos = env.step(dict(zip(names, actions.tolist(), strict=True)))
-        stuck = (actions != WAIT) & np.all(env.pos == before, axis=1)  # walls and robots
+        moved = np.any(env.pos != before, axis=1)
+        back.append(reversals(actions, previous, moved))
+        previous = np.where(moved, actions, previous)
+        covered.append(env.n_covered)
+        distance.append(nearest_uncovered(env))
+        stuck = (actions != WAIT) & ~moved  # walls and robots
         steps, refusals = steps + n, refusals + int(stuck.sum())
         repeat = stuck & (actions == last)
         for i in range(n):
@@ -91,15 +124,19 @@ def play(model, env, seed: int, mask: bool, deterministic: bool) -> dict:
         last = np.where(stuck, actions, -1)
         info = infos[names[0]] or info
     runs += [r + 1 for r in run if r > 0]
+    stall = int(np.flatnonzero(np.diff([0, *covered]) > 0)[-1]) + 1  # steps up to the last new cell
     return {"completion": info["completion"], "complete": info["outcome"] == "complete",
-            "refused": refusals / steps, "runs": runs}  # fmt: skip
+            "refused": refusals / steps, "runs": runs, "stalled_steps": len(covered) - stall,
+            "stall_reversals": back[stall:], "stall_distances": distance[stall:]}  # fmt: skip
 
 
 def map_rows(model, exp, n_episodes: int, seed: int, deterministic: bool) -> list[str]:
     lines = [
         "| map | completion | full coverage | refused moves (share of robot-steps) | "
-        "repeated refusals: mean run, longest | completion, refused moves masked |",
-        "|---|---|---|---|---|---|",
+        "repeated refusals: mean run, longest | completion, refused moves masked | "
+        "steps after the last new cell | moves undoing the last, after it | "
+        "distance to the nearest uncovered cell, after it (median, cells) |",
+        "|---|---|---|---|---|---|---|---|---|",
     ]
     totals = {"plain": [], "masked": []}
     for name in MAPS:
@@ -112,15 +149,18 @@ def map_rows(model, exp, n_episodes: int, seed: int, deterministic: bool) -> lis
         if name != "fig4":
             totals["plain"].append(completion)
             totals["masked"].append(masked_completion)
+        back = [r for e in plain for r in e["stall_reversals"]]
+        far = [d for e in plain for step in e["stall_distances"] for d in step if d == d]
         lines.append(
             f"| {name} | {completion:.1%} | {np.mean([e['complete'] for e in plain]):.0%} | "
             f"{np.mean([e['refused'] for e in plain]):.1%} | "
             + (f"{np.mean(runs):.1f}, {max(runs)}" if runs else "none")
-            + f" | {masked_completion:.1%} |"
+            + f" | {masked_completion:.1%} | {np.mean([e['stalled_steps'] for e in plain]):.0f} | "
+            + (f"{np.mean(back):.1%} | {np.median(far):.0f} |" if far else "n/a | n/a |")
         )
     lines.append(
         f"| the 9 test maps | {np.mean(totals['plain']):.1%} | | | | "
-        f"{np.mean(totals['masked']):.1%} |"
+        f"{np.mean(totals['masked']):.1%} | | | |"
     )
     return lines
 

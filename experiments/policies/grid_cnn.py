@@ -68,10 +68,17 @@ class EgoGridCNN(BaseFeaturesExtractor):
     grid under the robot shifts nothing the network sees but the window, so one local
     pattern means one action on every map.
 
+    With ``directions`` the features also hold the last feature map's maximum and mean
+    over each half of the window beyond the robot's row or column (above, below, left,
+    right): which way the far uncovered cells lie, which the global pooling loses. The
+    halves are fixed relative to the robot, so the network stays free of any weight tied
+    to a place of the map.
+
     :param observation_space: a Box of shape (channels, side, side), side odd, values in [0, 1].
     :param features_dim: width of the last layer.
     :param channels: output channels of the three convolutions.
     :param local: half-width of the raw centre crop [cells].
+    :param directions: add the four half-window poolings.
     """
 
     def __init__(
@@ -80,6 +87,7 @@ class EgoGridCNN(BaseFeaturesExtractor):
         features_dim: int = 128,
         channels: tuple[int, int, int] = (16, 32, 32),
         local: int = 1,
+        directions: bool = False,
     ) -> None:
         super().__init__(observation_space, features_dim)
         shape = observation_space.shape
@@ -93,7 +101,13 @@ class EgoGridCNN(BaseFeaturesExtractor):
         first = max(0, side // 2 - n_crop // 2)
         self.crop = slice(first, first + n_crop)
         self.window = slice(shape[1] // 2 - local, shape[1] // 2 + local + 1)
-        width = 2 * c3 + c3 * n_crop * n_crop + c0 * (2 * local + 1) ** 2
+        middle = side // 2
+        self.halves = (
+            [(slice(0, middle), slice(None)), (slice(middle + 1, side), slice(None)),
+             (slice(None), slice(0, middle)), (slice(None), slice(middle + 1, side))]
+            if directions and side > 1 else []
+        )  # fmt: skip
+        width = 2 * c3 * (1 + len(self.halves)) + c3 * n_crop * n_crop + c0 * (2 * local + 1) ** 2
         self.linear = nn.Sequential(nn.Linear(width, features_dim), nn.ReLU())
 
     def forward(self, observations: torch.Tensor) -> torch.Tensor:
@@ -104,4 +118,7 @@ class EgoGridCNN(BaseFeaturesExtractor):
             maps[:, :, self.crop, self.crop].flatten(1),
             observations[:, :, self.window, self.window].flatten(1),
         ]
+        for rows, cols in self.halves:
+            half = maps[:, :, rows, cols]
+            parts += [half.amax(dim=(2, 3)), half.mean(dim=(2, 3))]
         return self.linear(torch.cat(parts, dim=1))
