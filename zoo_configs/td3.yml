@@ -68,6 +68,14 @@ oa_td3_her_fixed_stop:
   <<: *oa_td3_her
   env_kwargs: {pairs: fixed, collision: stop}
 
+# oa_td3_her_fixed with one change (issue 18): each relabelled transition's done flag taken from
+# the env's compute_terminated (experiments/algos/her.py, TerminalHerReplayBuffer), where SB3's
+# HerReplayBuffer keeps the stored flag and bootstraps past a relabelled goal that was reached
+# (DLR-RM/stable-baselines3#627); the shipped oa_td3_her_* rows keep SB3's buffer they trained with.
+oa_td3_her_fixed_terminal:
+  <<: *oa_td3_her
+  replay_buffer_class: TerminalHerReplayBuffer
+
 # oa_td3_her_random with one change (issue 18): the goal's distance and bearing in the robot
 # frame, computed inside the network from the Dict observation, so after HER relabels the goal
 # (experiments/policies/goal_frame.py); the room-frame position and goal in metres leave the
@@ -75,6 +83,19 @@ oa_td3_her_fixed_stop:
 oa_td3_her_random_frame:
   <<: *oa_td3_her
   env_kwargs: {pairs: random}
+  policy_kwargs: "dict(net_arch=[200, 100], features_extractor_class=GoalFrameExtractor)"
+
+# Issue 18's three findings on TD3+HER together, on random pairs (a recipe, not one change;
+# the one-change rows are the three above): relabelled transitions ending at their new goal
+# (TerminalHerReplayBuffer), the goal's distance and bearing in the robot frame
+# (GoalFrameExtractor), and a discount of 0.99 (about 100 steps, 5 s: most pairs' straight
+# paths fit) with the collision costing 150, above never arriving's 1 / (1 - gamma) = 100,
+# so that a crash is worse than the timeout where at 0.98 and 50 the two cost the same.
+oa_td3_her_random_recipe:
+  <<: *oa_td3_her
+  env_kwargs: {pairs: random, c_collision: 150.0}
+  gamma: 0.99
+  replay_buffer_class: TerminalHerReplayBuffer
   policy_kwargs: "dict(net_arch=[200, 100], features_extractor_class=GoalFrameExtractor)"
 
 # Seed 000, beyond the slides: TD3 in DDPG's setting (random targets in advance).
