@@ -127,9 +127,9 @@ claims:
   a: 'U(3, 4) m, beyond: IDRL with the switch cost, Q_ts given each target''s distances (issue 16): 3 training seeds'
   b: 'U(3, 4) m, beyond: DDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16): 3 training seeds'
   holds_if: a <= 0.85 * b
-- claim: 'Issue 16''s target: the shaped MADDPG with targets assigned in advance (training seed 0) reaches the slides'' MADDPG arrival, U(1, 2) m'
+- claim: 'Issue 16''s target: the shaped MADDPG with targets assigned in advance (3 training seeds) reaches the slides'' MADDPG arrival, U(1, 2) m'
   metric: arrival
-  a: 'U(1, 2) m, beyond: MADDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16)'
+  a: 'U(1, 2) m, beyond: MADDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16): 3 training seeds'
   holds_if: a >= 0.56
 - claim: 'Issue 16''s target: the shaped IDRL (switch cost, distances; training seed 0) reaches the slides'' IDRL arrival, U(1, 2) m'
   metric: arrival
@@ -145,9 +145,9 @@ claims:
   a: 'U(1, 2) m, beyond: IDRL with the switch cost, Q_ts given each target''s distances, the reward shaped by the distance to the nearest unreached target (issue 16)'
   b: 'U(1, 2) m, beyond: DDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16): 3 training seeds'
   holds_if: a <= 0.85 * b
-- claim: 'Issue 16''s target: the shaped MADDPG with targets assigned in advance (training seed 0) reaches the slides'' MADDPG arrival, U(3, 4) m'
+- claim: 'Issue 16''s target: the shaped MADDPG with targets assigned in advance (3 training seeds) reaches the slides'' MADDPG arrival, U(3, 4) m'
   metric: arrival
-  a: 'U(3, 4) m, beyond: MADDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16)'
+  a: 'U(3, 4) m, beyond: MADDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16): 3 training seeds'
   holds_if: a >= 0.49
 - claim: 'Issue 16''s target: the shaped IDRL (switch cost, distances; training seed 0) reaches the slides'' IDRL arrival, U(3, 4) m'
   metric: arrival
@@ -428,6 +428,27 @@ rows:
   algo: maddpg
   agent: results/trained_agents/maddpg/maddpg_small_shaped_assigned_1/maddpg_small_shaped_assigned.zip
   trajectories: 0
+- row: 'U(1, 2) m, beyond: MADDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16): training seed 1'
+  curve_label: 'maddpg_small_shaped_assigned, seed 1'
+  experiment: maddpg_small_shaped_assigned
+  algo: maddpg
+  agent: results/trained_agents/maddpg/maddpg_small_shaped_assigned_2/maddpg_small_shaped_assigned.zip
+  trajectories: 0
+- row: 'U(1, 2) m, beyond: MADDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16): training seed 2'
+  curve_label: 'maddpg_small_shaped_assigned, seed 2'
+  experiment: maddpg_small_shaped_assigned
+  algo: maddpg
+  agent: results/trained_agents/maddpg/maddpg_small_shaped_assigned_3/maddpg_small_shaped_assigned.zip
+  trajectories: 0
+- row: 'U(1, 2) m, beyond: MADDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16): 3 training seeds'
+  experiment: maddpg_small_shaped_assigned
+  algo: maddpg
+  agent: results/trained_agents/maddpg/maddpg_small_shaped_assigned_1/maddpg_small_shaped_assigned.zip
+  trajectories: 0
+  pool:
+  - 'U(1, 2) m, beyond: MADDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16)'
+  - 'U(1, 2) m, beyond: MADDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16): training seed 1'
+  - 'U(1, 2) m, beyond: MADDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16): training seed 2'
   paper:
     arrival: 0.56
     max_time: 50.72
@@ -446,6 +467,27 @@ rows:
   algo: maddpg
   agent: results/trained_agents/maddpg/maddpg_large_shaped_assigned_1/maddpg_large_shaped_assigned.zip
   trajectories: 0
+- row: 'U(3, 4) m, beyond: MADDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16): training seed 1'
+  curve_label: 'maddpg_large_shaped_assigned, seed 1'
+  experiment: maddpg_large_shaped_assigned
+  algo: maddpg
+  agent: results/trained_agents/maddpg/maddpg_large_shaped_assigned_2/maddpg_large_shaped_assigned.zip
+  trajectories: 0
+- row: 'U(3, 4) m, beyond: MADDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16): training seed 2'
+  curve_label: 'maddpg_large_shaped_assigned, seed 2'
+  experiment: maddpg_large_shaped_assigned
+  algo: maddpg
+  agent: results/trained_agents/maddpg/maddpg_large_shaped_assigned_3/maddpg_large_shaped_assigned.zip
+  trajectories: 0
+- row: 'U(3, 4) m, beyond: MADDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16): 3 training seeds'
+  experiment: maddpg_large_shaped_assigned
+  algo: maddpg
+  agent: results/trained_agents/maddpg/maddpg_large_shaped_assigned_1/maddpg_large_shaped_assigned.zip
+  trajectories: 0
+  pool:
+  - 'U(3, 4) m, beyond: MADDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16)'
+  - 'U(3, 4) m, beyond: MADDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16): training seed 1'
+  - 'U(3, 4) m, beyond: MADDPG, targets assigned at random, the reward shaped by the distance to the target (issue 16): training seed 2'
   paper:
     arrival: 0.49
     max_time: 50.99
@@ -565,8 +607,11 @@ notes: 'Two readings of the slides'' DDPG baseline. The flat one (rows "DDPG, ta
   pooled on either size (the distance IDRL: 50.1% / 64.2% pooled). MADDPG shaped towards the nearest unreached target
   (maddpg_*_shaped, steering only as the slides'') reaches 0.201 / 0.359: every robot is pulled to
   its nearest target, often the same one; with one change, targets assigned in advance as the
-  flat DDPG''s are (maddpg_*_shaped_assigned), 0.733 / 0.549 (slides 0.56 / 0.49), training seed 0
-  each, 0.6M agent-steps. IDRL with the same shaping (idrl_*_switch_dist_shaped, seed 0, 1.5M)
+  flat DDPG''s are (maddpg_*_shaped_assigned, 0.6M agent-steps), training seeds 0 / 1 / 2 reach
+  0.733 / 0.749 / 0.837 (pooled 0.773; slides 0.56) on U(1, 2) m and 0.549 / 0.787 / 0.673
+  (pooled 0.670; slides 0.49) on U(3, 4) m: every seed above the slides'' MADDPG, with
+  collisions in 24.8% / 11.6% / 9.8% of the episodes (U(1, 2) m) and 18.2% / 23.6% / 26.4%
+  (U(3, 4) m); seeds 1 and 2 took 805-854 s each, two at a time. IDRL with the same shaping (idrl_*_switch_dist_shaped, seed 0, 1.5M)
   reaches 0.951 / 0.813, no more than unshaped (0.952 / 0.912 pooled), below the slides'' 0.98 /
   0.95. So against a DDPG that learned, the slides'' claims do not hold here: IDRL''s arrival is
   0.96x / 1.01x the shaped DDPG''s (the slides: at least 1.16x) and its time 0.92x / 0.76x (at most

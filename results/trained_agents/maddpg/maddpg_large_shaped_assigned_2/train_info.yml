@@ -1,0 +1,10 @@
+algo: maddpg
+completed: true
+cpu: x86_64
+env: idrl_navigation_v0
+experiment: maddpg_large_shaped_assigned
+n_timesteps: 600000
+resumed_from: null
+seed: 1
+torch_threads: 1
+wall_time_s: 829.3
