@@ -445,4 +445,13 @@ notes: 'The paper trains one shared policy (parameter sharing, its section II.B)
   global max and mean, its centre 3 x 3 cells and the raw 3 x 3 cells round the robot; no
   weight tied to a place of the map). The paper''s recipe otherwise: fig4 alone, 2.25M
   agent-steps, the PPO settings above; training seed 0 only (137.3 minutes on one core, beside other trainings), so
-  the comparison with the absolute view rests on one training seed.'
+  the comparison with the absolute view rests on one training seed. It covers 93.6% of
+  the test maps and completes none. Where it
+  stalls (make coverage-diagnosis COV_EXP=cov_fig4_ego,
+  results/tables/coverage_diagnosis_cov_fig4_ego.md, 5 episodes a map): the last 121-221 of
+  its 500 steps cover no new cell, 25-43% of its moves then undo the one before (pacing to
+  and fro), and the nearest uncovered cell lies a median 2-9 cells away, inside its +-12
+  window but beyond what its centre read-out reaches (about +-6 cells), where global pooling
+  keeps that an uncovered cell exists and not which way. The next try, not trained yet:
+  zoo_configs/ppo.yml cov_fig4_ego_dir, the same with EgoGridCNN''s directions (the last
+  feature map pooled over the four half-windows beyond the robot''s row and column).'
