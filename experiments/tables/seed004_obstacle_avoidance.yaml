@@ -97,6 +97,82 @@ rows:
   - 'beyond: DDPG with r_goal 100 (arriving worth about what the approach pays), the 15 fixed pairs: training seed 2'
   paper:
     success@100: '> 0.5'
+- row: 'beyond: DDPG with 5x the budget (1e6 steps), the 15 fixed pairs'
+  experiment: oa_ddpg_fixed_long
+  algo: ddpg
+  agent: results/trained_agents/ddpg/oa_ddpg_fixed_long_1/oa_ddpg_fixed_long.zip
+  trajectories: 0
+  paper:
+    success@100: '> 0.5'
+- row: 'beyond: TD3 + HER (goal variant), random pairs, the goal''s distance and bearing in the robot frame'
+  experiment: oa_td3_her_random_frame
+  algo: td3
+  agent: results/trained_agents/td3/oa_td3_her_random_frame_1/oa_td3_her_random_frame.zip
+  trajectories: 0
+- row: 'beyond: TD3 + HER (goal variant), random pairs, the goal''s distance and bearing in the robot frame: training seed 1'
+  curve_label: 'oa_td3_her_random_frame, seed 1'
+  experiment: oa_td3_her_random_frame
+  algo: td3
+  agent: results/trained_agents/td3/oa_td3_her_random_frame_2/oa_td3_her_random_frame.zip
+  trajectories: 0
+- row: 'beyond: TD3 + HER (goal variant), random pairs, the goal''s distance and bearing in the robot frame: training seed 2'
+  curve_label: 'oa_td3_her_random_frame, seed 2'
+  experiment: oa_td3_her_random_frame
+  algo: td3
+  agent: results/trained_agents/td3/oa_td3_her_random_frame_3/oa_td3_her_random_frame.zip
+  trajectories: 0
+- row: 'beyond: TD3 + HER (goal variant), random pairs, the goal''s distance and bearing in the robot frame: 3 training seeds'
+  experiment: oa_td3_her_random_frame
+  algo: td3
+  agent: results/trained_agents/td3/oa_td3_her_random_frame_1/oa_td3_her_random_frame.zip
+  trajectories: 0
+  pool:
+  - 'beyond: TD3 + HER (goal variant), random pairs, the goal''s distance and bearing in the robot frame'
+  - 'beyond: TD3 + HER (goal variant), random pairs, the goal''s distance and bearing in the robot frame: training seed 1'
+  - 'beyond: TD3 + HER (goal variant), random pairs, the goal''s distance and bearing in the robot frame: training seed 2'
+- row: 'beyond: the goal-frame TD3 + HER of training seed 0 (trained on random pairs) on the 15 fixed pairs'
+  experiment: oa_td3_her_random_frame
+  algo: td3
+  agent: results/trained_agents/td3/oa_td3_her_random_frame_1/oa_td3_her_random_frame.zip
+  env_kwargs: {pairs: fixed}
+  trajectories: 0
+- row: 'beyond: TD3 + HER (goal variant), the 15 fixed pairs, a collision stopping the robot instead of ending the episode'
+  experiment: oa_td3_her_fixed_stop
+  algo: td3
+  agent: results/trained_agents/td3/oa_td3_her_fixed_stop_1/oa_td3_her_fixed_stop.zip
+  trajectories: 0
+- row: 'beyond: TD3 + HER (goal variant), random pairs, issue 18''s three findings together (relabelled ends, the goal in the robot frame, gamma 0.99 with a collision costing 150)'
+  experiment: oa_td3_her_random_recipe
+  algo: td3
+  agent: results/trained_agents/td3/oa_td3_her_random_recipe_1/oa_td3_her_random_recipe.zip
+  trajectories: 0
+- row: 'beyond: TD3 + HER (goal variant), random pairs, issue 18''s three findings together (relabelled ends, the goal in the robot frame, gamma 0.99 with a collision costing 150): training seed 1'
+  curve_label: 'oa_td3_her_random_recipe, seed 1'
+  experiment: oa_td3_her_random_recipe
+  algo: td3
+  agent: results/trained_agents/td3/oa_td3_her_random_recipe_2/oa_td3_her_random_recipe.zip
+  trajectories: 0
+- row: 'beyond: TD3 + HER (goal variant), random pairs, issue 18''s three findings together (relabelled ends, the goal in the robot frame, gamma 0.99 with a collision costing 150): training seed 2'
+  curve_label: 'oa_td3_her_random_recipe, seed 2'
+  experiment: oa_td3_her_random_recipe
+  algo: td3
+  agent: results/trained_agents/td3/oa_td3_her_random_recipe_3/oa_td3_her_random_recipe.zip
+  trajectories: 0
+- row: 'beyond: TD3 + HER (goal variant), random pairs, issue 18''s three findings together (relabelled ends, the goal in the robot frame, gamma 0.99 with a collision costing 150): 3 training seeds'
+  experiment: oa_td3_her_random_recipe
+  algo: td3
+  agent: results/trained_agents/td3/oa_td3_her_random_recipe_1/oa_td3_her_random_recipe.zip
+  trajectories: 0
+  pool:
+  - 'beyond: TD3 + HER (goal variant), random pairs, issue 18''s three findings together (relabelled ends, the goal in the robot frame, gamma 0.99 with a collision costing 150)'
+  - 'beyond: TD3 + HER (goal variant), random pairs, issue 18''s three findings together (relabelled ends, the goal in the robot frame, gamma 0.99 with a collision costing 150): training seed 1'
+  - 'beyond: TD3 + HER (goal variant), random pairs, issue 18''s three findings together (relabelled ends, the goal in the robot frame, gamma 0.99 with a collision costing 150): training seed 2'
+- row: 'beyond: the three-findings TD3 + HER (trained on random pairs) on the 15 fixed pairs'
+  experiment: oa_td3_her_random_recipe
+  algo: td3
+  agent: results/trained_agents/td3/oa_td3_her_random_recipe_1/oa_td3_her_random_recipe.zip
+  env_kwargs: {pairs: fixed}
+  trajectories: 0
 claims:
 - claim: 'DDPG succeeds in more than half of its episodes (the seed''s Results, Figs. 8-9; ours with r_goal 100, 3 training seeds)'
   metric: success
@@ -106,6 +182,28 @@ claims:
   metric: success
   a: DDPG, the 15 fixed pairs
   holds_if: a >= 0.5
+- claim: 'beyond: the goal in the robot frame lets TD3 + HER succeed more often on random pairs (3 training seeds against 1)'
+  metric: success
+  a: 'beyond: TD3 + HER (goal variant), random pairs, the goal''s distance and bearing in the robot frame: 3 training seeds'
+  b: TD3 + HER (goal variant), random pairs
+  holds_if: a better than b
+- claim: 'issue 18''s target: a HER row succeeds in at least 90% of the random pairs (the goal frame, 3 training seeds)'
+  metric: success
+  a: 'beyond: TD3 + HER (goal variant), random pairs, the goal''s distance and bearing in the robot frame: 3 training seeds'
+  holds_if: a >= 0.9
+- claim: 'issue 18''s target: a HER row succeeds in at least 90% of the random pairs (the three findings, 3 training seeds)'
+  metric: success
+  a: 'beyond: TD3 + HER (goal variant), random pairs, issue 18''s three findings together (relabelled ends, the goal in the robot frame, gamma 0.99 with a collision costing 150): 3 training seeds'
+  holds_if: a >= 0.9
+- claim: 'beyond: the three findings together succeed more often on random pairs than the goal frame alone (3 training seeds each)'
+  metric: success
+  a: 'beyond: TD3 + HER (goal variant), random pairs, issue 18''s three findings together (relabelled ends, the goal in the robot frame, gamma 0.99 with a collision costing 150): 3 training seeds'
+  b: 'beyond: TD3 + HER (goal variant), random pairs, the goal''s distance and bearing in the robot frame: 3 training seeds'
+  holds_if: a better than b
+- claim: 'issue 18''s target: a HER row succeeds in at least 80% of the fixed pairs (the three findings, trained on random pairs, training seed 0)'
+  metric: success
+  a: 'beyond: the three-findings TD3 + HER (trained on random pairs) on the 15 fixed pairs'
+  holds_if: a >= 0.8
 notes: 'Success@100 is success over the first 100 test episodes, as the seed counts it (its Figs. 8-9:
   above 50% for DDPG). Every learning row trains 2e5 steps (PPO 1e6) with seed 0; the goal variant (HER
   rows) pays the sparse reward 0 at the goal and -1 a step, and a collision costs 50 and ends the episode.
@@ -124,4 +222,24 @@ notes: 'Success@100 is success over the first 100 test episodes, as the seed cou
   each shipped DDPG/TD3+HER agent, greedy actions) measures the same for all of their episodes: the
   median episode gets 0.51-1.03 m from its start, where random pairs start at least 2 m from their goal,
   so HER''s future goals teach hops of about a metre; the union of 100 episodes visits 39% of the free
-  0.25 m cells on the fixed pairs and 77% on the random ones.'
+  0.25 m cells on the fixed pairs and 77% on the random ones.
+  The rows of session 18 (issue 18, beyond the paper; 500 test episodes each, the table''s seeds).
+  DDPG at 5x the budget (oa_ddpg_fixed_long, 1e6 agent-steps, seed 0, 4120 s beside other
+  trainings; its final model) succeeds in 7.8% of the fixed pairs, against 44.2% at 2e5: its
+  training success by tenths of the run is 0.51, 0.44, 0.61, 0.47, 0.62, 0.67, 0.31, 0.48, 0.09,
+  0.27, so DDPG learns and loses it, and a longer run ends wherever that swing leaves it; r_goal 100
+  (above) is what lifts DDPG. TD3+HER with a collision stopping the robot (oa_td3_her_fixed_stop,
+  collision=''stop'', 995 s) never arrives: every test episode runs to the timeout, and no training
+  episode succeeded, so a non-terminal collision alone does not let HER learn. TD3+HER given the
+  goal''s distance and bearing in the robot frame (oa_td3_her_random_frame,
+  experiments/policies/goal_frame.py, one change on oa_td3_her_random; 1133, 1133 and 857 s)
+  succeeds in 48.6% / 53.6% / 41.0% of the random pairs (pooled 47.7%) against 5.8%; trained on
+  random pairs, seed 0 succeeds in 14.4% of the fixed ones, with collisions ending 53.6% of them.
+  The three findings of the issue together (oa_td3_her_random_recipe: the frame, relabelled
+  transitions ending where their new goal ends them, TerminalHerReplayBuffer, and gamma 0.99 with
+  a collision costing 150, above the 1 / (1 - gamma) = 100 of never arriving; 1010 / 825 / 783 s)
+  succeed in 73.4% / 60.0% / 69.4% of the random pairs (pooled 67.6%) with collisions ending 2.0% / 15.6% / 11.2%,
+  and seed 0 in 56.4% of the fixed pairs (no collision; 43.6% timeouts). Its training success was
+  still rising when the 2e5 agent-steps ran out (0.39, 0.64, 0.70, 0.69 in the last four tenths
+  of seed 0): a longer budget is the next row. The HER targets (90% random, 80% fixed) are not
+  met. oa_td3_her_fixed_terminal (the relabelled ends alone) is configured and not trained.'
