@@ -72,6 +72,7 @@ oa_td3_her_fixed_stop:
 # the env's compute_terminated (experiments/algos/her.py, TerminalHerReplayBuffer), where SB3's
 # HerReplayBuffer keeps the stored flag and bootstraps past a relabelled goal that was reached
 # (DLR-RM/stable-baselines3#627); the shipped oa_td3_her_* rows keep SB3's buffer they trained with.
+# Not trained yet (issue 18's note).
 oa_td3_her_fixed_terminal:
   <<: *oa_td3_her
   replay_buffer_class: TerminalHerReplayBuffer
@@ -86,7 +87,8 @@ oa_td3_her_random_frame:
   policy_kwargs: "dict(net_arch=[200, 100], features_extractor_class=GoalFrameExtractor)"
 
 # Issue 18's three findings on TD3+HER together, on random pairs (a recipe, not one change;
-# the one-change rows are the three above): relabelled transitions ending at their new goal
+# oa_td3_her_fixed_terminal and oa_td3_her_random_frame above change one each, the first not
+# trained, and the discount has no one-change row): relabelled transitions ending at their new goal
 # (TerminalHerReplayBuffer), the goal's distance and bearing in the robot frame
 # (GoalFrameExtractor), and a discount of 0.99 (about 100 steps, 5 s: most pairs' straight
 # paths fit) with the collision costing 150, above never arriving's 1 / (1 - gamma) = 100,

@@ -205,8 +205,10 @@ claims:
   a: 'beyond: the three-findings TD3 + HER (trained on random pairs) on the 15 fixed pairs'
   holds_if: a >= 0.8
 notes: 'Success@100 is success over the first 100 test episodes, as the seed counts it (its Figs. 8-9:
-  above 50% for DDPG). Every learning row trains 2e5 steps (PPO 1e6) with seed 0; the goal variant (HER
-  rows) pays the sparse reward 0 at the goal and -1 a step, and a collision costs 50 and ends the episode.
+  above 50% for DDPG). Every learning row trains 2e5 steps (PPO 1e6, oa_ddpg_fixed_slow 3e5,
+  oa_ddpg_fixed_long 1e6) with seed 0 unless its name gives a training seed; the goal variant (HER
+  rows) pays the sparse reward 0 at the goal and -1 a step, and a collision costs 50 and ends the
+  episode (the rows of session 18 below say where theirs differ).
   The scripted potential field steers from the same 16 sonars and the goal''s bearing. oa_ddpg_fixed_slow
   (beyond) is DDPG with the learning rate of its own paper (1e-4) and 3e5 steps; oa_ddpg_fixed_goal100
   (beyond, issue 18) is oa_ddpg_fixed with one change, r_goal 100 instead of 1 (eq. 8 leaves r_goal to
