@@ -226,7 +226,7 @@ def load_specs(names: list[str] | None = None) -> list[TableSpec]:
 
 def check_spec(spec: TableSpec) -> None:
     """Every row's experiment parses and every metric is declared by its env; claims and
-    pools name rows of the table."""
+    pools name rows of the table, curves its experiments."""
     for row in spec.rows:
         exp = row.experiment_config()
         for name in spec.metrics:
@@ -240,6 +240,14 @@ def check_spec(spec: TableSpec) -> None:
         if claim.get("metric") not in spec.metrics:
             raise ValueError(
                 f"claim {claim.get('claim')!r}: metric {claim.get('metric')!r} is not in the table"
+            )
+    experiments = {row.experiment for row in spec.rows}
+    for curve in spec.curves:
+        stray = [name for name in curve.rows if name not in experiments]
+        if stray:
+            raise ValueError(
+                f"{spec.table}: curve {curve.name or curve.y!r} names experiments {stray} "
+                "that no row of the table has"
             )
     for k, row in enumerate(spec.rows):
         missing = [n for n in row.pool if n not in names[:k]]

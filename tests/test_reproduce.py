@@ -165,6 +165,13 @@ def test_a_row_pooling_an_unknown_row_is_refused():
         check_spec(parse_spec(data, "seed002_table1"))
 
 
+def test_a_curve_naming_an_experiment_of_no_row_is_refused():
+    data = _spec_yaml("seed004_obstacle_avoidance")
+    data["curves"] = [{**data["curves"][0], "rows": ["oa_ddpg_fixed", "oa_ddpg_fixd"]}]
+    with pytest.raises(ValueError, match="oa_ddpg_fixd"):
+        check_spec(parse_spec(data, "seed004_obstacle_avoidance"))
+
+
 @pytest.mark.parametrize("bad", [0, -3, 2.5, "many"])
 def test_a_bad_n_parallel_is_refused_by_name(bad):
     with pytest.raises(ValueError, match="n_parallel"):

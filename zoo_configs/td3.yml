@@ -93,12 +93,18 @@ oa_td3_her_random_frame:
 # (GoalFrameExtractor), and a discount of 0.99 (about 100 steps, 5 s: most pairs' straight
 # paths fit) with the collision costing 150, above never arriving's 1 / (1 - gamma) = 100,
 # so that a crash is worse than the timeout where at 0.98 and 50 the two cost the same.
-oa_td3_her_random_recipe:
+oa_td3_her_random_recipe: &oa_td3_her_recipe
   <<: *oa_td3_her
   env_kwargs: {pairs: random, c_collision: 150.0}
   gamma: 0.99
   replay_buffer_class: TerminalHerReplayBuffer
   policy_kwargs: "dict(net_arch=[200, 100], features_extractor_class=GoalFrameExtractor)"
+
+# oa_td3_her_random_recipe with one change (issue 18): 2.5 times the budget, 5e5 agent-steps;
+# the recipe's training success was still rising at 2e5 (results/tables/seed004_obstacle_avoidance.md).
+oa_td3_her_random_recipe_long:
+  <<: *oa_td3_her_recipe
+  n_timesteps: !!float 5e5
 
 # Seed 000, beyond the slides: TD3 in DDPG's setting (random targets in advance).
 idrl_td3_small:

@@ -14,8 +14,17 @@ metrics:
 n_episodes: 500
 curves:
 - y: success
+  name: success_dense
   window: 100
-  title: 'Seed 004 Fig. 9: success rate during training (rolling 100 episodes)'
+  title: 'Seed 004 Fig. 9: success rate during training, the paper''s dense reward (rolling 100 episodes)'
+  rows: [oa_ddpg_fixed, oa_ddpg_random, oa_td3_fixed, oa_td3_random, oa_ppo_fixed, oa_ppo_random,
+    oa_ddpg_fixed_slow, oa_ddpg_fixed_goal100, oa_ddpg_fixed_long]
+- y: success
+  name: success_her
+  window: 100
+  title: 'Seed 004, beyond the paper: success rate during training, HER on the sparse goal reward (rolling 100 episodes)'
+  rows: [oa_ddpg_her_fixed, oa_ddpg_her_random, oa_td3_her_fixed, oa_td3_her_random,
+    oa_td3_her_fixed_stop, oa_td3_her_random_frame, oa_td3_her_random_recipe]
 rows:
 - row: DDPG, the 15 fixed pairs
   experiment: oa_ddpg_fixed
