@@ -226,7 +226,8 @@ def load_specs(names: list[str] | None = None) -> list[TableSpec]:
 
 def check_spec(spec: TableSpec) -> None:
     """Every row's experiment parses and every metric is declared by its env; claims and
-    pools name rows of the table, curves its experiments."""
+    pools name rows of the table, curves its experiments; no two rows' trajectory figures
+    share a file."""
     for row in spec.rows:
         exp = row.experiment_config()
         for name in spec.metrics:
@@ -241,6 +242,17 @@ def check_spec(spec: TableSpec) -> None:
             raise ValueError(
                 f"claim {claim.get('claim')!r}: metric {claim.get('metric')!r} is not in the table"
             )
+    figures: dict[str, str] = {}
+    for row in spec.rows:
+        shown = spec.trajectories if row.trajectories is None else row.trajectories
+        if row.pool or shown < 1:
+            continue
+        if row.key in figures:
+            raise ValueError(
+                f"{spec.table}: rows {figures[row.key]!r} and {row.row!r} would write the same "
+                f"trajectory figure ({row.key}); give one of them trajectories: 0"
+            )
+        figures[row.key] = row.row
     experiments = {row.experiment for row in spec.rows}
     for curve in spec.curves:
         stray = [name for name in curve.rows if name not in experiments]

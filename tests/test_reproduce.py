@@ -172,6 +172,15 @@ def test_a_curve_naming_an_experiment_of_no_row_is_refused():
         check_spec(parse_spec(data, "seed004_obstacle_avoidance"))
 
 
+def test_two_rows_drawing_the_same_trajectory_figure_are_refused():
+    data = _spec_yaml("seed003_coverage")
+    first = next(r for r in data["rows"] if r.get("trajectories", 1) > 0 and "pool" not in r)
+    twin = {**first, "row": "the same agent and map again"}
+    data["rows"] = [*data["rows"], twin]
+    with pytest.raises(ValueError, match="same trajectory figure"):
+        check_spec(parse_spec(data, "seed003_coverage"))
+
+
 @pytest.mark.parametrize("bad", [0, -3, 2.5, "many"])
 def test_a_bad_n_parallel_is_refused_by_name(bad):
     with pytest.raises(ValueError, match="n_parallel"):
