@@ -4,6 +4,9 @@
 # front of an LSTM of 128 cells (the RL Zoo's size), the actor and the critic each with
 # their own LSTM (RecurrentPPO's default). Every evaluation path keeps each robot's LSTM
 # state and resets it at that robot's episode start (experiments/policy_memory.py).
+# Cost, measured (session 19: -n 23040 beside two other trainings on the 2 cores): 203
+# agent-steps/s, against about 2000 for the feed-forward PPO of zoo_configs/ppo.yml, so the 6e6
+# agent-steps below take about 8 h of one core: more than a session; untrained.
 
 nav_circle3_fig6_1_tuned_near: &nav_lstm   # Table 6.2 with the Optuna weights, l_neg 0.2
   env: multi_robot_navigation_v0
