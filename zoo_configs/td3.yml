@@ -106,12 +106,6 @@ oa_td3_her_random_recipe_long:
   <<: *oa_td3_her_recipe
   n_timesteps: !!float 5e5
 
-# oa_td3_her_random_recipe with one change (issue 18): trained on the 15 fixed pairs, where the
-# recipe trained on random pairs succeeds in 56.4% (the target: 80%).
-oa_td3_her_fixed_recipe:
-  <<: *oa_td3_her_recipe
-  env_kwargs: {pairs: fixed, c_collision: 150.0}
-
 # Seed 000, beyond the slides: TD3 in DDPG's setting (random targets in advance).
 idrl_td3_small:
   env: idrl_navigation_v0
