@@ -22,7 +22,7 @@ curves:
 claims:
 - claim: 'the paper''s recipe (one training map) reaches the paper''s 83.08% mean completion on the 9 test maps (ours with the egocentric view)'
   metric: completion
-  a: 'all 9 test maps (the 100 episodes of each above): PPO, egocentric view, trained on fig4 (beyond the paper)'
+  a: 'all 9 test maps: PPO, egocentric view, trained on fig4 (beyond the paper): training seeds 0, 1 and 2 pooled'
   holds_if: a >= 0.8308
 - claim: 'trained on fig4, the egocentric view completes more of the unseen maps than the absolute view'
   metric: completion
@@ -400,6 +400,426 @@ rows:
   experiment: cov_fig4_ego
   algo: ppo
   agent: results/trained_agents/ppo/cov_fig4_ego_1/cov_fig4_ego.zip
+  n_episodes: 100
+  deterministic: false
+  trajectories: 0
+- row: 'test map 1: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 1'
+  experiment: cov_fig4_ego
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_fig4_ego_2/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test1
+  n_episodes: 100
+  curve_label: 'PPO, fig4, egocentric (shared), seed 1'
+  deterministic: false
+  trajectories: 0
+- row: 'test map 2: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 1'
+  experiment: cov_fig4_ego
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_fig4_ego_2/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test2
+  n_episodes: 100
+  deterministic: false
+  trajectories: 0
+- row: 'test map 3: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 1'
+  experiment: cov_fig4_ego
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_fig4_ego_2/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test3
+  n_episodes: 100
+  deterministic: false
+  trajectories: 0
+- row: 'test map 4: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 1'
+  experiment: cov_fig4_ego
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_fig4_ego_2/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test4
+  n_episodes: 100
+  deterministic: false
+  trajectories: 0
+- row: 'test map 5: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 1'
+  experiment: cov_fig4_ego
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_fig4_ego_2/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test5
+  n_episodes: 100
+  deterministic: false
+  trajectories: 0
+- row: 'test map 6: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 1'
+  experiment: cov_fig4_ego
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_fig4_ego_2/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test6
+  n_episodes: 100
+  deterministic: false
+  trajectories: 0
+- row: 'test map 7: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 1'
+  experiment: cov_fig4_ego
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_fig4_ego_2/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test7
+  n_episodes: 100
+  deterministic: false
+  trajectories: 0
+- row: 'test map 8: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 1'
+  experiment: cov_fig4_ego
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_fig4_ego_2/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test8
+  n_episodes: 100
+  deterministic: false
+  trajectories: 0
+- row: 'test map 9: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 1'
+  experiment: cov_fig4_ego
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_fig4_ego_2/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test9
+  n_episodes: 100
+  deterministic: false
+  trajectories: 0
+- row: 'all 9 test maps (the 100 episodes of each above): PPO, egocentric view, trained on fig4 (beyond the paper): training seed 1'
+  experiment: cov_fig4_ego
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_fig4_ego_2/cov_fig4_ego.zip
+  pool:
+  - 'test map 1: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 1'
+  - 'test map 2: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 1'
+  - 'test map 3: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 1'
+  - 'test map 4: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 1'
+  - 'test map 5: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 1'
+  - 'test map 6: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 1'
+  - 'test map 7: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 1'
+  - 'test map 8: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 1'
+  - 'test map 9: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 1'
+  trajectories: 0
+- row: 'test map 1: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 2'
+  experiment: cov_fig4_ego
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_fig4_ego_3/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test1
+  n_episodes: 100
+  curve_label: 'PPO, fig4, egocentric (shared), seed 2'
+  deterministic: false
+  trajectories: 0
+- row: 'test map 2: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 2'
+  experiment: cov_fig4_ego
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_fig4_ego_3/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test2
+  n_episodes: 100
+  deterministic: false
+  trajectories: 0
+- row: 'test map 3: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 2'
+  experiment: cov_fig4_ego
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_fig4_ego_3/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test3
+  n_episodes: 100
+  deterministic: false
+  trajectories: 0
+- row: 'test map 4: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 2'
+  experiment: cov_fig4_ego
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_fig4_ego_3/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test4
+  n_episodes: 100
+  deterministic: false
+  trajectories: 0
+- row: 'test map 5: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 2'
+  experiment: cov_fig4_ego
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_fig4_ego_3/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test5
+  n_episodes: 100
+  deterministic: false
+  trajectories: 0
+- row: 'test map 6: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 2'
+  experiment: cov_fig4_ego
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_fig4_ego_3/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test6
+  n_episodes: 100
+  deterministic: false
+  trajectories: 0
+- row: 'test map 7: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 2'
+  experiment: cov_fig4_ego
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_fig4_ego_3/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test7
+  n_episodes: 100
+  deterministic: false
+  trajectories: 0
+- row: 'test map 8: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 2'
+  experiment: cov_fig4_ego
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_fig4_ego_3/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test8
+  n_episodes: 100
+  deterministic: false
+  trajectories: 0
+- row: 'test map 9: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 2'
+  experiment: cov_fig4_ego
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_fig4_ego_3/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test9
+  n_episodes: 100
+  deterministic: false
+  trajectories: 0
+- row: 'all 9 test maps (the 100 episodes of each above): PPO, egocentric view, trained on fig4 (beyond the paper): training seed 2'
+  experiment: cov_fig4_ego
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_fig4_ego_3/cov_fig4_ego.zip
+  pool:
+  - 'test map 1: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 2'
+  - 'test map 2: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 2'
+  - 'test map 3: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 2'
+  - 'test map 4: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 2'
+  - 'test map 5: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 2'
+  - 'test map 6: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 2'
+  - 'test map 7: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 2'
+  - 'test map 8: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 2'
+  - 'test map 9: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 2'
+  trajectories: 0
+- row: 'test map 1: PPO, egocentric view, trained on fig4 (beyond the paper): training seeds 0, 1 and 2 pooled'
+  experiment: cov_fig4_ego
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_fig4_ego_1/cov_fig4_ego.zip
+  pool:
+  - 'test map 1: PPO, egocentric view, trained on fig4 (beyond the paper)'
+  - 'test map 1: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 1'
+  - 'test map 1: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 2'
+  paper:
+    completion: 0.915
+  trajectories: 0
+- row: 'test map 2: PPO, egocentric view, trained on fig4 (beyond the paper): training seeds 0, 1 and 2 pooled'
+  experiment: cov_fig4_ego
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_fig4_ego_1/cov_fig4_ego.zip
+  pool:
+  - 'test map 2: PPO, egocentric view, trained on fig4 (beyond the paper)'
+  - 'test map 2: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 1'
+  - 'test map 2: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 2'
+  paper:
+    completion: 0.906
+  trajectories: 0
+- row: 'test map 3: PPO, egocentric view, trained on fig4 (beyond the paper): training seeds 0, 1 and 2 pooled'
+  experiment: cov_fig4_ego
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_fig4_ego_1/cov_fig4_ego.zip
+  pool:
+  - 'test map 3: PPO, egocentric view, trained on fig4 (beyond the paper)'
+  - 'test map 3: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 1'
+  - 'test map 3: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 2'
+  paper:
+    completion: 0.84
+  trajectories: 0
+- row: 'test map 4: PPO, egocentric view, trained on fig4 (beyond the paper): training seeds 0, 1 and 2 pooled'
+  experiment: cov_fig4_ego
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_fig4_ego_1/cov_fig4_ego.zip
+  pool:
+  - 'test map 4: PPO, egocentric view, trained on fig4 (beyond the paper)'
+  - 'test map 4: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 1'
+  - 'test map 4: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 2'
+  paper:
+    completion: 0.773
+  trajectories: 0
+- row: 'test map 5: PPO, egocentric view, trained on fig4 (beyond the paper): training seeds 0, 1 and 2 pooled'
+  experiment: cov_fig4_ego
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_fig4_ego_1/cov_fig4_ego.zip
+  pool:
+  - 'test map 5: PPO, egocentric view, trained on fig4 (beyond the paper)'
+  - 'test map 5: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 1'
+  - 'test map 5: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 2'
+  paper:
+    completion: 0.754
+  trajectories: 0
+- row: 'test map 6: PPO, egocentric view, trained on fig4 (beyond the paper): training seeds 0, 1 and 2 pooled'
+  experiment: cov_fig4_ego
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_fig4_ego_1/cov_fig4_ego.zip
+  pool:
+  - 'test map 6: PPO, egocentric view, trained on fig4 (beyond the paper)'
+  - 'test map 6: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 1'
+  - 'test map 6: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 2'
+  paper:
+    completion: 0.847
+  trajectories: 0
+- row: 'test map 7: PPO, egocentric view, trained on fig4 (beyond the paper): training seeds 0, 1 and 2 pooled'
+  experiment: cov_fig4_ego
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_fig4_ego_1/cov_fig4_ego.zip
+  pool:
+  - 'test map 7: PPO, egocentric view, trained on fig4 (beyond the paper)'
+  - 'test map 7: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 1'
+  - 'test map 7: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 2'
+  paper:
+    completion: 0.832
+  trajectories: 0
+- row: 'test map 8: PPO, egocentric view, trained on fig4 (beyond the paper): training seeds 0, 1 and 2 pooled'
+  experiment: cov_fig4_ego
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_fig4_ego_1/cov_fig4_ego.zip
+  pool:
+  - 'test map 8: PPO, egocentric view, trained on fig4 (beyond the paper)'
+  - 'test map 8: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 1'
+  - 'test map 8: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 2'
+  trajectories: 0
+- row: 'test map 9: PPO, egocentric view, trained on fig4 (beyond the paper): training seeds 0, 1 and 2 pooled'
+  experiment: cov_fig4_ego
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_fig4_ego_1/cov_fig4_ego.zip
+  pool:
+  - 'test map 9: PPO, egocentric view, trained on fig4 (beyond the paper)'
+  - 'test map 9: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 1'
+  - 'test map 9: PPO, egocentric view, trained on fig4 (beyond the paper): training seed 2'
+  trajectories: 0
+- row: 'all 9 test maps: PPO, egocentric view, trained on fig4 (beyond the paper): training seeds 0, 1 and 2 pooled'
+  experiment: cov_fig4_ego
+  algo: ppo
+  agent: results/trained_agents/ppo/cov_fig4_ego_1/cov_fig4_ego.zip
+  pool:
+  - 'all 9 test maps (the 100 episodes of each above): PPO, egocentric view, trained on fig4 (beyond the paper)'
+  - 'all 9 test maps (the 100 episodes of each above): PPO, egocentric view, trained on fig4 (beyond the paper): training seed 1'
+  - 'all 9 test maps (the 100 episodes of each above): PPO, egocentric view, trained on fig4 (beyond the paper): training seed 2'
+  paper:
+    completion: 0.8308
+  trajectories: 0
+- row: 'test map 1: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper)'
+  experiment: cov_fig4_ego
+  algo: ppo_mask
+  agent: results/trained_agents/ppo_mask/cov_fig4_ego_1/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test1
+  n_episodes: 100
+  paper:
+    completion: 0.915
+  curve_label: 'MaskablePPO, fig4, egocentric (shared)'
+  deterministic: false
+  trajectories: 0
+- row: 'test map 2: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper)'
+  experiment: cov_fig4_ego
+  algo: ppo_mask
+  agent: results/trained_agents/ppo_mask/cov_fig4_ego_1/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test2
+  n_episodes: 100
+  paper:
+    completion: 0.906
+  deterministic: false
+  trajectories: 0
+- row: 'test map 3: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper)'
+  experiment: cov_fig4_ego
+  algo: ppo_mask
+  agent: results/trained_agents/ppo_mask/cov_fig4_ego_1/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test3
+  n_episodes: 100
+  paper:
+    completion: 0.84
+  deterministic: false
+  trajectories: 0
+- row: 'test map 4: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper)'
+  experiment: cov_fig4_ego
+  algo: ppo_mask
+  agent: results/trained_agents/ppo_mask/cov_fig4_ego_1/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test4
+  n_episodes: 100
+  paper:
+    completion: 0.773
+  deterministic: false
+  trajectories: 0
+- row: 'test map 5: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper)'
+  experiment: cov_fig4_ego
+  algo: ppo_mask
+  agent: results/trained_agents/ppo_mask/cov_fig4_ego_1/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test5
+  n_episodes: 100
+  paper:
+    completion: 0.754
+  deterministic: false
+  trajectories: 0
+- row: 'test map 6: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper)'
+  experiment: cov_fig4_ego
+  algo: ppo_mask
+  agent: results/trained_agents/ppo_mask/cov_fig4_ego_1/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test6
+  n_episodes: 100
+  paper:
+    completion: 0.847
+  deterministic: false
+  trajectories: 0
+- row: 'test map 7: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper)'
+  experiment: cov_fig4_ego
+  algo: ppo_mask
+  agent: results/trained_agents/ppo_mask/cov_fig4_ego_1/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test7
+  n_episodes: 100
+  paper:
+    completion: 0.832
+  deterministic: false
+  trajectories: 0
+- row: 'test map 8: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper)'
+  experiment: cov_fig4_ego
+  algo: ppo_mask
+  agent: results/trained_agents/ppo_mask/cov_fig4_ego_1/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test8
+  n_episodes: 100
+  deterministic: false
+  trajectories: 0
+- row: 'test map 9: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper)'
+  experiment: cov_fig4_ego
+  algo: ppo_mask
+  agent: results/trained_agents/ppo_mask/cov_fig4_ego_1/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test9
+  n_episodes: 100
+  deterministic: false
+  trajectories: 0
+- row: 'all 9 test maps (the 100 episodes of each above): MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper)'
+  experiment: cov_fig4_ego
+  algo: ppo_mask
+  agent: results/trained_agents/ppo_mask/cov_fig4_ego_1/cov_fig4_ego.zip
+  pool:
+  - 'test map 1: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper)'
+  - 'test map 2: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper)'
+  - 'test map 3: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper)'
+  - 'test map 4: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper)'
+  - 'test map 5: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper)'
+  - 'test map 6: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper)'
+  - 'test map 7: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper)'
+  - 'test map 8: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper)'
+  - 'test map 9: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper)'
+  paper:
+    completion: 0.8308
+  trajectories: 0
+- row: 'the training map fig4: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper)'
+  experiment: cov_fig4_ego
+  algo: ppo_mask
+  agent: results/trained_agents/ppo_mask/cov_fig4_ego_1/cov_fig4_ego.zip
   n_episodes: 100
   deterministic: false
   trajectories: 0
