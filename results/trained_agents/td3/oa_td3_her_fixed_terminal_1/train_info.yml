@@ -1,0 +1,10 @@
+algo: td3
+completed: true
+cpu: x86_64
+env: swarmzoo/ObstacleAvoidanceGoal-v0
+experiment: oa_td3_her_fixed_terminal
+n_timesteps: 200000
+resumed_from: null
+seed: 0
+torch_threads: 1
+wall_time_s: 735.3
