@@ -110,7 +110,8 @@ reproduce-table: $(STAMP)
 # Where can the HER agents' relabelled goals lie? (results/tables/her_goals_<exp>.md)
 her-goals: $(STAMP)
 	@for run in ddpg/oa_ddpg_her_fixed ddpg/oa_ddpg_her_random td3/oa_td3_her_fixed td3/oa_td3_her_random \
-	    td3/oa_td3_her_fixed_stop td3/oa_td3_her_random_frame td3/oa_td3_her_random_recipe; do \
+	    td3/oa_td3_her_fixed_stop td3/oa_td3_her_fixed_terminal td3/oa_td3_her_random_frame \
+	    td3/oa_td3_her_random_recipe td3/oa_td3_her_random_recipe_long; do \
 	  algo=$${run%%/*}; exp=$${run#*/}; \
 	  $(PY) -m experiments.analysis.her_goals --algo $$algo --env $$exp \
 	    --model results/trained_agents/$$algo/$${exp}_1/$$exp.zip $(ARGS) || exit 1; done
