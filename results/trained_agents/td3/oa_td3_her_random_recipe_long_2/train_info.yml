@@ -1,0 +1,10 @@
+algo: td3
+completed: true
+cpu: x86_64
+env: swarmzoo/ObstacleAvoidanceGoal-v0
+experiment: oa_td3_her_random_recipe_long
+n_timesteps: 500000
+resumed_from: null
+seed: 1
+torch_threads: 1
+wall_time_s: 2188.7
