@@ -72,7 +72,7 @@ oa_td3_her_fixed_stop:
 # the env's compute_terminated (experiments/algos/her.py, TerminalHerReplayBuffer), where SB3's
 # HerReplayBuffer keeps the stored flag and bootstraps past a relabelled goal that was reached
 # (DLR-RM/stable-baselines3#627); the shipped oa_td3_her_* rows keep SB3's buffer they trained with.
-# Not trained yet (issue 18's note).
+# Result (seed 0, 735 s): no arrival; collisions end 81.6% of the test episodes.
 oa_td3_her_fixed_terminal:
   <<: *oa_td3_her
   replay_buffer_class: TerminalHerReplayBuffer
@@ -87,8 +87,8 @@ oa_td3_her_random_frame:
   policy_kwargs: "dict(net_arch=[200, 100], features_extractor_class=GoalFrameExtractor)"
 
 # Issue 18's three findings on TD3+HER together, on random pairs (a recipe, not one change;
-# oa_td3_her_fixed_terminal and oa_td3_her_random_frame above change one each, the first not
-# trained, and the discount has no one-change row): relabelled transitions ending at their new goal
+# oa_td3_her_fixed_terminal and oa_td3_her_random_frame above change one each, the first never
+# arriving alone, and the discount has no one-change row): relabelled transitions ending at their new goal
 # (TerminalHerReplayBuffer), the goal's distance and bearing in the robot frame
 # (GoalFrameExtractor), and a discount of 0.99 (about 100 steps, 5 s: most pairs' straight
 # paths fit) with the collision costing 150, above never arriving's 1 / (1 - gamma) = 100,
@@ -102,6 +102,8 @@ oa_td3_her_random_recipe: &oa_td3_her_recipe
 
 # oa_td3_her_random_recipe with one change (issue 18): 2.5 times the budget, 5e5 agent-steps;
 # the recipe's training success was still rising at 2e5 (results/tables/seed004_obstacle_avoidance.md).
+# Result (seeds 0 / 1 / 2, 2113-2189 s): 97.0 / 81.0 / 92.6% of the random pairs, 97.8 / 84.2 /
+# 91.2% of the fixed ones (results/tables/seed004_obstacle_avoidance.md).
 oa_td3_her_random_recipe_long:
   <<: *oa_td3_her_recipe
   n_timesteps: !!float 5e5

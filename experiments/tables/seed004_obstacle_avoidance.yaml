@@ -24,7 +24,8 @@ curves:
   window: 100
   title: 'Seed 004, beyond the paper: success rate during training, HER on the sparse goal reward (rolling 100 episodes)'
   rows: [oa_ddpg_her_fixed, oa_ddpg_her_random, oa_td3_her_fixed, oa_td3_her_random,
-    oa_td3_her_fixed_stop, oa_td3_her_random_frame, oa_td3_her_random_recipe]
+    oa_td3_her_fixed_stop, oa_td3_her_fixed_terminal, oa_td3_her_random_frame,
+    oa_td3_her_random_recipe, oa_td3_her_random_recipe_long]
 rows:
 - row: DDPG, the 15 fixed pairs
   experiment: oa_ddpg_fixed
@@ -182,6 +183,65 @@ rows:
   agent: results/trained_agents/td3/oa_td3_her_random_recipe_1/oa_td3_her_random_recipe.zip
   env_kwargs: {pairs: fixed}
   trajectories: 0
+- row: 'beyond: TD3 + HER (goal variant), random pairs, issue 18''s three findings together, 2.5x the budget (5e5 agent-steps)'
+  experiment: oa_td3_her_random_recipe_long
+  algo: td3
+  agent: results/trained_agents/td3/oa_td3_her_random_recipe_long_1/oa_td3_her_random_recipe_long.zip
+  trajectories: 0
+- row: 'beyond: TD3 + HER (goal variant), random pairs, issue 18''s three findings together, 2.5x the budget (5e5 agent-steps): training seed 1'
+  curve_label: 'oa_td3_her_random_recipe_long, seed 1'
+  experiment: oa_td3_her_random_recipe_long
+  algo: td3
+  agent: results/trained_agents/td3/oa_td3_her_random_recipe_long_2/oa_td3_her_random_recipe_long.zip
+  trajectories: 0
+- row: 'beyond: TD3 + HER (goal variant), random pairs, issue 18''s three findings together, 2.5x the budget (5e5 agent-steps): training seed 2'
+  curve_label: 'oa_td3_her_random_recipe_long, seed 2'
+  experiment: oa_td3_her_random_recipe_long
+  algo: td3
+  agent: results/trained_agents/td3/oa_td3_her_random_recipe_long_3/oa_td3_her_random_recipe_long.zip
+  trajectories: 0
+- row: 'beyond: TD3 + HER (goal variant), random pairs, issue 18''s three findings together, 2.5x the budget (5e5 agent-steps): 3 training seeds'
+  experiment: oa_td3_her_random_recipe_long
+  algo: td3
+  agent: results/trained_agents/td3/oa_td3_her_random_recipe_long_1/oa_td3_her_random_recipe_long.zip
+  trajectories: 0
+  pool:
+  - 'beyond: TD3 + HER (goal variant), random pairs, issue 18''s three findings together, 2.5x the budget (5e5 agent-steps)'
+  - 'beyond: TD3 + HER (goal variant), random pairs, issue 18''s three findings together, 2.5x the budget (5e5 agent-steps): training seed 1'
+  - 'beyond: TD3 + HER (goal variant), random pairs, issue 18''s three findings together, 2.5x the budget (5e5 agent-steps): training seed 2'
+- row: 'beyond: the three-findings TD3 + HER at 5e5 agent-steps (trained on random pairs) on the 15 fixed pairs'
+  experiment: oa_td3_her_random_recipe_long
+  algo: td3
+  agent: results/trained_agents/td3/oa_td3_her_random_recipe_long_1/oa_td3_her_random_recipe_long.zip
+  env_kwargs: {pairs: fixed}
+  trajectories: 0
+- row: 'beyond: the three-findings TD3 + HER at 5e5 agent-steps (trained on random pairs) on the 15 fixed pairs: training seed 1'
+  experiment: oa_td3_her_random_recipe_long
+  algo: td3
+  agent: results/trained_agents/td3/oa_td3_her_random_recipe_long_2/oa_td3_her_random_recipe_long.zip
+  env_kwargs: {pairs: fixed}
+  trajectories: 0
+- row: 'beyond: the three-findings TD3 + HER at 5e5 agent-steps (trained on random pairs) on the 15 fixed pairs: training seed 2'
+  experiment: oa_td3_her_random_recipe_long
+  algo: td3
+  agent: results/trained_agents/td3/oa_td3_her_random_recipe_long_3/oa_td3_her_random_recipe_long.zip
+  env_kwargs: {pairs: fixed}
+  trajectories: 0
+- row: 'beyond: the three-findings TD3 + HER at 5e5 agent-steps (trained on random pairs) on the 15 fixed pairs: 3 training seeds'
+  experiment: oa_td3_her_random_recipe_long
+  algo: td3
+  agent: results/trained_agents/td3/oa_td3_her_random_recipe_long_1/oa_td3_her_random_recipe_long.zip
+  env_kwargs: {pairs: fixed}
+  trajectories: 0
+  pool:
+  - 'beyond: the three-findings TD3 + HER at 5e5 agent-steps (trained on random pairs) on the 15 fixed pairs'
+  - 'beyond: the three-findings TD3 + HER at 5e5 agent-steps (trained on random pairs) on the 15 fixed pairs: training seed 1'
+  - 'beyond: the three-findings TD3 + HER at 5e5 agent-steps (trained on random pairs) on the 15 fixed pairs: training seed 2'
+- row: 'beyond: TD3 + HER (goal variant), the 15 fixed pairs, relabelled transitions ending where their new goal ends them (TerminalHerReplayBuffer)'
+  experiment: oa_td3_her_fixed_terminal
+  algo: td3
+  agent: results/trained_agents/td3/oa_td3_her_fixed_terminal_1/oa_td3_her_fixed_terminal.zip
+  trajectories: 0
 claims:
 - claim: 'DDPG succeeds in more than half of its episodes (the seed''s Results, Figs. 8-9; ours with r_goal 100, 3 training seeds)'
   metric: success
@@ -213,11 +273,24 @@ claims:
   metric: success
   a: 'beyond: the three-findings TD3 + HER (trained on random pairs) on the 15 fixed pairs'
   holds_if: a >= 0.8
+- claim: 'issue 18''s target: a HER row succeeds in at least 90% of the random pairs (the three findings at 5e5 agent-steps, 3 training seeds)'
+  metric: success
+  a: 'beyond: TD3 + HER (goal variant), random pairs, issue 18''s three findings together, 2.5x the budget (5e5 agent-steps): 3 training seeds'
+  holds_if: a >= 0.9
+- claim: 'issue 18''s target: a HER row succeeds in at least 80% of the fixed pairs (the three findings at 5e5 agent-steps, trained on random pairs, 3 training seeds)'
+  metric: success
+  a: 'beyond: the three-findings TD3 + HER at 5e5 agent-steps (trained on random pairs) on the 15 fixed pairs: 3 training seeds'
+  holds_if: a >= 0.8
+- claim: 'beyond: the three findings succeed more often on random pairs at 5e5 agent-steps than at 2e5 (3 training seeds each)'
+  metric: success
+  a: 'beyond: TD3 + HER (goal variant), random pairs, issue 18''s three findings together, 2.5x the budget (5e5 agent-steps): 3 training seeds'
+  b: 'beyond: TD3 + HER (goal variant), random pairs, issue 18''s three findings together (relabelled ends, the goal in the robot frame, gamma 0.99 with a collision costing 150): 3 training seeds'
+  holds_if: a better than b
 notes: 'Success@100 is success over the first 100 test episodes, as the seed counts it (its Figs. 8-9:
   above 50% for DDPG). Every learning row trains 2e5 steps (PPO 1e6, oa_ddpg_fixed_slow 3e5,
-  oa_ddpg_fixed_long 1e6) with seed 0 unless its name gives a training seed; the goal variant (HER
+  oa_ddpg_fixed_long 1e6, oa_td3_her_random_recipe_long 5e5) with seed 0 unless its name gives a training seed; the goal variant (HER
   rows) pays the sparse reward 0 at the goal and -1 a step, and a collision costs 50 and ends the
-  episode (the rows of session 18 below say where theirs differ).
+  episode (the rows of sessions 18 and 19 below say where theirs differ).
   The scripted potential field steers from the same 16 sonars and the goal''s bearing. oa_ddpg_fixed_slow
   (beyond) is DDPG with the learning rate of its own paper (1e-4) and 3e5 steps; oa_ddpg_fixed_goal100
   (beyond, issue 18) is oa_ddpg_fixed with one change, r_goal 100 instead of 1 (eq. 8 leaves r_goal to
@@ -230,8 +303,8 @@ notes: 'Success@100 is success over the first 100 test episodes, as the seed cou
   away than the start), over the episodes a collision ended. The HER rows'' relabelled goals are the
   positions their episodes reached, so reach_at_collision bounds how far from the start a relabelled
   goal lies in an episode that crashes. make her-goals (results/tables/her_goals_*.md, 100 test episodes of
-  each shipped DDPG/TD3+HER agent, greedy actions) measures the same for all of their episodes: the
-  median episode gets 0.51-1.03 m from its start, where random pairs start at least 2 m from their goal,
+  each shipped DDPG/TD3+HER agent, greedy actions) measures the same for all of their episodes: for
+  the four plain HER rows the median episode gets 0.51-1.03 m from its start, where random pairs start at least 2 m from their goal,
   so HER''s future goals teach hops of about a metre; the union of 100 episodes visits 39% of the free
   0.25 m cells on the fixed pairs and 77% on the random ones.
   The rows of session 18 (issue 18, beyond the paper; 500 test episodes each, the table''s seeds).
@@ -252,5 +325,18 @@ notes: 'Success@100 is success over the first 100 test episodes, as the seed cou
   succeed in 73.4% / 60.0% / 69.4% of the random pairs (pooled 67.6%) with collisions ending 2.0% / 15.6% / 11.2%,
   and seed 0 in 56.4% of the fixed pairs (no collision; 43.6% timeouts). Its training success was
   still rising when the 2e5 agent-steps ran out (0.39, 0.64, 0.70, 0.69 in the last four tenths
-  of seed 0): a longer budget is the next row. The HER targets (90% random, 80% fixed) are not
-  met. oa_td3_her_fixed_terminal (the relabelled ends alone) is configured and not trained.'
+  of seed 0): a longer budget is the next row.
+
+  The rows of session 19 (issue 18). The recipe at 2.5 times the budget
+  (oa_td3_her_random_recipe_long, 5e5 agent-steps, one change; training seeds 0 / 1 / 2 in 2113 /
+  2189 / 2163 s, two trainings at a time) succeeds in 97.0% / 81.0% / 92.6% of the random pairs
+  (pooled 90.2%, collisions 8.3%) and, trained on random pairs, in 97.8% / 84.2% / 91.2% of the
+  fixed ones (pooled 91.1%): the issue''s HER targets (90% random, 80% fixed) are met pooled over
+  the 3 seeds, the random pairs at the bound, and not by training seed 1 on random pairs (81.0%,
+  collisions 16.8%). Seed 0''s training success (with its action noise) is 0.91-0.95 from 250k
+  agent-steps on, where the 2e5 budget stopped at 0.69. The relabelled ends alone
+  (oa_td3_her_fixed_terminal, TerminalHerReplayBuffer, one change on oa_td3_her_fixed, 735 s) never
+  arrive: collisions end 81.6% of the episodes, the rest time out. make her-goals over these agents:
+  the ones that arrive (frame, recipe, long recipe) get a median 2.50-3.48 m from their start, and
+  their episodes visit 79-83% of the free cells; the stop and terminal rows get 0.48 and 0.42 m,
+  21-25%.'
