@@ -864,9 +864,12 @@ notes: 'The paper trains one shared policy (parameter sharing, its section II.B)
   (experiments/policies/grid_cnn.py: the three convolutions, then the last feature map''s
   global max and mean, its centre 3 x 3 cells and the raw 3 x 3 cells round the robot; no
   weight tied to a place of the map). The paper''s recipe otherwise: fig4 alone, 2.25M
-  agent-steps, the PPO settings above; training seed 0 only (137.3 minutes on one core, beside other trainings), so
-  the comparison with the absolute view rests on one training seed. It covers 93.6% of
-  the test maps and completes none. Where it
+  agent-steps, the PPO settings above; training seeds 0, 1 and 2 (seed 0 in 137.3 minutes on one
+  core beside other trainings; seeds 1 and 2 in 2764 and 2756 s, two at a time, session 19). Each
+  test map''s three seeds, and all 9 maps'', are pooled in rows of their own, which give each
+  seed''s value, the mean and the range; the absolute view has one training seed, so the claim
+  comparing the two views rests on three seeds against one. Seed 0 covers 93.6% of the test
+  maps and completes none. Where seed 0
   stalls (make coverage-diagnosis COV_EXP=cov_fig4_ego,
   results/tables/coverage_diagnosis_cov_fig4_ego.md, 5 episodes a map): the last 121-221 of
   its 500 steps cover no new cell, 25-43% of its moves then undo the one before (pacing to
@@ -874,4 +877,10 @@ notes: 'The paper trains one shared policy (parameter sharing, its section II.B)
   window but beyond what its centre read-out reaches (about +-6 cells), where global pooling
   keeps that an uncovered cell exists and not which way. The next try, not trained yet:
   zoo_configs/ppo.yml cov_fig4_ego_dir, the same with EgoGridCNN''s directions (the last
-  feature map pooled over the four half-windows beyond the robot''s row and column).'
+  feature map pooled over the four half-windows beyond the robot''s row and column).
+
+  The MaskablePPO rows (beyond the paper, issue 17): zoo_configs/ppo_mask.yml''s cov_fig4_ego,
+  sb3-contrib''s MaskablePPO with one change on the egocentric PPO rows: the robots choose only
+  among the moves the env''s action_masks() allows (on the grid, out of obstacles), in training and
+  at test, so no move is refused. Training seed 0 only (2807 s beside another training), so no
+  claim compares it with the unmasked rows.'
