@@ -36,6 +36,11 @@ def tiny_tables(tmp_path_factory):
     return out
 
 
+def _tiny_episodes(spec, row) -> int:
+    """A row's test episodes in the tiny run: 2, or its pooled rows' (pools of pools too)."""
+    return sum(_tiny_episodes(spec, spec.row_named(n)) for n in row.pool) if row.pool else 2
+
+
 def test_tiny_reproduce_fills_every_row_of_every_table(tiny_tables):
     for spec in load_specs():
         folder = tiny_tables / spec.folder
@@ -47,7 +52,7 @@ def test_tiny_reproduce_fills_every_row_of_every_table(tiny_tables):
         for r in rows:
             spec_row = spec.row_named(r["row"])
             metric = lookup(spec_row.experiment_config().env_id, r["metric"])
-            assert r["n_episodes"] == str(2 * max(1, len(spec_row.pool)))
+            assert r["n_episodes"] == str(_tiny_episodes(spec, spec_row))
             if r["ours"] == "":  # only a filtered mean or time may have no value at all
                 assert metric.kind != "rate" and metric.outcomes
                 continue
