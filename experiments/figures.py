@@ -9,6 +9,7 @@
 
 import os
 import tempfile
+import textwrap
 from pathlib import Path
 
 import matplotlib
@@ -22,6 +23,17 @@ from stable_baselines3.common.monitor import load_results  # noqa: E402
 from envs.core.metrics import Metric  # noqa: E402
 
 PALETTE = ["tab:green", "tab:red", "tab:purple", "tab:orange", "tab:blue", "tab:brown"]
+AGENT_STYLES = ["-", "--", ":", "-."]
+"""A robot's line style in a per-robot training figure; the run gives the colour."""
+
+
+def run_colours(n: int) -> list:
+    """``n`` distinct colours: matplotlib's tab10 up to 10 runs, tab20 up to 20, then a ramp."""
+    if n <= 10:
+        return [plt.get_cmap("tab10")(k) for k in range(n)]
+    if n <= 20:
+        return [plt.get_cmap("tab20")(k) for k in range(n)]
+    return [plt.get_cmap("turbo")(k / (n - 1)) for k in range(n)]
 
 
 def save_figure_atomic(fig: plt.Figure, path: Path) -> None:
@@ -159,19 +171,21 @@ def plot_training_curves(
     :param by_agent: one curve per robot (the monitor's ``agent`` column).
     """
     fig, ax = plt.subplots(figsize=(7, 4))
+    logs = []
     for label, run in runs:
         try:
             log = training_log(run)
         except Exception:  # noqa: BLE001 - SB3 raises LoadMonitorResultsError or pandas errors
             continue
-        if log.empty:  # a scripted controller's run: no training episodes to plot
-            continue
+        if not log.empty:  # a scripted controller's run has no training episodes to plot
+            logs.append((label, log))
+    for (label, log), colour in zip(logs, run_colours(len(logs)), strict=True):
         groups = [(label, log)]
         if by_agent and "agent" in log:
             groups = [(f"{label}: {a}", part) for a, part in log.groupby("agent", sort=True)]
         elif metric is not None and metric.per_episode and "agent" in log:
             groups = [(label, team_rows(log))]
-        for name, part in groups:
+        for k, (name, part) in enumerate(groups):
             if metric is None:
                 values = part["r"]
             elif metric.kind == "rate":
@@ -180,13 +194,15 @@ def plot_training_curves(
                 values = part[metric.key].astype(float)
             scale = 100.0 if metric is not None and metric.shown_as_percent else 1.0
             xs = part["l"].cumsum() if x == "steps" else np.arange(1, len(part) + 1)
-            ax.plot(xs, scale * values.rolling(window, min_periods=1).mean(), label=name)
+            mean = scale * values.rolling(window, min_periods=1).mean()
+            style = AGENT_STYLES[k % len(AGENT_STYLES)]
+            ax.plot(xs, mean, style, color=colour, label=name)
     ylabel = "episode reward" if metric is None else metric.name
     unit = "%" if metric is not None and metric.shown_as_percent else ""
     ax.set_xlabel("agent-steps" if x == "steps" else "training episodes")
     ax.set_ylabel(f"{ylabel} {unit}(mean of {window})")
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=7)
-    ax.set_title(title, fontsize=10)
+    ax.legend(fontsize=7, ncol=1 + len(ax.get_lines()) // 13)
+    ax.set_title("\n".join(textwrap.wrap(title, 80)), fontsize=10)
     fig.tight_layout()
     save_figure_atomic(fig, path)

@@ -102,7 +102,7 @@ def pooled_row(
 
 def row_trajectories(spec: TableSpec, res: RowResult, model, normalizer, out: Path) -> list[Path]:
     """The row's trajectory figure: its first test episodes (none for a pooled row)."""
-    count = spec.trajectories if res.spec.trajectories is None else res.spec.trajectories
+    count = spec.trajectories_of(res.spec)
     if count < 1 or model is None:
         return []
     shown = run_episodes(

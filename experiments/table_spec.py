@@ -143,6 +143,10 @@ class TableSpec:
     def row_named(self, name: str) -> RowSpec:
         return next(row for row in self.rows if row.row == name)
 
+    def trajectories_of(self, row: RowSpec) -> int:
+        """Test episodes in ``row``'s trajectory figure: its own count, else the table's."""
+        return self.trajectories if row.trajectories is None else row.trajectories
+
 
 def _matches(value, hint) -> bool:
     """Whether a YAML value fits a field's type hint (loosely: ints pass for floats)."""
@@ -244,7 +248,7 @@ def check_spec(spec: TableSpec) -> None:
             )
     figures: dict[str, str] = {}
     for row in spec.rows:
-        shown = spec.trajectories if row.trajectories is None else row.trajectories
+        shown = spec.trajectories_of(row)
         if row.pool or shown < 1:
             continue
         if row.key in figures:

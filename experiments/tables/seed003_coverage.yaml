@@ -26,7 +26,7 @@ claims:
   holds_if: a >= 0.8308
 - claim: 'trained on fig4, the egocentric view completes more of the unseen maps than the absolute view'
   metric: completion
-  a: 'all 9 test maps (the 100 episodes of each above): PPO, egocentric view, trained on fig4 (beyond the paper)'
+  a: 'all 9 test maps: PPO, egocentric view, trained on fig4 (beyond the paper): training seeds 0, 1 and 2 pooled'
   b: 'all 9 test maps (the 100 episodes of each above): PPO, trained on fig4'
   holds_if: a better than b
 rows:
