@@ -11,7 +11,7 @@ TRIALS ?= 40
 FOLDER ?= logs
 ARGS ?=
 
-.PHONY: help venv test test-all test-rllib maddpg-check lint format train train-table ship enjoy reproduce-table select-checkpoint visibility time-loss her-goals transport-diagnosis coverage-diagnosis gifs bench tune clean
+.PHONY: help venv test test-all test-rllib maddpg-check lint format train train-table ship enjoy reproduce-table select-checkpoint visibility time-loss passages her-goals transport-diagnosis coverage-diagnosis gifs bench tune clean
 
 help:
 	@echo "make test              run the test suite (fast; slow training checks: make test-all)"
@@ -25,6 +25,7 @@ help:
 	@echo "make bench             env and training speed, written to results/bench.json"
 	@echo "make visibility        do the two cars see each other? (beam hits, by distance)"
 	@echo "make time-loss         where the navigation robots lose their time (three circles, two cars)"
+	@echo "make passages          why the robots of the difficult map do not go round (routes, returns, beams)"
 	@echo "make her-goals         how much of seed 004's arena the HER agents' episodes reach"
 	@echo "make transport-diagnosis [RUN=logs/dqn/ct_dqn_baseline_N]   why a transport learner moves or not"
 	@echo "make coverage-diagnosis   the coverage agent per map: train/test gap, refused moves"
@@ -98,6 +99,7 @@ reproduce-table: $(STAMP)
 	( $(PY) -m experiments.analysis.maddpg_check && \
 	  $(MAKE) -s visibility ARGS="--n-episodes 100" && \
 	  $(MAKE) -s time-loss ARGS= && \
+	  $(MAKE) -s passages ARGS= && \
 	  $(MAKE) -s her-goals ARGS= && \
 	  $(PY) -m experiments.analysis.idrl_switching && \
 	  $(PY) -m experiments.analysis.idrl_factors ) > $$log 2>&1 & extras=$$!; \
@@ -106,6 +108,13 @@ reproduce-table: $(STAMP)
 	test $$tables -eq 0 -a $$extra -eq 0 && \
 	$(PY) -m experiments.summary && \
 	echo "make reproduce-table took $$(( $$(date +%s) - start )) s"
+
+# Why the four robots of Fig. 6.6 hit the walls instead of going round through a passage:
+# their shortest routes, two plans' returns and what their beams saw
+# (results/tables/passages_nav_circle4_difficult.md)
+passages: $(STAMP)
+	$(PY) -m experiments.analysis.passages --env nav_circle4_difficult \
+	  --model results/trained_agents/ppo/nav_circle4_difficult_2/nav_circle4_difficult.zip $(ARGS)
 
 # Where can the HER agents' relabelled goals lie? (results/tables/her_goals_<exp>.md)
 her-goals: $(STAMP)

@@ -43,3 +43,16 @@ oa_sac_her_random:
 oa_sac_her_fixed_g98:
   <<: *oa_sac_her
   gamma: 0.98
+
+# The TD3+HER recipe's three findings on SAC (issue 18; zoo_configs/td3.yml's
+# oa_td3_her_random_recipe_long, 90.2% of the random pairs pooled over 3 seeds), with SAC's
+# own settings above: relabelled transitions ending at their new goal (TerminalHerReplayBuffer,
+# already SAC's), the goal's distance and bearing in the robot frame (GoalFrameExtractor), a
+# discount of 0.99 with the collision costing 150 (above never arriving's 1 / (1 - gamma) =
+# 100), and the recipe's 5e5 agent-steps on random pairs.
+oa_sac_her_random_recipe_long:
+  <<: *oa_sac_her
+  env_kwargs: {pairs: random, c_collision: 150.0}
+  n_timesteps: !!float 5e5
+  gamma: 0.99
+  policy_kwargs: "dict(net_arch=[256, 256], features_extractor_class=GoalFrameExtractor)"
