@@ -24,4 +24,13 @@ notes: >-
   other, but three in four hit a wall. Each robot drives straight at its goal, so it
   arrives when the goal lies in its own room (a chance of 1 in 4 with goals in random
   order: 25% succeed) and otherwise meets the wall beside the centre; at 5M agent-steps
-  none has learnt to go round through a passage (trajectory figure).
+  none has learnt to go round through a passage (trajectory figure). Why (make passages,
+  results/tables/passages_nav_circle4_difficult.md, 200 test episodes): not the time, the
+  reward or the sensing. A robot whose goal lies in another room has a route of 97-160
+  steps (of 256) that never takes it farther from its goal, and by eqs. 4.2-4.6 at gamma
+  0.99 that route is worth more than driving straight at the wall (median 59.2 against
+  46.1 for an adjacent room, 62.4 against 53.2 for the opposite one); before every wall
+  hit a beam saw into another room through a passage. What the policy lacks is a route it
+  was never rewarded for: it must find one by exploring, and at 5M agent-steps it had not
+  (a row that goes round is a next try: a longer budget, or a curriculum of goals one
+  room away).
