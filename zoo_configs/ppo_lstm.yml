@@ -7,6 +7,12 @@
 # Cost, measured (session 19: -n 23040 beside two other trainings on the 2 cores): 203
 # agent-steps/s, against about 2000 for the feed-forward PPO of zoo_configs/ppo.yml, so the 6e6
 # agent-steps below take about 8 h of one core: more than a session; untrained.
+# Where the time goes (session 20, a cProfile of -n 15360 beside two trainings): 96% in
+# RecurrentPPO.train, 3% collecting. The robots' episodes start inside every sequence, so
+# sb3-contrib's _process_sequence steps the LSTM one time step at a time (its fast path needs
+# no episode start in the minibatch): each of the 8 minibatches of an epoch loops 128 steps.
+# One minibatch per epoch (-params batch_size:7680, -n 23040 beside two trainings): 270
+# agent-steps/s, about 3 s a gradient step; fewer epochs are the next lever.
 
 nav_circle3_fig6_1_tuned_near: &nav_lstm   # Table 6.2 with the Optuna weights, l_neg 0.2
   env: multi_robot_navigation_v0
