@@ -11,10 +11,11 @@ thing everywhere:
 """
 
 import argparse
+import sys
 from pathlib import Path
 
 from experiments.agents import find_agent, load_agent
-from experiments.config import Experiment, get_experiment, with_overrides
+from experiments.config import ConfigError, Experiment, get_experiment, with_overrides
 from experiments.paths import ROOT
 from experiments.registry import ALGOS
 
@@ -103,4 +104,20 @@ def experiment_and_agent(args: argparse.Namespace) -> tuple[Experiment, Path, ob
     model, normalizer = load_agent(
         args.algo, path, exp.normalize is not None, exp.env_id, exp.env_kwargs
     )
+    return exp, path, model, normalizer
+
+
+def analysis_agent(
+    args: argparse.Namespace, env_id: str | None = None
+) -> tuple[Experiment, Path, object, object] | None:
+    """:func:`experiment_and_agent` for a command that reads one env: None, after printing
+    the problem to stderr, when the flags name no agent it can load or (given ``env_id``)
+    an experiment on another env."""
+    try:
+        exp, path, model, normalizer = experiment_and_agent(args)
+        if env_id is not None and exp.env_id != env_id:
+            raise ConfigError(f"{exp.name} runs on {exp.env_id}; this analysis reads {env_id}")
+    except (ConfigError, ValueError, FileNotFoundError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return None
     return exp, path, model, normalizer

@@ -23,7 +23,6 @@ from stable_baselines3.common.vec_env import VecNormalize
 
 import envs
 from experiments import cli
-from experiments.config import ConfigError
 from experiments.metrics import outcome_shares, summarize
 from experiments.policy_memory import PolicyMemory, takes_action_masks
 
@@ -180,11 +179,10 @@ def main(argv: list[str] | None = None) -> int:
     )
     args = p.parse_args(argv)
     cli.check_positive(p, args, "n_episodes")
-    try:
-        exp, _, model, normalizer = cli.experiment_and_agent(args)
-    except (ConfigError, ValueError, FileNotFoundError) as exc:
-        print(f"error: {exc}", file=sys.stderr)
+    loaded = cli.analysis_agent(args)
+    if loaded is None:
         return 2
+    exp, _, model, normalizer = loaded
     episodes = run_episodes(
         model, exp.env_id, exp.env_kwargs, args.n_episodes, args.seed, normalizer=normalizer
     )

@@ -85,7 +85,7 @@ def test_measure_splits_timeouts_by_crossings():
 
 def test_cli_refuses_an_env_it_cannot_read(capsys):
     assert time_loss.main(["--algo", "td3", "--env", "oa_td3_fixed", "--n-episodes", "1"]) == 2
-    assert "navigation env" in capsys.readouterr().err
+    assert "reads multi_robot_navigation_v0" in capsys.readouterr().err
 
 
 def test_cli_writes_its_table(tmp_path):

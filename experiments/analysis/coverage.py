@@ -33,7 +33,6 @@ import envs
 from envs.swarm_coverage import MOVES, TEST_MAPS
 from experiments import cli
 from experiments.agents import write_text_atomic
-from experiments.config import ConfigError
 
 WAIT = 0
 MAPS = ("fig4", *TEST_MAPS)
@@ -170,13 +169,10 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--deterministic", action="store_true", help="greedy actions, not sampled")
     args = p.parse_args(argv)
     cli.check_positive(p, args, "n_episodes")
-    try:
-        exp, agent, model, _ = cli.experiment_and_agent(args)
-        if exp.env_id != "swarm_coverage_v0":
-            raise ConfigError(f"{exp.name} runs on {exp.env_id}: the diagnosis reads coverage")
-    except (ConfigError, ValueError, FileNotFoundError) as exc:
-        print(f"error: {exc}", file=sys.stderr)
+    loaded = cli.analysis_agent(args, "swarm_coverage_v0")
+    if loaded is None:
         return 2
+    exp, agent, model, _ = loaded
     seed = args.seed
     text = "\n".join(
         [

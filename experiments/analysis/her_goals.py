@@ -20,7 +20,6 @@ import numpy as np
 import envs
 from experiments import cli
 from experiments.agents import write_text_atomic
-from experiments.config import ConfigError
 from experiments.evaluate import TEST_SEED, run_episodes
 from experiments.paths import ROOT
 
@@ -99,11 +98,10 @@ def main(argv: list[str] | None = None) -> int:
     p = cli.analysis_parser(__doc__, 100)
     args = p.parse_args(argv)
     cli.check_positive(p, args, "n_episodes")
-    try:
-        exp, agent, model, _ = cli.experiment_and_agent(args)
-    except (ConfigError, ValueError, FileNotFoundError) as exc:
-        print(f"error: {exc}", file=sys.stderr)
+    loaded = cli.analysis_agent(args)
+    if loaded is None:
         return 2
+    exp, agent, model, _ = loaded
     if "desired_goal" not in getattr(envs.make(exp.env_id).observation_space, "spaces", {}):
         print(f"error: {exp.env_id} is not a goal env (no desired_goal)", file=sys.stderr)
         return 2

@@ -35,7 +35,6 @@ from envs.core.sensors import clearance
 from envs.core.units import DT
 from experiments import cli
 from experiments.agents import write_text_atomic
-from experiments.config import ConfigError
 from experiments.evaluate import TEST_SEED, torch_threads
 from experiments.paths import ROOT
 from experiments.policy_memory import PolicyMemory
@@ -285,16 +284,10 @@ def main(argv: list[str] | None = None) -> int:
     p = cli.analysis_parser(__doc__, 200)
     args = p.parse_args(argv)
     cli.check_positive(p, args, "n_episodes")
-    try:
-        exp, agent, model, _ = cli.experiment_and_agent(args)
-    except (ConfigError, ValueError, FileNotFoundError) as exc:
-        print(f"error: {exc}", file=sys.stderr)
+    loaded = cli.analysis_agent(args, "multi_robot_navigation_v0")
+    if loaded is None:
         return 2
-    if exp.env_id != "multi_robot_navigation_v0":
-        print(
-            f"error: {exp.name} runs {exp.env_id}, not multi_robot_navigation_v0", file=sys.stderr
-        )
-        return 2
+    exp, agent, model, _ = loaded
     result = measure(model, exp, args.n_episodes, args.seed)
     text = report(result, exp.name, agent, args.n_episodes, args.seed)
     write_text_atomic(Path(args.out) / "tables" / f"passages_{exp.name}.md", text)

@@ -28,7 +28,6 @@ import envs
 from envs.core.units import DT
 from experiments import cli
 from experiments.agents import write_text_atomic
-from experiments.config import ConfigError
 from experiments.evaluate import run_episodes
 from experiments.figures import plot_trajectories
 from experiments.paths import ROOT
@@ -200,15 +199,10 @@ def main(argv: list[str] | None = None) -> int:
     p = cli.analysis_parser(__doc__, 200)
     args = p.parse_args(argv)
     cli.check_positive(p, args, "n_episodes")
-    try:
-        exp, agent, model, normalizer = cli.experiment_and_agent(args)
-        if exp.env_id != "multi_robot_navigation_v0":
-            raise ConfigError(
-                f"{exp.name} is on {exp.env_id}; time_loss reads the navigation env's robots"
-            )
-    except (ConfigError, ValueError, FileNotFoundError) as exc:
-        print(f"error: {exc}", file=sys.stderr)
+    loaded = cli.analysis_agent(args, "multi_robot_navigation_v0")
+    if loaded is None:
         return 2
+    exp, agent, model, normalizer = loaded
     v_step = envs.make(exp.env_id, **exp.env_kwargs).robot.v_max * DT
     episodes = run_episodes(
         model, exp.env_id, exp.env_kwargs, args.n_episodes, args.seed,

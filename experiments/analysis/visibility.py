@@ -21,7 +21,6 @@ import numpy as np
 import envs
 from experiments import cli
 from experiments.agents import write_text_atomic
-from experiments.config import ConfigError
 from experiments.evaluate import TEST_SEED, torch_threads
 from experiments.paths import ROOT
 from experiments.policy_memory import PolicyMemory
@@ -114,11 +113,10 @@ def main(argv: list[str] | None = None) -> int:
     p = cli.analysis_parser(__doc__, 200)
     args = p.parse_args(argv)
     cli.check_positive(p, args, "n_episodes")
-    try:
-        exp, agent, model, _ = cli.experiment_and_agent(args)
-    except (ConfigError, ValueError, FileNotFoundError) as exc:
-        print(f"error: {exc}", file=sys.stderr)
+    loaded = cli.analysis_agent(args)
+    if loaded is None:
         return 2
+    exp, agent, model, _ = loaded
     result = measure(model, exp.env_id, exp.env_kwargs, args.n_episodes, args.seed)
     text = report(result, exp.name, agent, args.n_episodes, args.seed)
     write_text_atomic(Path(args.out) / "tables" / f"visibility_{exp.name}.md", text)
