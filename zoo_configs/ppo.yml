@@ -201,6 +201,14 @@ cov_fig4_ego_dir:
   env_kwargs: {map_name: fig4, view: egocentric, view_size: 25}
   policy_kwargs: "dict(features_extractor_class=EgoGridCNN, features_extractor_kwargs=dict(directions=True), net_arch=[])"
 
+# cov_fig4_ego with one change (issue 17's review: on the absolute view the value loss's
+# gradient on the shared CNN was 23.3 against the policy's 3.1 on fig4, both clipped together
+# to a norm of 0.5): the actor and the critic each with their own EgoGridCNN. Untrained.
+cov_fig4_ego_split:
+  <<: *coverage
+  env_kwargs: {map_name: fig4, view: egocentric, view_size: 25}
+  policy_kwargs: "dict(features_extractor_class=EgoGridCNN, net_arch=[], share_features_extractor=False)"
+
 cov_random_ego:                   # a new random map every episode, a longer budget
   <<: *coverage
   env_kwargs: {map_name: random, view: egocentric, view_size: 25}
