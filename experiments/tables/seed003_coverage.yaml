@@ -29,6 +29,19 @@ claims:
   a: 'all 9 test maps: PPO, egocentric view, trained on fig4 (beyond the paper): training seeds 0, 1 and 2 pooled'
   b: 'all 9 test maps (the 100 episodes of each above): PPO, trained on fig4'
   holds_if: a better than b
+- claim: 'the best learned row reaches 90% mean completion on the 9 test maps (MaskablePPO, 3 training seeds pooled; issue 17''s target, beyond the paper)'
+  metric: completion
+  a: 'all 9 test maps: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seeds 0, 1 and 2 pooled'
+  holds_if: a >= 0.90
+- claim: 'masking the refused moves completes more of the test maps than the unmasked egocentric PPO (3 training seeds each, beyond the paper)'
+  metric: completion
+  a: 'all 9 test maps: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seeds 0, 1 and 2 pooled'
+  b: 'all 9 test maps: PPO, egocentric view, trained on fig4 (beyond the paper): training seeds 0, 1 and 2 pooled'
+  holds_if: a better than b
+- claim: 'the best learned row completes some test episodes in full: at least 1% of them (MaskablePPO, 3 training seeds pooled; issue 17''s target)'
+  metric: complete
+  a: 'all 9 test maps: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seeds 0, 1 and 2 pooled'
+  holds_if: a >= 0.01
 rows:
 - row: 'test map 1: PPO + CNN, shared policy, trained on fig4'
   experiment: cov_fig4
@@ -718,6 +731,310 @@ rows:
   n_episodes: 100
   deterministic: false
   trajectories: 0
+- row: 'test map 1: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 1'
+  experiment: cov_fig4_ego
+  algo: ppo_mask
+  agent: results/trained_agents/ppo_mask/cov_fig4_ego_2/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test1
+  n_episodes: 100
+  curve_label: 'MaskablePPO, fig4, egocentric (shared), seed 1'
+  deterministic: false
+  trajectories: 0
+- row: 'test map 2: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 1'
+  experiment: cov_fig4_ego
+  algo: ppo_mask
+  agent: results/trained_agents/ppo_mask/cov_fig4_ego_2/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test2
+  n_episodes: 100
+  deterministic: false
+  trajectories: 0
+- row: 'test map 3: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 1'
+  experiment: cov_fig4_ego
+  algo: ppo_mask
+  agent: results/trained_agents/ppo_mask/cov_fig4_ego_2/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test3
+  n_episodes: 100
+  deterministic: false
+  trajectories: 0
+- row: 'test map 4: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 1'
+  experiment: cov_fig4_ego
+  algo: ppo_mask
+  agent: results/trained_agents/ppo_mask/cov_fig4_ego_2/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test4
+  n_episodes: 100
+  deterministic: false
+  trajectories: 0
+- row: 'test map 5: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 1'
+  experiment: cov_fig4_ego
+  algo: ppo_mask
+  agent: results/trained_agents/ppo_mask/cov_fig4_ego_2/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test5
+  n_episodes: 100
+  deterministic: false
+  trajectories: 0
+- row: 'test map 6: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 1'
+  experiment: cov_fig4_ego
+  algo: ppo_mask
+  agent: results/trained_agents/ppo_mask/cov_fig4_ego_2/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test6
+  n_episodes: 100
+  deterministic: false
+  trajectories: 0
+- row: 'test map 7: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 1'
+  experiment: cov_fig4_ego
+  algo: ppo_mask
+  agent: results/trained_agents/ppo_mask/cov_fig4_ego_2/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test7
+  n_episodes: 100
+  deterministic: false
+  trajectories: 0
+- row: 'test map 8: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 1'
+  experiment: cov_fig4_ego
+  algo: ppo_mask
+  agent: results/trained_agents/ppo_mask/cov_fig4_ego_2/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test8
+  n_episodes: 100
+  deterministic: false
+  trajectories: 0
+- row: 'test map 9: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 1'
+  experiment: cov_fig4_ego
+  algo: ppo_mask
+  agent: results/trained_agents/ppo_mask/cov_fig4_ego_2/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test9
+  n_episodes: 100
+  deterministic: false
+  trajectories: 0
+- row: 'all 9 test maps (the 100 episodes of each above): MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 1'
+  experiment: cov_fig4_ego
+  algo: ppo_mask
+  agent: results/trained_agents/ppo_mask/cov_fig4_ego_2/cov_fig4_ego.zip
+  pool:
+  - 'test map 1: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 1'
+  - 'test map 2: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 1'
+  - 'test map 3: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 1'
+  - 'test map 4: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 1'
+  - 'test map 5: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 1'
+  - 'test map 6: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 1'
+  - 'test map 7: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 1'
+  - 'test map 8: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 1'
+  - 'test map 9: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 1'
+  paper:
+    completion: 0.8308
+  trajectories: 0
+- row: 'test map 1: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 2'
+  experiment: cov_fig4_ego
+  algo: ppo_mask
+  agent: results/trained_agents/ppo_mask/cov_fig4_ego_3/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test1
+  n_episodes: 100
+  curve_label: 'MaskablePPO, fig4, egocentric (shared), seed 2'
+  deterministic: false
+  trajectories: 0
+- row: 'test map 2: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 2'
+  experiment: cov_fig4_ego
+  algo: ppo_mask
+  agent: results/trained_agents/ppo_mask/cov_fig4_ego_3/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test2
+  n_episodes: 100
+  deterministic: false
+  trajectories: 0
+- row: 'test map 3: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 2'
+  experiment: cov_fig4_ego
+  algo: ppo_mask
+  agent: results/trained_agents/ppo_mask/cov_fig4_ego_3/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test3
+  n_episodes: 100
+  deterministic: false
+  trajectories: 0
+- row: 'test map 4: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 2'
+  experiment: cov_fig4_ego
+  algo: ppo_mask
+  agent: results/trained_agents/ppo_mask/cov_fig4_ego_3/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test4
+  n_episodes: 100
+  deterministic: false
+  trajectories: 0
+- row: 'test map 5: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 2'
+  experiment: cov_fig4_ego
+  algo: ppo_mask
+  agent: results/trained_agents/ppo_mask/cov_fig4_ego_3/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test5
+  n_episodes: 100
+  deterministic: false
+  trajectories: 0
+- row: 'test map 6: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 2'
+  experiment: cov_fig4_ego
+  algo: ppo_mask
+  agent: results/trained_agents/ppo_mask/cov_fig4_ego_3/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test6
+  n_episodes: 100
+  deterministic: false
+  trajectories: 0
+- row: 'test map 7: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 2'
+  experiment: cov_fig4_ego
+  algo: ppo_mask
+  agent: results/trained_agents/ppo_mask/cov_fig4_ego_3/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test7
+  n_episodes: 100
+  deterministic: false
+  trajectories: 0
+- row: 'test map 8: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 2'
+  experiment: cov_fig4_ego
+  algo: ppo_mask
+  agent: results/trained_agents/ppo_mask/cov_fig4_ego_3/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test8
+  n_episodes: 100
+  deterministic: false
+  trajectories: 0
+- row: 'test map 9: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 2'
+  experiment: cov_fig4_ego
+  algo: ppo_mask
+  agent: results/trained_agents/ppo_mask/cov_fig4_ego_3/cov_fig4_ego.zip
+  env_kwargs:
+    map_name: test9
+  n_episodes: 100
+  deterministic: false
+  trajectories: 0
+- row: 'all 9 test maps (the 100 episodes of each above): MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 2'
+  experiment: cov_fig4_ego
+  algo: ppo_mask
+  agent: results/trained_agents/ppo_mask/cov_fig4_ego_3/cov_fig4_ego.zip
+  pool:
+  - 'test map 1: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 2'
+  - 'test map 2: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 2'
+  - 'test map 3: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 2'
+  - 'test map 4: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 2'
+  - 'test map 5: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 2'
+  - 'test map 6: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 2'
+  - 'test map 7: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 2'
+  - 'test map 8: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 2'
+  - 'test map 9: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 2'
+  paper:
+    completion: 0.8308
+  trajectories: 0
+- row: 'test map 1: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seeds 0, 1 and 2 pooled'
+  experiment: cov_fig4_ego
+  algo: ppo_mask
+  agent: results/trained_agents/ppo_mask/cov_fig4_ego_1/cov_fig4_ego.zip
+  pool:
+  - 'test map 1: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper)'
+  - 'test map 1: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 1'
+  - 'test map 1: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 2'
+  paper:
+    completion: 0.915
+  trajectories: 0
+- row: 'test map 2: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seeds 0, 1 and 2 pooled'
+  experiment: cov_fig4_ego
+  algo: ppo_mask
+  agent: results/trained_agents/ppo_mask/cov_fig4_ego_1/cov_fig4_ego.zip
+  pool:
+  - 'test map 2: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper)'
+  - 'test map 2: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 1'
+  - 'test map 2: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 2'
+  paper:
+    completion: 0.906
+  trajectories: 0
+- row: 'test map 3: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seeds 0, 1 and 2 pooled'
+  experiment: cov_fig4_ego
+  algo: ppo_mask
+  agent: results/trained_agents/ppo_mask/cov_fig4_ego_1/cov_fig4_ego.zip
+  pool:
+  - 'test map 3: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper)'
+  - 'test map 3: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 1'
+  - 'test map 3: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 2'
+  paper:
+    completion: 0.84
+  trajectories: 0
+- row: 'test map 4: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seeds 0, 1 and 2 pooled'
+  experiment: cov_fig4_ego
+  algo: ppo_mask
+  agent: results/trained_agents/ppo_mask/cov_fig4_ego_1/cov_fig4_ego.zip
+  pool:
+  - 'test map 4: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper)'
+  - 'test map 4: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 1'
+  - 'test map 4: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 2'
+  paper:
+    completion: 0.773
+  trajectories: 0
+- row: 'test map 5: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seeds 0, 1 and 2 pooled'
+  experiment: cov_fig4_ego
+  algo: ppo_mask
+  agent: results/trained_agents/ppo_mask/cov_fig4_ego_1/cov_fig4_ego.zip
+  pool:
+  - 'test map 5: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper)'
+  - 'test map 5: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 1'
+  - 'test map 5: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 2'
+  paper:
+    completion: 0.754
+  trajectories: 0
+- row: 'test map 6: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seeds 0, 1 and 2 pooled'
+  experiment: cov_fig4_ego
+  algo: ppo_mask
+  agent: results/trained_agents/ppo_mask/cov_fig4_ego_1/cov_fig4_ego.zip
+  pool:
+  - 'test map 6: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper)'
+  - 'test map 6: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 1'
+  - 'test map 6: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 2'
+  paper:
+    completion: 0.847
+  trajectories: 0
+- row: 'test map 7: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seeds 0, 1 and 2 pooled'
+  experiment: cov_fig4_ego
+  algo: ppo_mask
+  agent: results/trained_agents/ppo_mask/cov_fig4_ego_1/cov_fig4_ego.zip
+  pool:
+  - 'test map 7: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper)'
+  - 'test map 7: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 1'
+  - 'test map 7: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 2'
+  paper:
+    completion: 0.832
+  trajectories: 0
+- row: 'test map 8: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seeds 0, 1 and 2 pooled'
+  experiment: cov_fig4_ego
+  algo: ppo_mask
+  agent: results/trained_agents/ppo_mask/cov_fig4_ego_1/cov_fig4_ego.zip
+  pool:
+  - 'test map 8: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper)'
+  - 'test map 8: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 1'
+  - 'test map 8: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 2'
+  trajectories: 0
+- row: 'test map 9: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seeds 0, 1 and 2 pooled'
+  experiment: cov_fig4_ego
+  algo: ppo_mask
+  agent: results/trained_agents/ppo_mask/cov_fig4_ego_1/cov_fig4_ego.zip
+  pool:
+  - 'test map 9: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper)'
+  - 'test map 9: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 1'
+  - 'test map 9: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 2'
+  trajectories: 0
+- row: 'all 9 test maps: MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seeds 0, 1 and 2 pooled'
+  experiment: cov_fig4_ego
+  algo: ppo_mask
+  agent: results/trained_agents/ppo_mask/cov_fig4_ego_1/cov_fig4_ego.zip
+  pool:
+  - 'all 9 test maps (the 100 episodes of each above): MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper)'
+  - 'all 9 test maps (the 100 episodes of each above): MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 1'
+  - 'all 9 test maps (the 100 episodes of each above): MaskablePPO, egocentric view, refused moves masked, trained on fig4 (beyond the paper): training seed 2'
+  paper:
+    completion: 0.8308
+  trajectories: 0
 - row: 'all 9 test maps (100 episodes each): frontier greedy, scripted, no learning'
   experiment: cov_frontier
   algo: frontier_greedy
@@ -777,5 +1094,8 @@ notes: 'The paper trains one shared policy (parameter sharing, its section II.B)
   The MaskablePPO rows (beyond the paper, issue 17): zoo_configs/ppo_mask.yml''s cov_fig4_ego,
   sb3-contrib''s MaskablePPO with one change on the egocentric PPO rows: the robots choose only
   among the moves the env''s action_masks() allows (on the grid, out of obstacles), in training and
-  at test, so no move is refused. Training seed 0 only (2807 s beside another training), so no
-  claim compares it with the unmasked rows.'
+  at test, so no move is refused. Training seeds 0, 1 and 2 (2807, 3107 and 2893 s, each beside
+  another training), pooled per map and over all 9 maps like the egocentric rows.
+
+  The rows trained on a new random map every episode (beyond the paper) are in
+  seed003_random_maps.'

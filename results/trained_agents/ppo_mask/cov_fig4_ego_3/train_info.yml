@@ -1,0 +1,10 @@
+algo: ppo_mask
+completed: true
+cpu: x86_64
+env: swarm_coverage_v0
+experiment: cov_fig4_ego
+n_timesteps: 2251776
+resumed_from: null
+seed: 2
+torch_threads: 1
+wall_time_s: 2892.8
