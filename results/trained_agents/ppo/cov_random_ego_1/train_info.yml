@@ -1,0 +1,10 @@
+algo: ppo
+completed: true
+cpu: x86_64
+env: swarm_coverage_v0
+experiment: cov_random_ego
+n_timesteps: 6002688
+resumed_from: null
+seed: 0
+torch_threads: 1
+wall_time_s: 8046.5
