@@ -65,6 +65,7 @@ class Routes:
         w, h = base.map.size
         self.cell, self.size = cell, (w, h)
         nx, ny = int(round(w / cell)), int(round(h / cell))
+        self.shape = (nx, ny)
         gx, gy = np.meshgrid(
             (np.arange(nx) + 0.5) * cell, (np.arange(ny) + 0.5) * cell, indexing="ij"
         )
@@ -89,6 +90,11 @@ class Routes:
             (np.concatenate(lengths), (np.concatenate(rows), np.concatenate(cols))), shape=(n, n)
         ).tocsr()
         self._to_goal: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+
+    def is_free(self, xy: np.ndarray) -> np.ndarray:
+        """Whether the grid cell of each point ``(k, 2)`` [m] is free."""
+        cells = np.clip((xy / self.cell).astype(int), 0, np.array(self.shape) - 1)
+        return self.free[cells[:, 0] * self.shape[1] + cells[:, 1]]
 
     def nearest_free(self, xy: np.ndarray) -> int:
         d = np.linalg.norm(self.points - xy, axis=1)
@@ -150,9 +156,7 @@ def straight_until_wall(
     """Points every ``step`` on the segment start -> goal up to the first cell not free,
     and whether the segment reaches the goal without one."""
     line = resample(np.vstack([start, goal]), step)
-    nx, ny = int(round(routes.size[0] / routes.cell)), int(round(routes.size[1] / routes.cell))
-    cells = np.clip((line / routes.cell).astype(int), 0, [nx - 1, ny - 1])
-    blocked = ~routes.free[cells[:, 0] * ny + cells[:, 1]]
+    blocked = ~routes.is_free(line)
     blocked[0] = False
     if not blocked.any():
         return line, True
