@@ -29,7 +29,7 @@ import torch
 import yaml
 
 import envs
-from experiments.config import get_experiment
+from experiments.config import get_experiment, with_overrides
 from experiments.paths import ROOT
 from experiments.registry import get_algo
 from experiments.vectorize import make_vec_env
@@ -179,6 +179,12 @@ def sb3_sampling_env_steps_per_s(exp, steps: int = 2000) -> float:
     return (steps // exp.n_envs) * exp.n_envs / elapsed
 
 
+def job_key(job: dict) -> str:
+    """A training job's name in the bench row: the algorithm for a ceiling job, else with its
+    config's name or ``label``; an ``against`` names an earlier job of the same env this way."""
+    return job["algo"] if job.get("ceiling") else f"{job['algo']} {job.get('label', job['exp'])}"
+
+
 def bench_env(
     entry: dict, seconds: float, rounds: int, rollouts: int, train_rounds: int = 3
 ) -> dict:
@@ -209,7 +215,7 @@ def bench_env(
         "train": {},
     }
     for job in entry.get("train", []):
-        exp = get_experiment(job["algo"], job["exp"])
+        exp = with_overrides(get_experiment(job["algo"], job["exp"]), job.get("params"))
         real, zero = [], []
         for _ in range(train_rounds if job.get("ceiling") else 1):  # interleaved, as above
             venv = make_vec_env(exp.env_id, exp.env_kwargs, exp.n_envs, seed=0)
@@ -217,7 +223,7 @@ def bench_env(
             venv.close()
             if job.get("ceiling"):
                 zero.append(train_agent_steps_per_s(exp, ceiling_venv(exp), rollouts))
-        key = job["algo"] if job.get("ceiling") else f"{job['algo']} {job['exp']}"
+        key = job_key(job)
         row["train"][key] = round(statistics.median(real))
         if job.get("against"):  # the same algorithm's other config, measured in this run
             peer = row["train"][job["against"]]

@@ -1,12 +1,14 @@
 # What `make bench` measures: per env, its step beside its raw scene cost and a peer,
 # and the training throughput of these configs (`ceiling`: also on a zero-cost env
 # with the same spaces, the most SB3 could do; `against`: the ratio to another config's; `sampling`: env-steps/s of sampling alone,
-# SB3's and, with the rllib extra, RLlib's).
+# SB3's and, with the rllib extra, RLlib's; `params`: -params overrides, named by `label`).
 - env: multi_robot_navigation_v0
   env_kwargs: {map_name: fig6_1}
   peer: mpe2 simple_spread_v3 (N=3)
   train:
     - {algo: ppo, exp: nav_circle3_fig6_1, ceiling: true, sampling: true}
+    - {algo: ppo_lstm, exp: nav_circle3_fig6_1_tuned_near, params: ["policy:MlpLstmPolicy"], label: upstream_loop}
+    - {algo: ppo_lstm, exp: nav_circle3_fig6_1_tuned_near, against: ppo_lstm upstream_loop}  # SequenceLstmPolicy
 - env: swarmzoo/ObstacleAvoidance-v0
   env_kwargs: {pairs: fixed}
   peer: gymnasium LunarLanderContinuous-v3

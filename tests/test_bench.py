@@ -1,10 +1,11 @@
 import json
 
 import pytest
+import yaml
 
 import envs
-from experiments.bench import ceiling_venv, merge_rows, step_split
-from experiments.config import get_experiment
+from experiments.bench import BENCH_FILE, ceiling_venv, job_key, merge_rows, step_split
+from experiments.config import get_experiment, with_overrides
 from experiments.vectorize import make_vec_env
 
 
@@ -38,3 +39,19 @@ def test_a_partial_bench_run_replaces_its_envs_rows_and_keeps_the_others(tmp_pat
     merged = merge_rows(out, [{"env": "b", "x": 3}, {"env": "c", "x": 4}])
     assert merged == [{"env": "a", "x": 1}, {"env": "b", "x": 3}, {"env": "c", "x": 4}]
     assert merge_rows(tmp_path / "missing.json", [{"env": "c"}]) == [{"env": "c"}]
+
+
+def test_every_bench_job_resolves_and_is_compared_with_an_earlier_job():
+    for entry in yaml.safe_load(BENCH_FILE.read_text()):
+        keys = []
+        for job in entry.get("train", []):
+            exp = with_overrides(get_experiment(job["algo"], job["exp"]), job.get("params"))
+            assert exp.env_id == entry["env"] or entry["env"] in exp.env_id, job
+            if "against" in job:
+                assert job["against"] in keys, f"{job}: no earlier job named {job['against']!r}"
+            keys.append(job_key(job))
+        assert len(keys) == len(set(keys)), f"{entry['env']}: two jobs share a name: {keys}"
+    lstm = with_overrides(
+        get_experiment("ppo_lstm", "nav_circle3_fig6_1_tuned_near"), ["policy:MlpLstmPolicy"]
+    )
+    assert lstm.policy == "MlpLstmPolicy"

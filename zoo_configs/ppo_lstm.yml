@@ -13,6 +13,10 @@
 # no episode start in the minibatch): each of the 8 minibatches of an epoch loops 128 steps.
 # One minibatch per epoch (-params batch_size:7680, -n 23040 beside two trainings): 270
 # agent-steps/s, about 3 s a gradient step; fewer epochs are the next lever.
+# SequenceLstmPolicy (experiments/policies/sequence_lstm.py, session 21) runs each minibatch's
+# sequences in one LSTM call, the same numbers as the loop (tests/test_sequence_lstm.py):
+# -n 23040 beside one other training took 90.6 s against MlpLstmPolicy's 154.7 s; what is left
+# is the LSTM's own forward and backward over sequences padded to the minibatch's longest.
 
 nav_circle3_fig6_1_tuned_near: &nav_lstm   # Table 6.2 with the Optuna weights, l_neg 0.2
   env: multi_robot_navigation_v0
@@ -26,7 +30,7 @@ nav_circle3_fig6_1_tuned_near: &nav_lstm   # Table 6.2 with the Optuna weights, 
     r_dist_max: 0.2773764343841548
     l_neg: 0.2
   n_timesteps: !!float 6e6
-  policy: MlpLstmPolicy
+  policy: SequenceLstmPolicy
   n_envs: 20
   n_steps: 128
   batch_size: 960
@@ -38,6 +42,13 @@ nav_circle3_fig6_1_tuned_near: &nav_lstm   # Table 6.2 with the Optuna weights, 
   vf_coef: 0.5
   ent_coef: 0.01
   policy_kwargs: "dict(features_extractor_class=LaserCNN, net_arch=[], lstm_hidden_size=128)"
+
+# nav_circle3_fig6_1_tuned_near within a session's core (session 21): 4 epochs instead of 10
+# (-n 23040: 49 s beside one training, against 91 s) and half the budget, 3e6 agent-steps.
+nav_circle3_fig6_1_tuned_near_short:
+  <<: *nav_lstm
+  n_timesteps: !!float 3e6
+  n_epochs: 4
 
 nav_car2_random:                  # Table 6.4: two car-like robots, random maps of Fig. 6.9
   <<: *nav_lstm
