@@ -80,7 +80,25 @@ def test_measure_splits_timeouts_by_crossings():
         "goal": np.array([4.0, 5.0]),
     }
     result = time_loss.measure([{"robots": {"a": a, "b": b, "c": c}}], v_step=0.1)
-    assert result["timeout_by_crossings"] == {0: (0.0, 1), 1: (0.5, 2)}
+    shares = result["timeout_by_crossings"]
+    assert {c: (r["rate"], r["n_robots"]) for c, r in shares.items()} == {0: (0.0, 1), 1: (0.5, 2)}
+    assert shares[1]["ci_low"] < 0.5 < shares[1]["ci_high"]
+
+
+def test_the_crossing_shares_interval_counts_an_episode_once():
+    # ten episodes whose two crossing robots time out together or arrive together, against
+    # ten in which one of the two times out: the same rate, a wider interval
+    def episode(outcome):
+        return {"robots": {k: {"outcome": outcome} for k in "ab"}}, np.array([1, 1])
+
+    (e1, c1), (e2, c2) = episode("timeout"), episode("success")
+    together = time_loss.timeouts_by_crossings([e1, e2] * 5, [c1, c2] * 5)[1]
+    apart = time_loss.timeouts_by_crossings(
+        [{"robots": {"a": {"outcome": "timeout"}, "b": {"outcome": "success"}}}] * 10,
+        [np.array([1, 1])] * 10,
+    )[1]
+    assert together["rate"] == apart["rate"] == 0.5 and together["n_robots"] == 20
+    assert together["ci_high"] - together["ci_low"] > apart["ci_high"] - apart["ci_low"]
 
 
 def test_cli_refuses_an_env_it_cannot_read(capsys):

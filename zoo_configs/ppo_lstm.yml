@@ -44,7 +44,8 @@ nav_circle3_fig6_1_tuned_near: &nav_lstm   # Table 6.2 with the Optuna weights, 
   policy_kwargs: "dict(features_extractor_class=LaserCNN, net_arch=[], lstm_hidden_size=128)"
 
 # nav_circle3_fig6_1_tuned_near within a session's core (session 21): 4 epochs instead of 10
-# (-n 23040: 49 s beside one training, against 91 s) and half the budget, 3e6 agent-steps.
+# (-n 23040 at batch 1920: 49 s beside one training, against 91 s at 10 epochs and batch 960)
+# and half the budget, 3e6 agent-steps.
 nav_circle3_fig6_1_tuned_near_short:
   <<: *nav_lstm
   n_timesteps: !!float 3e6
@@ -54,3 +55,12 @@ nav_car2_random:                  # Table 6.4: two car-like robots, random maps 
   <<: *nav_lstm
   env_kwargs: {map_name: car2_random, distance_reward: progress}
   batch_size: 640
+
+# nav_car2_random within a session's core (session 21), as the circles' short row: 4 epochs,
+# 3e6 agent-steps (stopped earlier by --max-wall-time where the session ends first).
+nav_car2_random_short:
+  <<: *nav_lstm
+  env_kwargs: {map_name: car2_random, distance_reward: progress}
+  batch_size: 640
+  n_timesteps: !!float 3e6
+  n_epochs: 4

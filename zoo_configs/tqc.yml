@@ -42,3 +42,18 @@ oa_tqc_her_fixed_stop:
 oa_tqc_her_random_stop:
   <<: *oa_tqc_her
   env_kwargs: {pairs: random, collision: stop}
+
+# The TD3+HER recipe's three findings on TQC (issue 18; zoo_configs/td3.yml's
+# oa_td3_her_random_recipe_long, 90.2% of the random pairs pooled over 3 seeds), as SAC's
+# oa_sac_her_random_recipe_long: relabelled transitions ending at their new goal (already
+# TQC's buffer above), the goal's distance and bearing in the robot frame (GoalFrameExtractor),
+# a discount of 0.99 with the collision costing 150 (above never arriving's 100), 5e5
+# agent-steps on random pairs. One gradient step per env step of the 4 copies (half the rows
+# above): at the 96 ms measured under load, 1.25e5 steps are about 3.3 h of a core; untrained.
+oa_tqc_her_random_recipe_long:
+  <<: *oa_tqc_her
+  env_kwargs: {pairs: random, c_collision: 150.0}
+  n_timesteps: !!float 5e5
+  gamma: 0.99
+  gradient_steps: 1
+  policy_kwargs: "dict(net_arch=[256, 256], n_critics=2, features_extractor_class=GoalFrameExtractor)"

@@ -31,6 +31,7 @@ from experiments.agents import write_text_atomic
 from experiments.evaluate import run_episodes
 from experiments.figures import plot_trajectories
 from experiments.paths import ROOT
+from experiments.stats import clustered_rate
 
 PROFILE_EVERY = 10
 """Steps between the points of the goal-distance profile."""
@@ -101,10 +102,30 @@ def nearest_other(trajectories: list[np.ndarray], i: int) -> np.ndarray:
     return nearest
 
 
+def timeouts_by_crossings(episodes: list[dict], crossed: list[np.ndarray]) -> dict[int, dict]:
+    """Per crossing count, the share of its robots that time out (:func:`clustered_rate`: its
+    95% interval allows for robots of one episode agreeing).
+
+    :param episodes: played episodes, their ``robots`` in the order of ``crossed``'s rows.
+    :param crossed: per episode, each robot's crossings (:func:`crossings`).
+    """
+    out = {}
+    for count in sorted({int(c) for row in crossed for c in row}):
+        hits, robots = [], []
+        for episode, row in zip(episodes, crossed, strict=True):
+            outcomes = [info["outcome"] for info in episode["robots"].values()]
+            mine = [o for o, c in zip(outcomes, row, strict=True) if c == count]
+            if mine:
+                hits.append(sum(o == "timeout" for o in mine))
+                robots.append(len(mine))
+        out[count] = clustered_rate(np.array(hits), np.array(robots))
+    return out
+
+
 def measure(episodes: list[dict], v_step: float) -> dict:
     """Per-outcome statistics and the timed-out robots' profile over played episodes."""
     by_outcome: dict[str, list[dict]] = {}
-    ranks, profiles, near_slow, near_other = [], [], [], []
+    ranks, profiles, near_slow, near_other, crossed_per_episode = [], [], [], [], []
     for episode in episodes:
         infos = list(episode["robots"].values())
         trajectories = [info["trajectory"] for info in infos]
@@ -114,6 +135,7 @@ def measure(episodes: list[dict], v_step: float) -> dict:
         )
         for s, c in zip(stats, crossed, strict=True):
             s["crossings"] = int(c)
+        crossed_per_episode.append(crossed)
         order = np.argsort([-s["straight"] for s in stats])
         for i, (info, s) in enumerate(zip(infos, stats, strict=True)):
             by_outcome.setdefault(info["outcome"], []).append(s)
@@ -125,12 +147,8 @@ def measure(episodes: list[dict], v_step: float) -> dict:
             near_slow += nearest[s["slow"]].tolist()
             near_other += nearest[~s["slow"]].tolist()
     length = min((len(p) for p in profiles), default=0)
-    by_crossings: dict[int, list[bool]] = {}
-    for outcome, rows in by_outcome.items():
-        for r in rows:
-            by_crossings.setdefault(r["crossings"], []).append(outcome == "timeout")
     return {
-        "timeout_by_crossings": {c: (float(np.mean(v)), len(v)) for c, v in by_crossings.items()},
+        "timeout_by_crossings": timeouts_by_crossings(episodes, crossed_per_episode),
         "by_outcome": by_outcome,
         "ranks": np.bincount(ranks, minlength=len(episodes[0]["robots"]) + 1)[1:]
         if ranks
@@ -169,10 +187,10 @@ def report(result: dict, exp_name: str, agent: Path, n_episodes: int, v_step: fl
         "Crossings: the mean number of other robots whose straight start-goal segment crosses "
         "the robot's own. Share of robots that time out, by their crossings: "
         + ", ".join(
-            f"{c}: {share:.1%} of {n}"
-            for c, (share, n) in sorted(result["timeout_by_crossings"].items())
+            f"{c}: {r['rate']:.1%} of {r['n_robots']} [{r['ci_low']:.1%}, {r['ci_high']:.1%}]"
+            for c, r in sorted(result["timeout_by_crossings"].items())
         )
-        + ".",
+        + " (95% intervals clustered by episode; every agent plays the same test episodes).",
     ]
     ranks = result["ranks"]
     if len(ranks):
