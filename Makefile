@@ -82,12 +82,13 @@ select-checkpoint: $(STAMP)
 # A shipped agent is its run folder without the checkpoints and replay buffer (kept small; best_model.zip,
 # EvalCallback's or select-checkpoint's, is kept); a run that
 # stopped early (train_info.yml: completed: false) is refused.
-ship:
+ship: $(STAMP)
 	test -f $(RUN)/train_info.yml
 	@if grep -q "^completed: false" $(RUN)/train_info.yml; then \
 	  echo "error: $(RUN) did not complete ($$(grep stopped_by $(RUN)/train_info.yml)); resume it with -i"; exit 1; fi
 	d=results/trained_agents/$$(basename $$(dirname $(RUN)))/$(or $(SHIP_AS),$$(basename $(RUN))); \
-	  mkdir -p $$d && cp -r $$(ls -d $(RUN)/* | grep -v -e rl_model_ -e replay_buffer) $$d/ && echo "shipped $$d"
+	  mkdir -p $$d && cp -r $$(ls -d $(RUN)/* | grep -v -e rl_model_ -e replay_buffer) $$d/ && \
+	  $(PY) -m experiments.slim_agent --algo $$(basename $$(dirname $(RUN))) $$d/*.zip && echo "shipped $$d"
 
 enjoy: $(STAMP)
 	$(PY) -m experiments.enjoy --algo $(ALGO) --env $(EXP) $(ARGS)
@@ -141,6 +142,8 @@ time-loss: $(STAMP)
 	  --model results/trained_agents/ppo/nav_circle3_fig6_1_tuned_near_1/nav_circle3_fig6_1_tuned_near.zip $(ARGS)
 	$(PY) -m experiments.analysis.time_loss --env nav_car2_random_penalty \
 	  --model results/trained_agents/ppo/nav_car2_random_penalty_1/nav_car2_random_penalty.zip $(ARGS)
+	$(PY) -m experiments.analysis.time_loss --algo ppo_lstm --env nav_circle3_fig6_1_tuned_near_short \
+	  --model results/trained_agents/ppo_lstm/nav_circle3_fig6_1_tuned_near_short_1/nav_circle3_fig6_1_tuned_near_short.zip $(ARGS)
 
 # Why a seed 002 learner moves the object or not: exploration reach, held actions, the
 # Q-values at the start state (at every checkpoint of RUN, a training run's folder, when

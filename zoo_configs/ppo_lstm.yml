@@ -56,11 +56,11 @@ nav_car2_random:                  # Table 6.4: two car-like robots, random maps 
   env_kwargs: {map_name: car2_random, distance_reward: progress}
   batch_size: 640
 
-# nav_car2_random within a session's core (session 21), as the circles' short row: 4 epochs,
-# 3e6 agent-steps (stopped earlier by --max-wall-time where the session ends first).
+# nav_car2_random within what was left of a session's core (session 21): 4 epochs, as the
+# circles' short row, and a third of the budget, 2e6 agent-steps.
 nav_car2_random_short:
   <<: *nav_lstm
   env_kwargs: {map_name: car2_random, distance_reward: progress}
   batch_size: 640
-  n_timesteps: !!float 3e6
+  n_timesteps: !!float 2e6
   n_epochs: 4

@@ -1,0 +1,42 @@
+table: seed001_memory
+title: 'Seed 001 beyond the thesis: policies with memory (RecurrentPPO) beside the feed-forward PPO'
+source: 'seed 001 (Bekbolinov 2024), Tables 6.2 and 6.4: 100 episodes after training (the thesis stacks 4 laser frames; it has no recurrent policy)'
+metrics: [success, collision_world, collision_agent, timeout]
+rows:
+  - row: '3 circle robots, Fig. 6.1 map: PPO without memory, Optuna-tuned weights (their l_neg 1.93), 3M agent-steps'
+    experiment: nav_circle3_fig6_1_tuned
+    config: results/optuna/nav_circle3_fig6_1_rewards_best.yml
+    algo: ppo
+    agent: results/trained_agents/ppo/nav_circle3_fig6_1_tuned_1/nav_circle3_fig6_1_tuned.zip
+    trajectories: 0
+    paper: &table_6_2 {success: 0.78, collision_world: 0.0066, collision_agent: 0.04, timeout: 0.1733}
+  - row: '3 circle robots, Fig. 6.1 map: PPO without memory, Optuna-tuned weights with l_neg 0.2, 12.8M agent-steps (the best feed-forward row of Table 6.2)'
+    experiment: nav_circle3_fig6_1_tuned_near
+    algo: ppo
+    agent: results/trained_agents/ppo/nav_circle3_fig6_1_tuned_near_1/nav_circle3_fig6_1_tuned_near.zip
+    trajectories: 0
+    paper: *table_6_2
+  - row: '3 circle robots, Fig. 6.1 map: RecurrentPPO (LSTM of 128 cells), Optuna-tuned weights with l_neg 0.2, 4 epochs, 3M agent-steps from scratch'
+    experiment: nav_circle3_fig6_1_tuned_near_short
+    algo: ppo_lstm
+    agent: results/trained_agents/ppo_lstm/nav_circle3_fig6_1_tuned_near_short_1/nav_circle3_fig6_1_tuned_near_short.zip
+    paper: *table_6_2
+notes: >-
+  Issue 18: every failure of the best feed-forward row is a timeout, and the robots that time out
+  are those whose straight path crosses the others' (make time-loss); a robot senses the others
+  only by its lasers, 4 frames at a time, so a policy with memory of their motion is the standard
+  next step. RecurrentPPO (sb3-contrib, the RL Zoo's ppo_lstm) with the thesis's PPO settings,
+  LaserCNN in front of an LSTM of 128 cells for the actor and one for the critic, and every
+  evaluation path keeping each robot's LSTM state (experiments/policy_memory.py). Its time is the
+  LSTM's backward pass, so the row trains 4 epochs a rollout instead of 10 and 3M agent-steps
+  (zoo_configs/ppo_lstm.yml's nav_circle3_fig6_1_tuned_near_short, 3394 s beside one other
+  training), where the feed-forward row with the same weights had 12.8M (resumed from the 9.8M
+  tuned agent); the first row, the feed-forward PPO at 3M agent-steps, has the Optuna weights with
+  their own laser penalty (l_neg 1.93), the nearest peer at that budget. One training seed per
+  row: no claim compares them. Timeouts by crossings on the same 200 test episodes
+  (results/tables/time_loss_nav_circle3_fig6_1_tuned_near.md and
+  time_loss_nav_circle3_fig6_1_tuned_near_short.md): the feed-forward row 0.0% / 12.0% / 39.4% of
+  the robots with 0 / 1 / 2 crossings, the recurrent one 0.0% / 8.9% / 53.3% (intervals
+  [32.3%, 47.0%] and [45.7%, 60.8%] for 2 crossings): at a quarter of the budget, memory has not
+  yet taught the robots that cross both others to get through, and the 3-circle target of 90% is
+  not met.

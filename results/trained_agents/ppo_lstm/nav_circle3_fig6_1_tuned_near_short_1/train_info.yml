@@ -1,0 +1,10 @@
+algo: ppo_lstm
+completed: true
+cpu: x86_64
+env: multi_robot_navigation_v0
+experiment: nav_circle3_fig6_1_tuned_near_short
+n_timesteps: 3002880
+resumed_from: null
+seed: 0
+torch_threads: 1
+wall_time_s: 3393.9
