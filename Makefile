@@ -144,6 +144,8 @@ time-loss: $(STAMP)
 	  --model results/trained_agents/ppo/nav_car2_random_penalty_1/nav_car2_random_penalty.zip $(ARGS)
 	$(PY) -m experiments.analysis.time_loss --algo ppo_lstm --env nav_circle3_fig6_1_tuned_near_short \
 	  --model results/trained_agents/ppo_lstm/nav_circle3_fig6_1_tuned_near_short_1/nav_circle3_fig6_1_tuned_near_short.zip $(ARGS)
+	$(PY) -m experiments.analysis.time_loss --algo ppo_lstm --env nav_car2_random_short \
+	  --model results/trained_agents/ppo_lstm/nav_car2_random_short_1/nav_car2_random_short.zip $(ARGS)
 
 # Why a seed 002 learner moves the object or not: exploration reach, held actions, the
 # Q-values at the start state (at every checkpoint of RUN, a training run's folder, when

@@ -21,6 +21,23 @@ rows:
     algo: ppo_lstm
     agent: results/trained_agents/ppo_lstm/nav_circle3_fig6_1_tuned_near_short_1/nav_circle3_fig6_1_tuned_near_short.zip
     paper: *table_6_2
+  - row: '2 cars, random maps of Fig. 6.9: PPO without memory, Table 6.1 weights, 3M agent-steps'
+    experiment: nav_car2_random
+    algo: ppo
+    agent: results/trained_agents/ppo/nav_car2_random_1/nav_car2_random.zip
+    trajectories: 0
+    paper: &table_6_4 {success: 0.345, collision_world: 0.07, collision_agent: 0.05, timeout: 0.535}
+  - row: '2 cars, random maps of Fig. 6.9: PPO without memory, Table 6.1 weights, 6M agent-steps (the first row of Table 6.4)'
+    experiment: nav_car2_random
+    algo: ppo
+    agent: results/trained_agents/ppo/nav_car2_random_2/nav_car2_random.zip
+    trajectories: 0
+    paper: *table_6_4
+  - row: '2 cars, random maps of Fig. 6.9: RecurrentPPO (LSTM of 128 cells), Table 6.1 weights, 4 epochs, 2M agent-steps from scratch'
+    experiment: nav_car2_random_short
+    algo: ppo_lstm
+    agent: results/trained_agents/ppo_lstm/nav_car2_random_short_1/nav_car2_random_short.zip
+    paper: *table_6_4
 notes: >-
   Issue 18: every failure of the best feed-forward row is a timeout, and the robots that time out
   are those whose straight path crosses the others' (make time-loss); a robot senses the others
@@ -39,4 +56,11 @@ notes: >-
   the robots with 0 / 1 / 2 crossings, the recurrent one 0.0% / 8.9% / 53.3% (intervals
   [32.3%, 47.0%] and [45.7%, 60.8%] for 2 crossings): at a quarter of the budget, memory has not
   yet taught the robots that cross both others to get through, and the 3-circle target of 90% is
+  not met. The 2 cars (nav_car2_random_short: the same recurrent policy with Table 6.1's weights,
+  4 epochs, 2M agent-steps, 2402 s) succeed in 37.2%, between the feed-forward rows at 3M (24.9%)
+  and 6M (43.9%), and almost never time out (0.3%, against 30.9% and 10.0%): where the
+  feed-forward cars that time out stand still in 41% of their steps near the other car, yielding
+  and never restarting (results/tables/time_loss_nav_car2_random_penalty.md), the recurrent cars
+  stand in none (results/tables/time_loss_nav_car2_random_short.md), and their failures are
+  collisions instead, with the walls 33.9% and with each other 28.7%. The 2-car target of 60% is
   not met.

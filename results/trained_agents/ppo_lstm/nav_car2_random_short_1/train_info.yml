@@ -1,0 +1,10 @@
+algo: ppo_lstm
+completed: true
+cpu: x86_64
+env: multi_robot_navigation_v0
+experiment: nav_car2_random_short
+n_timesteps: 2001920
+resumed_from: null
+seed: 0
+torch_threads: 1
+wall_time_s: 2401.7
