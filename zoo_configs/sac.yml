@@ -50,6 +50,8 @@ oa_sac_her_fixed_g98:
 # already SAC's), the goal's distance and bearing in the robot frame (GoalFrameExtractor), a
 # discount of 0.99 with the collision costing 150 (above never arriving's 1 / (1 - gamma) =
 # 100), and the recipe's 5e5 agent-steps on random pairs.
+# Result (seed 0, 8674 s beside other trainings): 97.8% of the random pairs (collisions 1.0%)
+# and 100% of the fixed ones, 500 test episodes each (results/tables/seed004_obstacle_avoidance.md).
 oa_sac_her_random_recipe_long:
   <<: *oa_sac_her
   env_kwargs: {pairs: random, c_collision: 150.0}

@@ -25,7 +25,7 @@ curves:
   title: 'Seed 004, beyond the paper: success rate during training, HER on the sparse goal reward (rolling 100 episodes)'
   rows: [oa_ddpg_her_fixed, oa_ddpg_her_random, oa_td3_her_fixed, oa_td3_her_random,
     oa_td3_her_fixed_stop, oa_td3_her_fixed_terminal, oa_td3_her_random_frame,
-    oa_td3_her_random_recipe, oa_td3_her_random_recipe_long]
+    oa_td3_her_random_recipe, oa_td3_her_random_recipe_long, oa_sac_her_random_recipe_long]
 rows:
 - row: DDPG, the 15 fixed pairs
   experiment: oa_ddpg_fixed
@@ -237,6 +237,17 @@ rows:
   - 'beyond: the three-findings TD3 + HER at 5e5 agent-steps (trained on random pairs) on the 15 fixed pairs'
   - 'beyond: the three-findings TD3 + HER at 5e5 agent-steps (trained on random pairs) on the 15 fixed pairs: training seed 1'
   - 'beyond: the three-findings TD3 + HER at 5e5 agent-steps (trained on random pairs) on the 15 fixed pairs: training seed 2'
+- row: 'beyond: SAC + HER (goal variant), random pairs, issue 18''s three findings together (the TD3 recipe''s, 5e5 agent-steps)'
+  experiment: oa_sac_her_random_recipe_long
+  algo: sac
+  agent: results/trained_agents/sac/oa_sac_her_random_recipe_long_1/oa_sac_her_random_recipe_long.zip
+  trajectories: 0
+- row: 'beyond: the three-findings SAC + HER at 5e5 agent-steps (trained on random pairs) on the 15 fixed pairs'
+  experiment: oa_sac_her_random_recipe_long
+  algo: sac
+  agent: results/trained_agents/sac/oa_sac_her_random_recipe_long_1/oa_sac_her_random_recipe_long.zip
+  env_kwargs: {pairs: fixed}
+  trajectories: 0
 - row: 'beyond: TD3 + HER (goal variant), the 15 fixed pairs, relabelled transitions ending where their new goal ends them (TerminalHerReplayBuffer)'
   experiment: oa_td3_her_fixed_terminal
   algo: td3
