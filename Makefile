@@ -121,7 +121,8 @@ passages: $(STAMP)
 her-goals: $(STAMP)
 	@for run in ddpg/oa_ddpg_her_fixed ddpg/oa_ddpg_her_random td3/oa_td3_her_fixed td3/oa_td3_her_random \
 	    td3/oa_td3_her_fixed_stop td3/oa_td3_her_fixed_terminal td3/oa_td3_her_random_frame \
-	    td3/oa_td3_her_random_recipe td3/oa_td3_her_random_recipe_long; do \
+	    td3/oa_td3_her_random_recipe td3/oa_td3_her_random_recipe_long \
+	    sac/oa_sac_her_random_recipe_long; do \
 	  algo=$${run%%/*}; exp=$${run#*/}; \
 	  $(PY) -m experiments.analysis.her_goals --algo $$algo --env $$exp \
 	    --model results/trained_agents/$$algo/$${exp}_1/$$exp.zip $(ARGS) || exit 1; done
@@ -146,6 +147,10 @@ time-loss: $(STAMP)
 	  --model results/trained_agents/ppo_lstm/nav_circle3_fig6_1_tuned_near_short_1/nav_circle3_fig6_1_tuned_near_short.zip $(ARGS)
 	$(PY) -m experiments.analysis.time_loss --algo ppo_lstm --env nav_car2_random_short \
 	  --model results/trained_agents/ppo_lstm/nav_car2_random_short_1/nav_car2_random_short.zip $(ARGS)
+	$(PY) -m experiments.analysis.time_loss --algo ppo_lstm --env nav_circle3_fig6_1_tuned_near_6m \
+	  --model results/trained_agents/ppo_lstm/nav_circle3_fig6_1_tuned_near_6m_1/nav_circle3_fig6_1_tuned_near_6m.zip $(ARGS)
+	$(PY) -m experiments.analysis.time_loss --algo ppo_lstm --env nav_car2_random_5m \
+	  --model results/trained_agents/ppo_lstm/nav_car2_random_5m_1/nav_car2_random_5m.zip $(ARGS)
 
 # Why a seed 002 learner moves the object or not: exploration reach, held actions, the
 # Q-values at the start state (at every checkpoint of RUN, a training run's folder, when

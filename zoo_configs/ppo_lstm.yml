@@ -64,3 +64,33 @@ nav_car2_random_short:
   batch_size: 640
   n_timesteps: !!float 2e6
   n_epochs: 4
+
+# The short rows continued by -i to a longer budget (session 22): the same settings, so a
+# config that says the total; trained as
+#   python -m experiments.train --algo ppo_lstm --env <exp> -f logs --seed 0 -n <more> \
+#     -i results/trained_agents/ppo_lstm/<short exp>_1/<short exp>.zip
+# (the learning rate is constant, so continuing is the same as one longer run but for the
+# rollout's env seeds). train_info.yml's resumed_from names the short run.
+nav_circle3_fig6_1_tuned_near_6m:   # nav_circle3_fig6_1_tuned_near_short + 3e6
+  <<: *nav_lstm
+  n_timesteps: !!float 6e6
+  n_epochs: 4
+
+nav_car2_random_5m:               # nav_car2_random_short + 3e6
+  <<: *nav_lstm
+  env_kwargs: {map_name: car2_random, distance_reward: progress}
+  batch_size: 640
+  n_timesteps: !!float 5e6
+  n_epochs: 4
+
+# The recurrent cars' failures are collisions, 28.7% of them with each other at 2M (make
+# time-loss): the robot-robot penalty of the best feed-forward car rows (nav_car2_random_penalty
+# of zoo_configs/ppo.yml, c_agent 10), resumed from nav_car2_random_5m for 2e6 more:
+#   python -m experiments.train --algo ppo_lstm --env nav_car2_random_5m_penalty -f logs --seed 0 \
+#     -n 2000000 -i results/trained_agents/ppo_lstm/nav_car2_random_5m_1/nav_car2_random_5m.zip
+nav_car2_random_5m_penalty:       # 7e6 agent-steps in all
+  <<: *nav_lstm
+  env_kwargs: {map_name: car2_random, distance_reward: progress, c_agent: 10.0}
+  batch_size: 640
+  n_timesteps: !!float 7e6
+  n_epochs: 4

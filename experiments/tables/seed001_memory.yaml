@@ -21,6 +21,11 @@ rows:
     algo: ppo_lstm
     agent: results/trained_agents/ppo_lstm/nav_circle3_fig6_1_tuned_near_short_1/nav_circle3_fig6_1_tuned_near_short.zip
     paper: *table_6_2
+  - row: '3 circle robots, Fig. 6.1 map: RecurrentPPO (LSTM of 128 cells), Optuna-tuned weights with l_neg 0.2, 4 epochs, 6M agent-steps (the 3M row continued)'
+    experiment: nav_circle3_fig6_1_tuned_near_6m
+    algo: ppo_lstm
+    agent: results/trained_agents/ppo_lstm/nav_circle3_fig6_1_tuned_near_6m_1/nav_circle3_fig6_1_tuned_near_6m.zip
+    paper: *table_6_2
   - row: '2 cars, random maps of Fig. 6.9: PPO without memory, Table 6.1 weights, 3M agent-steps'
     experiment: nav_car2_random
     algo: ppo
@@ -37,6 +42,11 @@ rows:
     experiment: nav_car2_random_short
     algo: ppo_lstm
     agent: results/trained_agents/ppo_lstm/nav_car2_random_short_1/nav_car2_random_short.zip
+    paper: *table_6_4
+  - row: '2 cars, random maps of Fig. 6.9: RecurrentPPO (LSTM of 128 cells), Table 6.1 weights, 4 epochs, 5M agent-steps (the 2M row continued)'
+    experiment: nav_car2_random_5m
+    algo: ppo_lstm
+    agent: results/trained_agents/ppo_lstm/nav_car2_random_5m_1/nav_car2_random_5m.zip
     paper: *table_6_4
 notes: >-
   Issue 18: every failure of the best feed-forward row is a timeout, and the robots that time out
@@ -62,5 +72,16 @@ notes: >-
   feed-forward cars that time out stand still in 41% of their steps near the other car, yielding
   and never restarting (results/tables/time_loss_nav_car2_random_penalty.md), the recurrent cars
   stand in none (results/tables/time_loss_nav_car2_random_short.md), and their failures are
-  collisions instead, with the walls 33.9% and with each other 28.7%. The 2-car target of 60% is
-  not met.
+  collisions instead, with the walls 33.9% and with each other 28.7%. Session 22 continued both
+  recurrent rows with -i, the same settings (zoo_configs/ppo_lstm.yml's nav_circle3_fig6_1_tuned_near_6m
+  and nav_car2_random_5m; 3M more each, 3920 and 4137 s beside one other training, so 7314 and 6539 s
+  in all). The 3 circles at 6M succeed in 84.8%, beside the feed-forward 83.6% at 12.8M, their
+  timeouts 10.4% against 16.3%, and 4.8% now end in a robot-robot collision (0.1%): by crossings
+  (results/tables/time_loss_nav_circle3_fig6_1_tuned_near_6m.md) 0.0% / 1.2% [0.4%, 3.4%] / 33.3%
+  [26.6%, 40.8%] time out, so with memory the robots that cross one other almost always get
+  through (the feed-forward row 12.0% [8.6%, 16.6%]), and those that cross both still time out a
+  third of the time; 90% is not met. The 2 cars at 5M succeed in 45.8%, beside the feed-forward
+  43.9% at 6M; collisions end 53.7% (walls 24.9%, each other 28.8%), and the cars that hit each
+  other are the ones whose straight paths cross (0.96 crossings against 0.18 for those that arrive,
+  results/tables/time_loss_nav_car2_random_5m.md); 60% is not met. One training seed each, so these
+  comparisons are not claims.

@@ -299,7 +299,7 @@ claims:
   holds_if: a better than b
 notes: 'Success@100 is success over the first 100 test episodes, as the seed counts it (its Figs. 8-9:
   above 50% for DDPG). Every learning row trains 2e5 steps (PPO 1e6, oa_ddpg_fixed_slow 3e5,
-  oa_ddpg_fixed_long 1e6, oa_td3_her_random_recipe_long 5e5) with seed 0 unless its name gives a training seed; the goal variant (HER
+  oa_ddpg_fixed_long 1e6, oa_td3_her_random_recipe_long and oa_sac_her_random_recipe_long 5e5) with seed 0 unless its name gives a training seed; the goal variant (HER
   rows) pays the sparse reward 0 at the goal and -1 a step, and a collision costs 50 and ends the
   episode (the rows of sessions 18 and 19 below say where theirs differ).
   The scripted potential field steers from the same 16 sonars and the goal''s bearing. oa_ddpg_fixed_slow
@@ -350,4 +350,13 @@ notes: 'Success@100 is success over the first 100 test episodes, as the seed cou
   arrive: collisions end 81.6% of the episodes, the rest time out. make her-goals over these agents:
   the ones that arrive (frame, recipe, long recipe) get a median 2.50-3.48 m from their start, and
   their episodes visit 79-83% of the free cells; the stop and terminal rows get 0.48 and 0.42 m,
-  21-25%.'
+  21-25%.
+
+  The rows of session 21 (issue 18). SAC + HER with the TD3 recipe''s three findings
+  (oa_sac_her_random_recipe_long, zoo_configs/sac.yml: the frame, TerminalHerReplayBuffer, gamma 0.99
+  with a collision costing 150, 5e5 agent-steps on random pairs; training seed 0 in 8674 s beside
+  other trainings) succeeds in 97.8% of the random pairs (collisions 1.0%, timeouts 1.2%) and,
+  trained on random pairs, in 100% of the fixed ones: on its one training seed SAC meets both HER
+  targets, where TD3''s recipe meets them only pooled over 3 seeds. One seed, so no claim compares
+  the two; seeds 1 and 2 are untrained. make her-goals: its episodes get a median 3.52 m from their
+  start and visit 77.4% of the free cells, as the TD3 recipe''s (3.48 m, 79.7%).'
