@@ -134,7 +134,8 @@ visibility: $(STAMP)
 
 # Where the robots lose their time (speed, detours, crossings, who yields), for the
 # 9.8M Optuna-weights agent, the best three-circle agent (its laser penalty at Table
-# 6.1's) and the two cars with the robot-robot penalty: results/tables/time_loss_<exp>.md
+# 6.1's), the two cars with the robot-robot penalty, and the recurrent (ppo_lstm) agents
+# of seed001_memory: results/tables/time_loss_<exp>.md
 time-loss: $(STAMP)
 	$(PY) -m experiments.analysis.time_loss --env nav_circle3_fig6_1_tuned \
 	  -conf results/optuna/nav_circle3_fig6_1_rewards_best.yml \
@@ -151,6 +152,8 @@ time-loss: $(STAMP)
 	  --model results/trained_agents/ppo_lstm/nav_circle3_fig6_1_tuned_near_6m_1/nav_circle3_fig6_1_tuned_near_6m.zip $(ARGS)
 	$(PY) -m experiments.analysis.time_loss --algo ppo_lstm --env nav_car2_random_5m \
 	  --model results/trained_agents/ppo_lstm/nav_car2_random_5m_1/nav_car2_random_5m.zip $(ARGS)
+	$(PY) -m experiments.analysis.time_loss --algo ppo_lstm --env nav_car2_random_5m_penalty \
+	  --model results/trained_agents/ppo_lstm/nav_car2_random_5m_penalty_1/nav_car2_random_5m_penalty.zip $(ARGS)
 
 # Why a seed 002 learner moves the object or not: exploration reach, held actions, the
 # Q-values at the start state (at every checkpoint of RUN, a training run's folder, when

@@ -48,6 +48,11 @@ rows:
     algo: ppo_lstm
     agent: results/trained_agents/ppo_lstm/nav_car2_random_5m_1/nav_car2_random_5m.zip
     paper: *table_6_4
+  - row: '2 cars, random maps of Fig. 6.9: RecurrentPPO (LSTM of 128 cells), robot-robot penalty 10, 4 epochs, 7M agent-steps (the 5M row continued with the penalty)'
+    experiment: nav_car2_random_5m_penalty
+    algo: ppo_lstm
+    agent: results/trained_agents/ppo_lstm/nav_car2_random_5m_penalty_1/nav_car2_random_5m_penalty.zip
+    paper: *table_6_4
 notes: >-
   Issue 18: every failure of the best feed-forward row is a timeout, and the robots that time out
   are those whose straight path crosses the others' (make time-loss); a robot senses the others
@@ -83,5 +88,10 @@ notes: >-
   third of the time; 90% is not met. The 2 cars at 5M succeed in 45.8%, beside the feed-forward
   43.9% at 6M; collisions end 53.7% (walls 24.9%, each other 28.8%), and the cars that hit each
   other are the ones whose straight paths cross (0.96 crossings against 0.18 for those that arrive,
-  results/tables/time_loss_nav_car2_random_5m.md); 60% is not met. One training seed each, so these
-  comparisons are not claims.
+  results/tables/time_loss_nav_car2_random_5m.md); 60% is not met. With the robot-robot penalty of
+  the best feed-forward car rows (nav_car2_random_5m_penalty: c_agent 10, resumed from the 5M row
+  for 2M more, 2491 s, 9030 s in all) the cars succeed in 50.0%: they hit each other in 6.1% instead
+  of 28.8%, and the walls in 43.9% instead of 24.9%, the crossing cars now being the ones that hit a
+  wall (0.83 crossings against 0.16 for those that arrive; time_loss_nav_car2_random_5m_penalty.md),
+  as the feed-forward penalty row traded its robot-robot collisions for wall hits (Table 6.4). One
+  training seed each, so these comparisons are not claims.
