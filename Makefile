@@ -144,16 +144,10 @@ time-loss: $(STAMP)
 	  --model results/trained_agents/ppo/nav_circle3_fig6_1_tuned_near_1/nav_circle3_fig6_1_tuned_near.zip $(ARGS)
 	$(PY) -m experiments.analysis.time_loss --env nav_car2_random_penalty \
 	  --model results/trained_agents/ppo/nav_car2_random_penalty_1/nav_car2_random_penalty.zip $(ARGS)
-	$(PY) -m experiments.analysis.time_loss --algo ppo_lstm --env nav_circle3_fig6_1_tuned_near_short \
-	  --model results/trained_agents/ppo_lstm/nav_circle3_fig6_1_tuned_near_short_1/nav_circle3_fig6_1_tuned_near_short.zip $(ARGS)
-	$(PY) -m experiments.analysis.time_loss --algo ppo_lstm --env nav_car2_random_short \
-	  --model results/trained_agents/ppo_lstm/nav_car2_random_short_1/nav_car2_random_short.zip $(ARGS)
-	$(PY) -m experiments.analysis.time_loss --algo ppo_lstm --env nav_circle3_fig6_1_tuned_near_6m \
-	  --model results/trained_agents/ppo_lstm/nav_circle3_fig6_1_tuned_near_6m_1/nav_circle3_fig6_1_tuned_near_6m.zip $(ARGS)
-	$(PY) -m experiments.analysis.time_loss --algo ppo_lstm --env nav_car2_random_5m \
-	  --model results/trained_agents/ppo_lstm/nav_car2_random_5m_1/nav_car2_random_5m.zip $(ARGS)
-	$(PY) -m experiments.analysis.time_loss --algo ppo_lstm --env nav_car2_random_5m_penalty \
-	  --model results/trained_agents/ppo_lstm/nav_car2_random_5m_penalty_1/nav_car2_random_5m_penalty.zip $(ARGS)
+	@for exp in nav_circle3_fig6_1_tuned_near_short nav_car2_random_short \
+	    nav_circle3_fig6_1_tuned_near_6m nav_car2_random_5m nav_car2_random_5m_penalty; do \
+	  $(PY) -m experiments.analysis.time_loss --algo ppo_lstm --env $$exp \
+	    --model results/trained_agents/ppo_lstm/$${exp}_1/$$exp.zip $(ARGS) || exit 1; done
 
 # Why a seed 002 learner moves the object or not: exploration reach, held actions, the
 # Q-values at the start state (at every checkpoint of RUN, a training run's folder, when

@@ -46,7 +46,7 @@ nav_circle3_fig6_1_tuned_near: &nav_lstm   # Table 6.2 with the Optuna weights, 
 # nav_circle3_fig6_1_tuned_near within a session's core (session 21): 4 epochs instead of 10
 # (-n 23040 at batch 1920: 49 s beside one training, against 91 s at 10 epochs and batch 960)
 # and half the budget, 3e6 agent-steps.
-nav_circle3_fig6_1_tuned_near_short:
+nav_circle3_fig6_1_tuned_near_short: &circle3_lstm_short
   <<: *nav_lstm
   n_timesteps: !!float 3e6
   n_epochs: 4
@@ -58,7 +58,7 @@ nav_car2_random:                  # Table 6.4: two car-like robots, random maps 
 
 # nav_car2_random within what was left of a session's core (session 21): 4 epochs, as the
 # circles' short row, and a third of the budget, 2e6 agent-steps.
-nav_car2_random_short:
+nav_car2_random_short: &car2_lstm_short
   <<: *nav_lstm
   env_kwargs: {map_name: car2_random, distance_reward: progress}
   batch_size: 640
@@ -72,16 +72,12 @@ nav_car2_random_short:
 # (the learning rate is constant, so continuing is the same as one longer run but for the
 # rollout's env seeds). train_info.yml's resumed_from names the short run.
 nav_circle3_fig6_1_tuned_near_6m:   # nav_circle3_fig6_1_tuned_near_short + 3e6
-  <<: *nav_lstm
+  <<: *circle3_lstm_short
   n_timesteps: !!float 6e6
-  n_epochs: 4
 
 nav_car2_random_5m:               # nav_car2_random_short + 3e6
-  <<: *nav_lstm
-  env_kwargs: {map_name: car2_random, distance_reward: progress}
-  batch_size: 640
+  <<: *car2_lstm_short
   n_timesteps: !!float 5e6
-  n_epochs: 4
 
 # The recurrent cars' failures are collisions, 28.7% of them with each other at 2M (make
 # time-loss): the robot-robot penalty of the best feed-forward car rows (nav_car2_random_penalty
@@ -89,8 +85,6 @@ nav_car2_random_5m:               # nav_car2_random_short + 3e6
 #   python -m experiments.train --algo ppo_lstm --env nav_car2_random_5m_penalty -f logs --seed 0 \
 #     -n 2000000 -i results/trained_agents/ppo_lstm/nav_car2_random_5m_1/nav_car2_random_5m.zip
 nav_car2_random_5m_penalty:       # 7e6 agent-steps in all
-  <<: *nav_lstm
+  <<: *car2_lstm_short
   env_kwargs: {map_name: car2_random, distance_reward: progress, c_agent: 10.0}
-  batch_size: 640
   n_timesteps: !!float 7e6
-  n_epochs: 4
