@@ -73,6 +73,7 @@ DISTANCE_REWARDS = ("per_step", "progress")
 ROBOTS = ("circle", "car")
 """The robot kinds of seed 001; maps of other robots belong to other envs."""
 HEADING_RANGES = ("0_2pi", "pm_pi")
+TIMEOUT_RULES = ("truncate", "terminate")
 
 
 @dataclass(frozen=True)
@@ -98,6 +99,12 @@ class NavigationParams:
     :param heading_range: the range eq. 3.7's angle is wrapped to before dividing by 2 pi:
         ``"0_2pi"`` gives [0, 1), jumping at heading 0; ``"pm_pi"`` gives [-0.5, 0.5),
         jumping at heading pi (the thesis does not say which).
+    :param timeout: how ``max_steps`` ends a robot's episode, one of :data:`TIMEOUT_RULES`:
+        ``"truncate"`` (a truncation, so learners bootstrap from where the robot stands, and
+        the step limit is not part of the return they maximise), or ``"terminate"`` (beyond
+        the thesis: a termination, worth nothing after it, so arriving within the limit is
+        what pays; a policy must then be able to tell the time, as a recurrent one can from
+        its episode start; Pardo et al. 2018, Time Limits in Reinforcement Learning).
     """
 
     map_name: str = "fig6_1"
@@ -114,9 +121,11 @@ class NavigationParams:
     l_laser_px: float = 25.0
     distance_reward: str = "per_step"
     heading_range: str = "0_2pi"
+    timeout: str = "truncate"
 
     def __post_init__(self) -> None:
         check_choice("heading_range", self.heading_range, HEADING_RANGES)
+        check_choice("timeout", self.timeout, TIMEOUT_RULES)
         check_choice("distance_reward", self.distance_reward, DISTANCE_REWARDS)
         check_choice("map_name", self.map_name, available_maps(ROBOTS))
         ranges = {
@@ -161,6 +170,7 @@ class MultiRobotNavigationEnv(StudyParallelEnv):
         self.map = load_map(self.params.map_name)
         self.robot = ROBOT_KINDS[self.map.robot]
         self.max_steps = self.params.max_steps or self.map.max_steps
+        self.truncations = ("timeout",) if self.params.timeout == "truncate" else ()
 
         n = self.map.n_robots
         self.possible_agents = [f"{self.robot.kind}_{i}" for i in range(n)]

@@ -82,6 +82,28 @@ def test_mixed_end_then_empty_step_as_rllib_does(make_env):
     assert env.agents == [] and env.step({}) == ({}, {}, {}, {}, {})
 
 
+def test_timeout_rule_makes_the_step_limit_a_termination_and_changes_nothing_else(make_env):
+    ends = {}
+    for rule in ("truncate", "terminate"):
+        env = make_env(map_name="fig6_1", max_steps=3, timeout=rule)
+        env.reset(seed=4)
+        steps = []
+        while env.agents:
+            steps.append(env.step({a: 0 for a in env.agents}))
+        ends[rule] = steps
+    (*before_t, last_t), (*before_m, last_m) = ends["truncate"], ends["terminate"]
+    assert len(before_t) == len(before_m) == 2
+    for a, b in zip(before_t + [last_t], before_m + [last_m], strict=True):
+        assert a[1] == b[1]  # the same rewards
+        for agent in a[0]:
+            np.testing.assert_array_equal(a[0][agent], b[0][agent])
+    assert all(last_t[3].values()) and not any(last_t[2].values())
+    assert all(last_m[2].values()) and not any(last_m[3].values())
+    assert {i["outcome"] for i in last_m[4].values()} == {"timeout"}
+    with pytest.raises(ValueError, match="timeout"):
+        make_env(map_name="fig6_1", timeout="stop")
+
+
 def test_pettingzoo_module_exports_and_max_cycles():
     assert multi_robot_navigation.raw_env is multi_robot_navigation.MultiRobotNavigationEnv
     env = multi_robot_navigation.parallel_env(map_name="fig6_1", max_cycles=7)

@@ -20,7 +20,7 @@
 
 nav_circle3_fig6_1_tuned_near: &nav_lstm   # Table 6.2 with the Optuna weights, l_neg 0.2
   env: multi_robot_navigation_v0
-  env_kwargs:
+  env_kwargs: &circle3_rewards
     map_name: fig6_1
     distance_reward: progress
     r_goal: 2.064647181332226        # zoo_configs/ppo.yml's nav_circle3_fig6_1_tuned_near
@@ -75,6 +75,10 @@ nav_circle3_fig6_1_tuned_near_6m:   # nav_circle3_fig6_1_tuned_near_short + 3e6
   <<: *circle3_lstm_short
   n_timesteps: !!float 6e6
 
+nav_circle3_fig6_1_tuned_near_8m:   # nav_circle3_fig6_1_tuned_near_6m + 2e6
+  <<: *circle3_lstm_short
+  n_timesteps: !!float 8e6
+
 nav_car2_random_5m:               # nav_car2_random_short + 3e6
   <<: *car2_lstm_short
   n_timesteps: !!float 5e6
@@ -88,3 +92,19 @@ nav_car2_random_5m_penalty:       # 7e6 agent-steps in all
   <<: *car2_lstm_short
   env_kwargs: {map_name: car2_random, distance_reward: progress, c_agent: 10.0}
   n_timesteps: !!float 7e6
+
+# The 3 circles' failures at 6M are timeouts of the farthest robots, driving at v_max for all
+# 126 steps (results/tables/time_loss_nav_circle3_fig6_1_tuned_near_6m.md: their path 1.22
+# times the straight line, which is the whole budget of 12.6 m for their 10.36 m), while a
+# timeout is a truncation that learners bootstrap from: the step limit is not in the return.
+# One change from nav_circle3_fig6_1_tuned_near_8m: the timeout a termination (the env's
+# timeout='terminate'), which the LSTM, reset at each robot's episode start, can count to.
+#   python -m experiments.train --algo ppo_lstm --env nav_circle3_fig6_1_tuned_near_8m_timeout \
+#     -f logs --seed 0 -n 2000000 \
+#     -i results/trained_agents/ppo_lstm/nav_circle3_fig6_1_tuned_near_6m_1/nav_circle3_fig6_1_tuned_near_6m.zip
+nav_circle3_fig6_1_tuned_near_8m_timeout:   # 8e6 agent-steps in all
+  <<: *circle3_lstm_short
+  env_kwargs:
+    <<: *circle3_rewards
+    timeout: terminate
+  n_timesteps: !!float 8e6

@@ -57,3 +57,13 @@ oa_tqc_her_random_recipe_long:
   gamma: 0.99
   gradient_steps: 1
   policy_kwargs: "dict(net_arch=[256, 256], n_critics=2, features_extractor_class=GoalFrameExtractor)"
+
+# oa_tqc_her_random_recipe_long within a session (session 23): 3e5 agent-steps, 7.5e4 gradient
+# steps (SAC's recipe row had 0.89 training success at that many updates).
+oa_tqc_her_random_recipe_300k:
+  <<: *oa_tqc_her
+  env_kwargs: {pairs: random, c_collision: 150.0}
+  n_timesteps: !!float 3e5
+  gamma: 0.99
+  gradient_steps: 1
+  policy_kwargs: "dict(net_arch=[256, 256], n_critics=2, features_extractor_class=GoalFrameExtractor)"
