@@ -105,6 +105,9 @@ class NavigationParams:
         the thesis: a termination, worth nothing after it, so arriving within the limit is
         what pays; a policy must then be able to tell the time, as a recurrent one can from
         its episode start; Pardo et al. 2018, Time Limits in Reinforcement Learning).
+    :param random_starts: beyond the thesis, each robot starts anywhere free in the arena,
+        heading anywhere, instead of at the map's start (a start curriculum's first stage:
+        routes of every length to the same goals).
     """
 
     map_name: str = "fig6_1"
@@ -122,6 +125,7 @@ class NavigationParams:
     distance_reward: str = "per_step"
     heading_range: str = "0_2pi"
     timeout: str = "truncate"
+    random_starts: bool = False
 
     def __post_init__(self) -> None:
         check_choice("heading_range", self.heading_range, HEADING_RANGES)
@@ -225,7 +229,9 @@ class MultiRobotNavigationEnv(StudyParallelEnv):
         for i in range(n):
             self.world.park(i)
         for i in range(n):
-            if poses is None:
+            if poses is None and self.params.random_starts:
+                self.pose[i] = self._place_anywhere(i, layout.starts[i])
+            elif poses is None:
                 self.pose[i] = self._place_jittered(i, layout.starts[i])
             else:
                 self.pose[i] = poses[i]
@@ -276,6 +282,17 @@ class MultiRobotNavigationEnv(StudyParallelEnv):
                 return pose
         self.world.place(i, *start)
         return start.copy()
+
+    def _place_anywhere(self, i: int, fallback: np.ndarray, tries: int = 1000) -> np.ndarray:
+        """A pose drawn uniformly over the arena and the headings, free of overlaps."""
+        w, h = self.map.size
+        for _ in range(tries):
+            pose = self.np_random.uniform((0.0, 0.0, -np.pi), (w, h, np.pi))
+            self.world.place(i, *pose)
+            hit_world, hit_robots = self.world.contacts(i)
+            if not hit_world and not hit_robots:
+                return pose
+        return self._place_jittered(i, fallback)
 
     # --- step: the contract's hooks (envs.core.base) -----------------------------------------
     def _move(self, live: list[int], actions: list) -> None:

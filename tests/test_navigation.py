@@ -104,6 +104,30 @@ def test_timeout_rule_makes_the_step_limit_a_termination_and_changes_nothing_els
         make_env(map_name="fig6_1", timeout="stop")
 
 
+def test_random_starts_cover_the_free_arena_and_are_seeded(make_env):
+    env = make_env(map_name="difficult", random_starts=True)
+    corners = make_env(map_name="difficult")
+    starts, corner_starts = [], []
+    for seed in range(30):
+        env.reset(seed=seed)
+        corners.reset(seed=seed)
+        np.testing.assert_array_equal(env.goals, corners.goals)  # the same goal draw
+        for i in range(len(env.possible_agents)):
+            assert env.world.contacts(i) == (False, [])
+        starts.append(env.pose.copy())
+        corner_starts.append(corners.pose.copy())
+    starts, corner_starts = np.concatenate(starts), np.concatenate(corner_starts)
+    moved = np.linalg.norm(starts[:, :2] - corner_starts[:, :2], axis=1)
+    assert np.median(moved) > 2.0  # metres: not the corners' jitter of 20 px
+    w, h = env.map.size
+    assert (starts[:, 0] > 0).all() and (starts[:, 0] < w).all()
+    assert (starts[:, 1] > 0).all() and (starts[:, 1] < h).all()
+    env.reset(seed=3)
+    again = env.pose.copy()
+    env.reset(seed=3)
+    np.testing.assert_array_equal(env.pose, again)
+
+
 def test_pettingzoo_module_exports_and_max_cycles():
     assert multi_robot_navigation.raw_env is multi_robot_navigation.MultiRobotNavigationEnv
     env = multi_robot_navigation.parallel_env(map_name="fig6_1", max_cycles=7)
