@@ -40,20 +40,18 @@ nav_circle4_difficult: &difficult   # Fig. 6.6: four circle robots, narrow passa
   n_steps: 256
   batch_size: 1280
 
-# A start curriculum for Fig. 6.6 (issue 18): nav_circle4_difficult drives each robot straight
-# at its goal and never finds the passages, though going round pays more (make passages). Its
-# first stage starts every robot anywhere free in the arena (the env's random_starts), so that
-# routes through a passage begin next to one; the second resumes it from the thesis's corners
-# to the same 5e6 agent-steps in all:
-#   python -m experiments.train --algo ppo --env nav_circle4_difficult_curriculum -f logs \
-#     --seed 0 -n 2000000 -i <nav_circle4_difficult_random_starts's model>
+# A start curriculum for Fig. 6.6 (issue 18), its first stage: nav_circle4_difficult drives each
+# robot straight at its goal and never finds the passages, though going round pays more (make
+# passages). Here every robot starts anywhere free in the arena (the env's random_starts), so
+# that routes through a passage begin next to one. Result (seed 0, 2591 s beside three
+# trainings): training success 0.24 at 3M, about the share of robots whose goal is in the room
+# they start in; tested from the thesis's corners, 25.1% on 1000 episodes (results/tables/fig_6_6.md), the
+# baseline's 25.0%. The second stage (resuming from the corners) was not run: a first stage
+# that learnt no passage leaves it nothing to carry over.
 nav_circle4_difficult_random_starts:
   <<: *difficult
   env_kwargs: {map_name: difficult, distance_reward: progress, random_starts: true}
   n_timesteps: !!float 3e6
-
-nav_circle4_difficult_curriculum:   # nav_circle4_difficult_random_starts + 2e6 from the corners
-  <<: *difficult
 
 nav_car1_corridor:                # Table 6.3: one car-like robot, corridor of Fig. 6.7
   <<: *thesis_ppo

@@ -1,0 +1,10 @@
+algo: ppo
+completed: true
+cpu: x86_64
+env: multi_robot_navigation_v0
+experiment: nav_circle4_difficult_random_starts
+n_timesteps: 3010560
+resumed_from: null
+seed: 0
+torch_threads: 1
+wall_time_s: 2591.2
