@@ -108,3 +108,10 @@ nav_circle3_fig6_1_tuned_near_8m_timeout:   # 8e6 agent-steps in all
     <<: *circle3_rewards
     timeout: terminate
   n_timesteps: !!float 8e6
+
+nav_circle3_fig6_1_tuned_near_10m_timeout:   # nav_circle3_fig6_1_tuned_near_8m_timeout + 2e6
+  <<: *circle3_lstm_short
+  env_kwargs:
+    <<: *circle3_rewards
+    timeout: terminate
+  n_timesteps: !!float 1e7

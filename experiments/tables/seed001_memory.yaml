@@ -26,6 +26,16 @@ rows:
     algo: ppo_lstm
     agent: results/trained_agents/ppo_lstm/nav_circle3_fig6_1_tuned_near_6m_1/nav_circle3_fig6_1_tuned_near_6m.zip
     paper: *table_6_2
+  - row: '3 circle robots, Fig. 6.1 map: RecurrentPPO (LSTM of 128 cells), Optuna-tuned weights with l_neg 0.2, 4 epochs, 8M agent-steps (the 6M row continued)'
+    experiment: nav_circle3_fig6_1_tuned_near_8m
+    algo: ppo_lstm
+    agent: results/trained_agents/ppo_lstm/nav_circle3_fig6_1_tuned_near_8m_1/nav_circle3_fig6_1_tuned_near_8m.zip
+    paper: *table_6_2
+  - row: 'beyond: 3 circle robots, Fig. 6.1 map: RecurrentPPO as the 8M row, the step limit a termination (timeout terminate; the 6M row continued)'
+    experiment: nav_circle3_fig6_1_tuned_near_8m_timeout
+    algo: ppo_lstm
+    agent: results/trained_agents/ppo_lstm/nav_circle3_fig6_1_tuned_near_8m_timeout_1/nav_circle3_fig6_1_tuned_near_8m_timeout.zip
+    paper: *table_6_2
   - row: '2 cars, random maps of Fig. 6.9: PPO without memory, Table 6.1 weights, 3M agent-steps'
     experiment: nav_car2_random
     algo: ppo

@@ -1,0 +1,10 @@
+algo: ppo_lstm
+completed: true
+cpu: x86_64
+env: multi_robot_navigation_v0
+experiment: nav_circle3_fig6_1_tuned_near_8m
+n_timesteps: 8010240
+resumed_from: results/trained_agents/ppo_lstm/nav_circle3_fig6_1_tuned_near_6m_1/nav_circle3_fig6_1_tuned_near_6m.zip
+seed: 0
+torch_threads: 1
+wall_time_s: 4407.8
