@@ -122,7 +122,7 @@ her-goals: $(STAMP)
 	@for run in ddpg/oa_ddpg_her_fixed ddpg/oa_ddpg_her_random td3/oa_td3_her_fixed td3/oa_td3_her_random \
 	    td3/oa_td3_her_fixed_stop td3/oa_td3_her_fixed_terminal td3/oa_td3_her_random_frame \
 	    td3/oa_td3_her_random_recipe td3/oa_td3_her_random_recipe_long \
-	    sac/oa_sac_her_random_recipe_long; do \
+	    sac/oa_sac_her_random_recipe_long tqc/oa_tqc_her_random_recipe_300k; do \
 	  algo=$${run%%/*}; exp=$${run#*/}; \
 	  $(PY) -m experiments.analysis.her_goals --algo $$algo --env $$exp \
 	    --model results/trained_agents/$$algo/$${exp}_1/$$exp.zip $(ARGS) || exit 1; done
@@ -145,7 +145,8 @@ time-loss: $(STAMP)
 	$(PY) -m experiments.analysis.time_loss --env nav_car2_random_penalty \
 	  --model results/trained_agents/ppo/nav_car2_random_penalty_1/nav_car2_random_penalty.zip $(ARGS)
 	@for exp in nav_circle3_fig6_1_tuned_near_short nav_car2_random_short \
-	    nav_circle3_fig6_1_tuned_near_6m nav_car2_random_5m nav_car2_random_5m_penalty; do \
+	    nav_circle3_fig6_1_tuned_near_6m nav_car2_random_5m nav_car2_random_5m_penalty \
+	    nav_circle3_fig6_1_tuned_near_8m nav_circle3_fig6_1_tuned_near_8m_timeout; do \
 	  $(PY) -m experiments.analysis.time_loss --algo ppo_lstm --env $$exp \
 	    --model results/trained_agents/ppo_lstm/$${exp}_1/$$exp.zip $(ARGS) || exit 1; done
 

@@ -25,7 +25,8 @@ curves:
   title: 'Seed 004, beyond the paper: success rate during training, HER on the sparse goal reward (rolling 100 episodes)'
   rows: [oa_ddpg_her_fixed, oa_ddpg_her_random, oa_td3_her_fixed, oa_td3_her_random,
     oa_td3_her_fixed_stop, oa_td3_her_fixed_terminal, oa_td3_her_random_frame,
-    oa_td3_her_random_recipe, oa_td3_her_random_recipe_long, oa_sac_her_random_recipe_long]
+    oa_td3_her_random_recipe, oa_td3_her_random_recipe_long, oa_sac_her_random_recipe_long,
+    oa_tqc_her_random_recipe_300k]
 rows:
 - row: DDPG, the 15 fixed pairs
   experiment: oa_ddpg_fixed
@@ -248,6 +249,17 @@ rows:
   agent: results/trained_agents/sac/oa_sac_her_random_recipe_long_1/oa_sac_her_random_recipe_long.zip
   env_kwargs: {pairs: fixed}
   trajectories: 0
+- row: 'beyond: TQC + HER (goal variant), random pairs, issue 18''s three findings together (3e5 agent-steps, one gradient step per 4)'
+  experiment: oa_tqc_her_random_recipe_300k
+  algo: tqc
+  agent: results/trained_agents/tqc/oa_tqc_her_random_recipe_300k_1/oa_tqc_her_random_recipe_300k.zip
+  trajectories: 0
+- row: 'beyond: the three-findings TQC + HER at 3e5 agent-steps (trained on random pairs) on the 15 fixed pairs'
+  experiment: oa_tqc_her_random_recipe_300k
+  algo: tqc
+  agent: results/trained_agents/tqc/oa_tqc_her_random_recipe_300k_1/oa_tqc_her_random_recipe_300k.zip
+  env_kwargs: {pairs: fixed}
+  trajectories: 0
 - row: 'beyond: TD3 + HER (goal variant), the 15 fixed pairs, relabelled transitions ending where their new goal ends them (TerminalHerReplayBuffer)'
   experiment: oa_td3_her_fixed_terminal
   algo: td3
@@ -299,7 +311,8 @@ claims:
   holds_if: a better than b
 notes: 'Success@100 is success over the first 100 test episodes, as the seed counts it (its Figs. 8-9:
   above 50% for DDPG). Every learning row trains 2e5 steps (PPO 1e6, oa_ddpg_fixed_slow 3e5,
-  oa_ddpg_fixed_long 1e6, oa_td3_her_random_recipe_long and oa_sac_her_random_recipe_long 5e5) with seed 0 unless its name gives a training seed; the goal variant (HER
+  oa_ddpg_fixed_long 1e6, oa_td3_her_random_recipe_long and oa_sac_her_random_recipe_long 5e5,
+  oa_tqc_her_random_recipe_300k 3e5) with seed 0 unless its name gives a training seed; the goal variant (HER
   rows) pays the sparse reward 0 at the goal and -1 a step, and a collision costs 50 and ends the
   episode (the rows of sessions 18 and 19 below say where theirs differ).
   The scripted potential field steers from the same 16 sonars and the goal''s bearing. oa_ddpg_fixed_slow
@@ -359,4 +372,17 @@ notes: 'Success@100 is success over the first 100 test episodes, as the seed cou
   trained on random pairs, in 100% of the fixed ones: on its one training seed SAC meets both HER
   targets, where TD3''s recipe meets them only pooled over 3 seeds. One seed, so no claim compares
   the two; seeds 1 and 2 are untrained. make her-goals: its episodes get a median 3.52 m from their
-  start and visit 77.4% of the free cells, as the TD3 recipe''s (3.48 m, 79.7%).'
+  start and visit 77.4% of the free cells, as the TD3 recipe''s (3.48 m, 79.7%).
+
+  The rows of session 23 (issue 18). TQC + HER with the same three findings
+  (oa_tqc_her_random_recipe_300k, zoo_configs/tqc.yml: sb3-contrib''s TQC, 2 critics, one
+  gradient step per env step of its 4 copies, 3e5 agent-steps on random pairs, a budget that fits
+  a session; training seed 0 in 6018 s beside three other trainings) succeeds in 81.4% of the
+  random pairs (collisions 18.2%) and, trained on random pairs, in 89.6% of the fixed ones: it
+  meets the fixed-pair target (80%) and misses the random-pair one (90%). It learnt fastest of the
+  HER rows (training success 0.91 at 48k agent-steps, where SAC''s recipe had 0.37 at 41k) and then
+  stayed between 0.67 and 0.93 to the end (over 100 training episodes); SAC''s recipe at 5e5
+  agent-steps and twice the gradient steps per env step is the better row. make her-goals: its
+  episodes get a median 3.11 m from their start and visit 79.1% of the free cells. One seed, so
+  no claim compares it with SAC or TD3; the configured 5e5 row (oa_tqc_her_random_recipe_long)
+  stays untrained.'

@@ -1,0 +1,10 @@
+algo: tqc
+completed: true
+cpu: x86_64
+env: swarmzoo/ObstacleAvoidanceGoal-v0
+experiment: oa_tqc_her_random_recipe_300k
+n_timesteps: 300000
+resumed_from: null
+seed: 0
+torch_threads: 1
+wall_time_s: 6017.8
