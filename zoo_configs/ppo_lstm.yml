@@ -109,6 +109,9 @@ nav_circle3_fig6_1_tuned_near_8m_timeout:   # 8e6 agent-steps in all
     timeout: terminate
   n_timesteps: !!float 8e6
 
+# Results (seed 0, 1000 test episodes; results/tables/seed001_memory.md): 8M 85.6%, 8M with the
+# timeout a termination 88.4%, that run continued to 10M 86.2%: the 8M rows differ by as much as
+# one run's checkpoints do.
 nav_circle3_fig6_1_tuned_near_10m_timeout:   # nav_circle3_fig6_1_tuned_near_8m_timeout + 2e6
   <<: *circle3_lstm_short
   env_kwargs:

@@ -36,6 +36,11 @@ rows:
     algo: ppo_lstm
     agent: results/trained_agents/ppo_lstm/nav_circle3_fig6_1_tuned_near_8m_timeout_1/nav_circle3_fig6_1_tuned_near_8m_timeout.zip
     paper: *table_6_2
+  - row: 'beyond: 3 circle robots, Fig. 6.1 map: RecurrentPPO with the step limit a termination, 10M agent-steps (the 8M row continued)'
+    experiment: nav_circle3_fig6_1_tuned_near_10m_timeout
+    algo: ppo_lstm
+    agent: results/trained_agents/ppo_lstm/nav_circle3_fig6_1_tuned_near_10m_timeout_1/nav_circle3_fig6_1_tuned_near_10m_timeout.zip
+    paper: *table_6_2
   - row: '2 cars, random maps of Fig. 6.9: PPO without memory, Table 6.1 weights, 3M agent-steps'
     experiment: nav_car2_random
     algo: ppo
@@ -104,4 +109,18 @@ notes: >-
   of 28.8%, and the walls in 43.9% instead of 24.9%, the crossing cars now being the ones that hit a
   wall (0.83 crossings against 0.16 for those that arrive; time_loss_nav_car2_random_5m_penalty.md),
   as the feed-forward penalty row traded its robot-robot collisions for wall hits (Table 6.4). One
-  training seed each, so these comparisons are not claims.
+  training seed each, so these comparisons are not claims. Session 23 continued the 3-circle row from 6M to
+  8M twice (2M more each, 4408 and 4393 s beside three trainings): as it was (nav_circle3_fig6_1_tuned_near_8m,
+  85.6%) and with one change, the step limit a termination (the env's timeout='terminate';
+  nav_circle3_fig6_1_tuned_near_8m_timeout, 88.4%), then the second 2M more (nav_circle3_fig6_1_tuned_near_10m_timeout,
+  2093 s, 86.2%). Why the change: at 6M the robots that time out drive at v_max for all 126
+  steps, their path 1.22 times their straight line, which is the whole 12.6 m for their 10.36 m
+  (time_loss_nav_circle3_fig6_1_tuned_near_6m.md), and a timeout is a truncation that PPO
+  bootstraps from, so the step limit is not in the return it maximises; as a termination,
+  arriving late is worth nothing, and the LSTM, reset at each robot's episode start, can count
+  the steps. It changed little: the robots that cross both others time out in 37.0% [30.0%, 44.6%]
+  at 8M without it, 30.9% [24.4%, 38.3%] with it and 38.8% [31.7%, 46.4%] at 10M with it, and the
+  robots that time out still drive the whole budget (the time-loss tables of the three rows); the
+  2.8 points between the two 8M rows are as large as the drop from 8M to 10M of the same run, so
+  they are within what one run's checkpoints vary by. One training seed each: no claim. 90% is
+  not met.
