@@ -229,13 +229,13 @@ class MultiRobotNavigationEnv(StudyParallelEnv):
         for i in range(n):
             self.world.park(i)
         for i in range(n):
-            if poses is None and self.params.random_starts:
-                self.pose[i] = self._place_anywhere(i, layout.starts[i])
-            elif poses is None:
-                self.pose[i] = self._place_jittered(i, layout.starts[i])
-            else:
+            if poses is not None:
                 self.pose[i] = poses[i]
                 self.world.place(i, *poses[i])
+            elif self.params.random_starts:
+                self.pose[i] = self._place_anywhere(i, layout.starts[i])
+            else:
+                self.pose[i] = self._place_jittered(i, layout.starts[i])
         self.goals[:] = goals
         self.d0 = np.linalg.norm(self.goals - self.pose[:, :2], axis=1)
         self.d_prev = self.d0.copy()
@@ -284,7 +284,12 @@ class MultiRobotNavigationEnv(StudyParallelEnv):
         return start.copy()
 
     def _place_anywhere(self, i: int, fallback: np.ndarray, tries: int = 1000) -> np.ndarray:
-        """A pose drawn uniformly over the arena and the headings, free of overlaps."""
+        """A pose drawn uniformly over the arena and the headings, free of overlaps.
+
+        :param i: the robot.
+        :param fallback: the map's start, jittered as usual if ``tries`` draws all overlap.
+        :param tries: draws before the fallback.
+        """
         w, h = self.map.size
         for _ in range(tries):
             pose = self.np_random.uniform((0.0, 0.0, -np.pi), (w, h, np.pi))

@@ -102,7 +102,7 @@ nav_car2_random_5m_penalty:       # 7e6 agent-steps in all
 #   python -m experiments.train --algo ppo_lstm --env nav_circle3_fig6_1_tuned_near_8m_timeout \
 #     -f logs --seed 0 -n 2000000 \
 #     -i results/trained_agents/ppo_lstm/nav_circle3_fig6_1_tuned_near_6m_1/nav_circle3_fig6_1_tuned_near_6m.zip
-nav_circle3_fig6_1_tuned_near_8m_timeout:   # 8e6 agent-steps in all
+nav_circle3_fig6_1_tuned_near_8m_timeout: &circle3_lstm_timeout   # 8e6 agent-steps in all
   <<: *circle3_lstm_short
   env_kwargs:
     <<: *circle3_rewards
@@ -113,8 +113,5 @@ nav_circle3_fig6_1_tuned_near_8m_timeout:   # 8e6 agent-steps in all
 # timeout a termination 88.4%, that run continued to 10M 86.2%: the 8M rows differ by as much as
 # one run's checkpoints do.
 nav_circle3_fig6_1_tuned_near_10m_timeout:   # nav_circle3_fig6_1_tuned_near_8m_timeout + 2e6
-  <<: *circle3_lstm_short
-  env_kwargs:
-    <<: *circle3_rewards
-    timeout: terminate
+  <<: *circle3_lstm_timeout
   n_timesteps: !!float 1e7

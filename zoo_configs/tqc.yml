@@ -50,7 +50,7 @@ oa_tqc_her_random_stop:
 # a discount of 0.99 with the collision costing 150 (above never arriving's 100), 5e5
 # agent-steps on random pairs. One gradient step per env step of the 4 copies (half the rows
 # above): at the 96 ms measured under load, 1.25e5 steps are about 3.3 h of a core; untrained.
-oa_tqc_her_random_recipe_long:
+oa_tqc_her_random_recipe_long: &oa_tqc_her_recipe
   <<: *oa_tqc_her
   env_kwargs: {pairs: random, c_collision: 150.0}
   n_timesteps: !!float 5e5
@@ -63,9 +63,5 @@ oa_tqc_her_random_recipe_long:
 # Result (seed 0, 6018 s beside three trainings): 81.4% of the random pairs (collisions 18.2%)
 # and 89.6% of the fixed ones, 500 test episodes each (results/tables/seed004_obstacle_avoidance.md).
 oa_tqc_her_random_recipe_300k:
-  <<: *oa_tqc_her
-  env_kwargs: {pairs: random, c_collision: 150.0}
+  <<: *oa_tqc_her_recipe
   n_timesteps: !!float 3e5
-  gamma: 0.99
-  gradient_steps: 1
-  policy_kwargs: "dict(net_arch=[256, 256], n_critics=2, features_extractor_class=GoalFrameExtractor)"
