@@ -73,9 +73,12 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
     return args
 
 
-def _resume(args, venv, tb_log):
-    """The model of ``-i``, on the new VecEnv; spaces that differ only in bounds are accepted
-    (the saved bounds are replaced by the env's, so a model survives a tightened Box)."""
+def _resume(args, exp, venv, tb_log):
+    """The model of ``-i``, on the new VecEnv, with the config's hyperparameters but the saved
+    network (as the RL Zoo's ``_load_pretrained_agent``: a config that continues a run may
+    change its learning rate, say, but not its ``policy_kwargs``); spaces that differ only in
+    bounds are accepted (the saved bounds are replaced by the env's, so a model survives a
+    tightened Box)."""
     saved = load_model(args.algo, Path(args.trained_agent))
     custom = {}
     for name in ("observation_space", "action_space"):
@@ -89,6 +92,7 @@ def _resume(args, venv, tb_log):
         tensorboard_log=tb_log,
         verbose=args.verbose,
         custom_objects=custom,
+        **{k: v for k, v in exp.algo_kwargs.items() if k != "policy_kwargs"},
     )
     buffer = Path(args.trained_agent).with_name(REPLAY_BUFFER)
     final = Path(args.trained_agent).parent / f"{args.exp}.zip"  # not an earlier checkpoint
@@ -153,7 +157,7 @@ def train(args: argparse.Namespace) -> Path:
         callbacks.append(wall_clock)
     tb_log = args.tensorboard_log or None
     if args.trained_agent:
-        model = _resume(args, venv, tb_log)
+        model = _resume(args, exp, venv, tb_log)
         model.set_random_seed(args.seed)
     else:
         model = algo_class(

@@ -73,6 +73,19 @@ def test_resume_continues_the_step_count(run_dir, tmp_path):
     assert next_run_dir(tmp_path, "ppo", "nav_circle1_empty").name == "nav_circle1_empty_2"
 
 
+def test_resume_takes_the_configs_hyperparameters_and_the_saved_network(run_dir, tmp_path):
+    """As the RL Zoo's _load_pretrained_agent: a continuation may change the learning rate."""
+    saved = load_model("ppo", run_dir / "nav_circle1_empty.zip")
+    assert saved.learning_rate == 3e-4 and saved.n_epochs == 10
+    resumed_from = ["-i", str(run_dir / "nav_circle1_empty.zip")]
+    changed = ["-params", "learning_rate:0.00001", "n_epochs:2"]
+    assert train.main([*EXP, "-n", "100", "-f", str(tmp_path), *resumed_from, *changed]) == 0
+    resumed = load_model("ppo", tmp_path / "ppo" / "nav_circle1_empty_1" / "nav_circle1_empty.zip")
+    assert resumed.learning_rate == 1e-05 and resumed.n_epochs == 2
+    assert resumed.lr_schedule(1.0) == 1e-05
+    assert resumed.policy_kwargs == saved.policy_kwargs
+
+
 def test_a_run_folder_taken_meanwhile_by_another_run_moves_the_new_one_up(tmp_path, monkeypatch):
     """Two trainings started at once both see _1 free; the one that loses the race takes _2."""
     free = next_run_dir(tmp_path, "dqn", "ct_dqn")

@@ -115,3 +115,30 @@ nav_circle3_fig6_1_tuned_near_8m_timeout: &circle3_lstm_timeout   # 8e6 agent-st
 nav_circle3_fig6_1_tuned_near_10m_timeout:   # nav_circle3_fig6_1_tuned_near_8m_timeout + 2e6
   <<: *circle3_lstm_timeout
   n_timesteps: !!float 1e7
+
+# Session 24 (issue 18): the two tries below resume a shipped row for 2e6 more, one change each;
+# a continuing config's hyperparameters apply on resume (experiments/train.py, as the RL Zoo's
+# _load_pretrained_agent), its policy_kwargs do not.
+# The 3 circles: 88.4% at 8M and 86.2% at 10M with a constant rate of 3e-4, a spread as wide as
+# the rows' differences; a third of the rate for the last 2M, so that each update moves the
+# policy less:
+#   python -m experiments.train --algo ppo_lstm --env nav_circle3_fig6_1_tuned_near_10m_timeout_lr1e4 \
+#     -f logs --seed 0 -n 2000000 \
+#     -i results/trained_agents/ppo_lstm/nav_circle3_fig6_1_tuned_near_8m_timeout_1/nav_circle3_fig6_1_tuned_near_8m_timeout.zip
+nav_circle3_fig6_1_tuned_near_10m_timeout_lr1e4:   # nav_circle3_fig6_1_tuned_near_8m_timeout + 2e6
+  <<: *circle3_lstm_timeout
+  n_timesteps: !!float 1e7
+  learning_rate: !!float 1e-4
+
+# The 2 cars: at 7M with the robot-robot penalty of 10 (nav_car2_random_5m_penalty), 43.9% of the
+# robots hit a wall, after 0.76 of their straight line at full speed, and mostly the robots whose
+# straight path crosses the other's (make time-loss: 0.83 crossings against 0.16 for those that
+# arrive). The wall penalty of 10 froze the feed-forward cars (nav_car2_random_penalties of
+# zoo_configs/ppo.yml: 70% timeouts); here 3, between that and Table 6.1's 1.2:
+#   python -m experiments.train --algo ppo_lstm --env nav_car2_random_9m_penalty_wall3 -f logs \
+#     --seed 0 -n 2000000 \
+#     -i results/trained_agents/ppo_lstm/nav_car2_random_5m_penalty_1/nav_car2_random_5m_penalty.zip
+nav_car2_random_9m_penalty_wall3:   # nav_car2_random_5m_penalty + 2e6
+  <<: *car2_lstm_short
+  env_kwargs: {map_name: car2_random, distance_reward: progress, c_agent: 10.0, c_world: 3.0}
+  n_timesteps: !!float 9e6
