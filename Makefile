@@ -147,7 +147,8 @@ time-loss: $(STAMP)
 	@for exp in nav_circle3_fig6_1_tuned_near_short nav_car2_random_short \
 	    nav_circle3_fig6_1_tuned_near_6m nav_car2_random_5m nav_car2_random_5m_penalty \
 	    nav_circle3_fig6_1_tuned_near_8m nav_circle3_fig6_1_tuned_near_8m_timeout \
-	    nav_circle3_fig6_1_tuned_near_10m_timeout; do \
+	    nav_circle3_fig6_1_tuned_near_10m_timeout nav_circle3_fig6_1_tuned_near_10m_timeout_lr1e4 \
+	    nav_car2_random_9m_penalty_wall3; do \
 	  $(PY) -m experiments.analysis.time_loss --algo ppo_lstm --env $$exp \
 	    --model results/trained_agents/ppo_lstm/$${exp}_1/$$exp.zip $(ARGS) || exit 1; done
 

@@ -9,7 +9,8 @@ monitor CSVs, checkpoints ``rl_model_<steps>_steps.zip``, ``best_model.zip``
 and ``train_info.yml`` (wall time, steps). ``-i`` resumes from a saved model
 (and its VecNormalize statistics). A run stopped early, by an interruption or by
 ``--max-wall-time``, also saves an off-policy learner's ``replay_buffer.pkl`` beside
-``<exp>.zip``; ``-i <run>/<exp>.zip -n <remaining>`` resumes it with that buffer.
+``<exp>.zip`` (a completed one with ``--save-replay-buffer``, the RL Zoo's flag);
+``-i <run>/<exp>.zip -n <remaining>`` resumes it with that buffer.
 """
 
 import argparse
@@ -61,6 +62,10 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
     p.add_argument(
         "--max-wall-time", type=float, default=0.0,
         help="stop after this many seconds and save for -i to resume (0: no limit)",
+    )  # fmt: skip
+    p.add_argument(
+        "--save-replay-buffer", action="store_true",
+        help="save an off-policy replay buffer at the end of a completed run too (RL Zoo)",
     )  # fmt: skip
     p.add_argument("--no-progress", action="store_true", help="hide the progress bar")
     p.add_argument("-v", "--verbose", type=int, default=1, help="SB3 verbosity")
@@ -188,7 +193,8 @@ def train(args: argparse.Namespace) -> Path:
         raise
     finally:
         save_model_atomic(model, run_dir / f"{exp.name}.zip")
-        if stopped_by and getattr(model, "replay_buffer", None) is not None:
+        keep_buffer = stopped_by or args.save_replay_buffer
+        if keep_buffer and getattr(model, "replay_buffer", None) is not None:
             save_replay_buffer_atomic(model, run_dir / REPLAY_BUFFER)
         if exp.normalize is not None:
             save_normalizer_atomic(venv, params_dir / "vecnormalize.pkl")

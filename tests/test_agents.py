@@ -261,6 +261,15 @@ def test_a_run_past_its_wall_clock_limit_stops_and_keeps_its_replay_buffer(tmp_p
     assert (run / "ct_dqn_baseline.zip").is_file()
 
 
+def test_a_completed_run_keeps_its_replay_buffer_only_when_asked(tmp_path):
+    dqn = ["--algo", "dqn", "--env", "ct_dqn_baseline", "--no-progress", "-v", "0",
+           "--eval-freq", "-1", "--save-freq", "-1", "-f", str(tmp_path), "-n", "64"]  # fmt: skip
+    assert train.main(dqn) == 0
+    assert train.main([*dqn, "--save-replay-buffer"]) == 0
+    assert not (tmp_path / "dqn" / "ct_dqn_baseline_1" / agents.REPLAY_BUFFER).exists()
+    assert (tmp_path / "dqn" / "ct_dqn_baseline_2" / agents.REPLAY_BUFFER).is_file()
+
+
 def test_a_negative_wall_clock_limit_is_refused(capsys):
     with pytest.raises(SystemExit):
         train.parse_args([*EXP, "--max-wall-time", "-5"])

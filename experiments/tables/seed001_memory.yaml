@@ -41,6 +41,11 @@ rows:
     algo: ppo_lstm
     agent: results/trained_agents/ppo_lstm/nav_circle3_fig6_1_tuned_near_10m_timeout_1/nav_circle3_fig6_1_tuned_near_10m_timeout.zip
     paper: *table_6_2
+  - row: 'beyond: 3 circle robots, Fig. 6.1 map: RecurrentPPO with the step limit a termination, 10M agent-steps, the last 2M at a learning rate of 1e-4 (the 8M row continued)'
+    experiment: nav_circle3_fig6_1_tuned_near_10m_timeout_lr1e4
+    algo: ppo_lstm
+    agent: results/trained_agents/ppo_lstm/nav_circle3_fig6_1_tuned_near_10m_timeout_lr1e4_1/nav_circle3_fig6_1_tuned_near_10m_timeout_lr1e4.zip
+    paper: *table_6_2
   - row: '2 cars, random maps of Fig. 6.9: PPO without memory, Table 6.1 weights, 3M agent-steps'
     experiment: nav_car2_random
     algo: ppo
@@ -67,6 +72,11 @@ rows:
     experiment: nav_car2_random_5m_penalty
     algo: ppo_lstm
     agent: results/trained_agents/ppo_lstm/nav_car2_random_5m_penalty_1/nav_car2_random_5m_penalty.zip
+    paper: *table_6_4
+  - row: '2 cars, random maps of Fig. 6.9: RecurrentPPO, robot-robot penalty 10, wall penalty 3, 9M agent-steps (the 7M penalty row continued with the wall penalty)'
+    experiment: nav_car2_random_9m_penalty_wall3
+    algo: ppo_lstm
+    agent: results/trained_agents/ppo_lstm/nav_car2_random_9m_penalty_wall3_1/nav_car2_random_9m_penalty_wall3.zip
     paper: *table_6_4
 notes: >-
   Issue 18: every failure of the best feed-forward row is a timeout, and the robots that time out
@@ -123,4 +133,16 @@ notes: >-
   robots that time out still drive the whole budget (the time-loss tables of the three rows); the
   2.8 points between the two 8M rows are as large as the drop from 8M to 10M of the same run, so
   they are within what one run's checkpoints vary by. One training seed each: no claim. 90% is
-  not met.
+  not met. Session 24 tried one change on each of the best recurrent rows, 2M more from its shipped agent
+  (a continuing config's hyperparameters now apply on resume; 4084 and 4292 s beside each other). The
+  3 circles at a third of the learning rate, 1e-4, from the 8M timeout row
+  (nav_circle3_fig6_1_tuned_near_10m_timeout_lr1e4): 88.6%, beside 88.4% at 8M and 86.2% for the same
+  2M at 3e-4; the robots that cross both others time out in 29.7% [23.3%, 37.1%]
+  (time_loss_nav_circle3_fig6_1_tuned_near_10m_timeout_lr1e4.md). The lower rate kept what the 8M
+  agent had instead of losing 2 points, and added nothing: 90% is not met. The 2 cars with a wall
+  penalty of 3 instead of Table 6.1's 1.2, from the 7M penalty row (nav_car2_random_9m_penalty_wall3;
+  10 froze the feed-forward cars): 48.4%, beside 50.0%, the walls still ending 44.1% (43.9% before),
+  and the cars that hit a wall are still those whose straight path crosses the other's, at full speed
+  after 0.72 of their straight line (time_loss_nav_car2_random_9m_penalty_wall3.md): a larger price on
+  the walls does not teach the crossing cars a way round at this budget. 60% is not met. One training
+  seed each: no claim.

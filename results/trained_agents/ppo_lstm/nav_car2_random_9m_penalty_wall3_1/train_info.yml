@@ -1,0 +1,10 @@
+algo: ppo_lstm
+completed: true
+cpu: x86_64
+env: multi_robot_navigation_v0
+experiment: nav_car2_random_9m_penalty_wall3
+n_timesteps: 9006080
+resumed_from: results/trained_agents/ppo_lstm/nav_car2_random_5m_penalty_1/nav_car2_random_5m_penalty.zip
+seed: 0
+torch_threads: 1
+wall_time_s: 4291.6
