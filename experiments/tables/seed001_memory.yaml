@@ -46,6 +46,11 @@ rows:
     algo: ppo_lstm
     agent: results/trained_agents/ppo_lstm/nav_circle3_fig6_1_tuned_near_10m_timeout_lr1e4_1/nav_circle3_fig6_1_tuned_near_10m_timeout_lr1e4.zip
     paper: *table_6_2
+  - row: 'beyond: the same, the last 2M from training seed 1 (the same 8M agent continued)'
+    experiment: nav_circle3_fig6_1_tuned_near_10m_timeout_lr1e4
+    algo: ppo_lstm
+    agent: results/trained_agents/ppo_lstm/nav_circle3_fig6_1_tuned_near_10m_timeout_lr1e4_2/nav_circle3_fig6_1_tuned_near_10m_timeout_lr1e4.zip
+    paper: *table_6_2
   - row: '2 cars, random maps of Fig. 6.9: PPO without memory, Table 6.1 weights, 3M agent-steps'
     experiment: nav_car2_random
     algo: ppo
@@ -138,7 +143,9 @@ notes: >-
   3 circles at a third of the learning rate, 1e-4, from the 8M timeout row
   (nav_circle3_fig6_1_tuned_near_10m_timeout_lr1e4): 88.6%, beside 88.4% at 8M and 86.2% for the same
   2M at 3e-4; the robots that cross both others time out in 29.7% [23.3%, 37.1%]
-  (time_loss_nav_circle3_fig6_1_tuned_near_10m_timeout_lr1e4.md). The lower rate kept what the 8M
+  (time_loss_nav_circle3_fig6_1_tuned_near_10m_timeout_lr1e4.md). The same 2M from training seed 1
+  (4063 s, beside the test suite) give 88.1% [86.9%, 89.2%], so the continuation's own seed moves it
+  by half a point. The lower rate kept what the 8M
   agent had instead of losing 2 points, and added nothing: 90% is not met. The 2 cars with a wall
   penalty of 3 instead of Table 6.1's 1.2, from the 7M penalty row (nav_car2_random_9m_penalty_wall3;
   10 froze the feed-forward cars): 48.4%, beside 50.0%, the walls still ending 44.1% (43.9% before),

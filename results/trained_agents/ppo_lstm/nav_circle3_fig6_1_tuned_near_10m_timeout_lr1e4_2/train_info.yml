@@ -1,0 +1,10 @@
+algo: ppo_lstm
+completed: true
+cpu: x86_64
+env: multi_robot_navigation_v0
+experiment: nav_circle3_fig6_1_tuned_near_10m_timeout_lr1e4
+n_timesteps: 10014720
+resumed_from: results/trained_agents/ppo_lstm/nav_circle3_fig6_1_tuned_near_8m_timeout_1/nav_circle3_fig6_1_tuned_near_8m_timeout.zip
+seed: 1
+torch_threads: 1
+wall_time_s: 4062.7
