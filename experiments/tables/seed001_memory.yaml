@@ -46,7 +46,7 @@ rows:
     algo: ppo_lstm
     agent: results/trained_agents/ppo_lstm/nav_circle3_fig6_1_tuned_near_10m_timeout_lr1e4_1/nav_circle3_fig6_1_tuned_near_10m_timeout_lr1e4.zip
     paper: *table_6_2
-  - row: 'beyond: the same, the last 2M from training seed 1 (the same 8M agent continued)'
+  - row: 'beyond: 3 circle robots, Fig. 6.1 map: RecurrentPPO with the step limit a termination, 10M agent-steps, the last 2M at a learning rate of 1e-4 (the 8M row continued): training seed 1 of the last 2M'
     experiment: nav_circle3_fig6_1_tuned_near_10m_timeout_lr1e4
     algo: ppo_lstm
     agent: results/trained_agents/ppo_lstm/nav_circle3_fig6_1_tuned_near_10m_timeout_lr1e4_2/nav_circle3_fig6_1_tuned_near_10m_timeout_lr1e4.zip
