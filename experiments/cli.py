@@ -5,6 +5,7 @@ thing everywhere:
 
 - ``--algo``, ``--env``/``--exp``, ``-conf``, ``--env-kwargs``: which experiment;
 - ``-f``/``--folder``, ``--exp-id``, ``--model``: which trained agent (read);
+- ``--stochastic``: the agent samples its actions instead of taking the deterministic ones;
 - ``-n``/``--n-timesteps``, ``-params``, ``--num-threads``, ``--vec-env-cpus``: training;
 - ``--n-episodes``, ``--seed``: seeded episodes (``--seed`` is always the run's first seed:
   the training seed for train and tune, episode k's ``seed + k`` for evaluate and enjoy).
@@ -46,6 +47,15 @@ def agent_parent(default_folder: Path = SHIPPED) -> argparse.ArgumentParser:
     )  # fmt: skip
     p.add_argument("--exp-id", type=int, default=0, help="run N of <exp>_<N>; 0: the latest")
     p.add_argument("--model", default=None, help="the agent's .zip (instead of -f/--exp-id)")
+    return p
+
+
+def acting_parent() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(add_help=False)
+    p.add_argument(
+        "--stochastic", action="store_true",
+        help="sample the policy's actions, not its deterministic ones (RL Zoo's flag)",
+    )  # fmt: skip
     return p
 
 

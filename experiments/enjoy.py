@@ -65,13 +65,10 @@ def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(
         description=__doc__,
         formatter_class=argparse.RawTextHelpFormatter,
-        parents=[cli.experiment_parent(), cli.agent_parent()],
+        parents=[cli.experiment_parent(), cli.agent_parent(), cli.acting_parent()],
     )
     p.add_argument("--seed", type=int, default=cli.TEST_SEED, help="the episode's seed")
     p.add_argument("-o", "--output", default=None, help="GIF path (default results/figures/)")
-    p.add_argument(
-        "--stochastic", action="store_true", help="sample the policy's actions (RL Zoo's flag)"
-    )
     p.add_argument(
         "--every", type=int, default=1,
         help="keep every Nth frame, played N times faster (long episodes stay small)",

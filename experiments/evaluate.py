@@ -6,7 +6,8 @@
 
 Episode k is reset with ``seed + k``, whatever the batching, and actions
 are the policy's deterministic ones, so an evaluation is a pure function of
-(model, env arguments, seed, episodes). Many env copies step in lockstep
+(model, env arguments, seed, episodes); ``--stochastic`` samples them from
+torch's generator seeded with ``seed``, reproducible too. Many env copies step in lockstep
 and all their live robots go through the policy in one batch, on one torch
 thread (small batches only contend for more).
 """
@@ -175,8 +176,11 @@ def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(
         description=__doc__,
         formatter_class=argparse.RawTextHelpFormatter,
-        parents=[cli.experiment_parent(), cli.agent_parent(), cli.episodes_parent(100)],
-    )
+        parents=[
+            cli.experiment_parent(), cli.agent_parent(), cli.acting_parent(),
+            cli.episodes_parent(100),
+        ],
+    )  # fmt: skip
     args = p.parse_args(argv)
     cli.check_positive(p, args, "n_episodes")
     loaded = cli.analysis_agent(args)
@@ -184,8 +188,9 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     exp, _, model, normalizer = loaded
     episodes = run_episodes(
-        model, exp.env_id, exp.env_kwargs, args.n_episodes, args.seed, normalizer=normalizer
-    )
+        model, exp.env_id, exp.env_kwargs, args.n_episodes, args.seed, normalizer=normalizer,
+        deterministic=not args.stochastic,
+    )  # fmt: skip
     for outcome, share in outcome_shares(episodes).items():
         print(f"{outcome:16s} {share:7.2%}")
     for metric in envs.env_class(exp.env_id).metrics:

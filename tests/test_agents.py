@@ -189,6 +189,20 @@ def test_sampled_actions_are_reproducible_for_a_seed():
     assert key(a) == key(b) and key(a) != key(c)
 
 
+def test_evaluate_samples_the_actions_with_stochastic_and_repeats_for_a_seed(capsys):
+    from experiments import evaluate
+
+    common = ["--algo", "ppo", "--env", "cov_fig4", "--n-episodes", "4",
+              "--env-kwargs", "max_steps:30"]  # fmt: skip
+
+    def printed(*extra: str) -> str:
+        assert evaluate.main([*common, *extra]) == 0
+        return capsys.readouterr().out
+
+    greedy, sampled = printed(), printed("--stochastic")
+    assert sampled == printed("--stochastic") and sampled != greedy
+
+
 def test_masked_ppo_writes_its_padding_share_to_progress_csv(tmp_path):
     import csv
 
