@@ -11,9 +11,10 @@ from dataclasses import dataclass
 
 from gymnasium import spaces
 from sb3_contrib import QRDQN, TQC, MaskablePPO, RecurrentPPO
-from stable_baselines3 import A2C, DDPG, DQN, PPO, SAC, TD3
+from stable_baselines3 import A2C, DQN, PPO, SAC, TD3
 
 from experiments.algos import ACTION_SPACES, ALGO_CLASSES
+from experiments.algos.ddpg import DDPG  # SB3's, with qf_learning_rate (the critic's rate)
 
 ANY_SPACE = (spaces.Space,)
 SB3_METHODS = ("learn", "predict", "save", "load")

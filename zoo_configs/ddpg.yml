@@ -48,6 +48,14 @@ oa_ddpg_fixed_long:
   <<: *oa_ddpg
   n_timesteps: !!float 1e6
 
+# oa_ddpg_fixed with one change (issue 18): DDPG's own two rates (Lillicrap et al. 2016,
+# Experiment details), the actor 1e-4 and the critic 1e-3 (qf_learning_rate, SBX's name: SB3
+# trains both at learning_rate, DLR-RM/stable-baselines3#338; experiments/algos/ddpg.py).
+oa_ddpg_fixed_two_rates:
+  <<: *oa_ddpg
+  learning_rate: !!float 1e-4
+  qf_learning_rate: !!float 1e-3
+
 swarmzoo/ObstacleAvoidance-v0:     # the RL Zoo's own key: the same as oa_ddpg_fixed
   n_timesteps: !!float 2e5
   policy: MlpPolicy
