@@ -96,6 +96,12 @@ METRICS = (
         "collision ends the episode",
         outcomes=("collision",), key="goal_progress",
     ),
+    Metric(
+        "progress_at_timeout", kind="mean", higher_is_better=True, percent=True,
+        description="the share of the start's distance to the goal closed when the step "
+        "limit ends the episode (near 100%: the robot parks next to its goal)",
+        outcomes=("timeout",), key="goal_progress",
+    ),
 )  # fmt: skip
 PAIRS = ("fixed", "random")
 OUTCOME_OF_CODE = (None, "success", "collision")

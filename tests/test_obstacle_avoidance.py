@@ -176,3 +176,14 @@ def test_how_far_an_episode_got_when_a_collision_ended_it():
     assert info["goal_progress"] < 0  # further from the goal than the start
     m = envs.metrics(ENV)
     assert m["time_to_collision"].outcomes == m["reach_at_collision"].outcomes == ("collision",)
+
+
+def test_how_far_an_episode_got_when_the_step_limit_ended_it():
+    env = hand_made((1.0, 3.0, 0.0), (4.0, 3.0), max_steps=10)  # 3 m to go, 10 steps
+    for _ in range(10):
+        *_, term, trunc, info = env.step(FULL)
+    assert trunc and not term and info["outcome"] == "timeout"
+    x, y = env.pose[0, :2]
+    assert info["goal_progress"] == pytest.approx(1 - np.hypot(4.0 - x, 3.0 - y) / 3.0)
+    assert 0 < info["goal_progress"] < 1
+    assert envs.metrics(ENV)["progress_at_timeout"].outcomes == ("timeout",)
