@@ -10,6 +10,7 @@ metrics:
 - time_to_collision
 - reach_at_collision
 - progress_at_collision
+- progress_at_timeout
 - success@100
 n_episodes: 500
 curves:
@@ -18,7 +19,7 @@ curves:
   window: 100
   title: 'Seed 004 Fig. 9: success rate during training, the paper''s dense reward (rolling 100 episodes)'
   rows: [oa_ddpg_fixed, oa_ddpg_random, oa_td3_fixed, oa_td3_random, oa_ppo_fixed, oa_ppo_random,
-    oa_ddpg_fixed_slow, oa_ddpg_fixed_goal100, oa_ddpg_fixed_long]
+    oa_ddpg_fixed_slow, oa_ddpg_fixed_goal100, oa_ddpg_fixed_long, oa_ddpg_fixed_two_rates]
 - y: success
   name: success_her
   window: 100
@@ -32,6 +33,26 @@ rows:
   experiment: oa_ddpg_fixed
   algo: ddpg
   agent: results/trained_agents/ddpg/oa_ddpg_fixed_1/oa_ddpg_fixed.zip
+  paper:
+    success@100: '> 0.5'
+- row: 'DDPG, the 15 fixed pairs: training seed 1'
+  experiment: oa_ddpg_fixed
+  algo: ddpg
+  agent: results/trained_agents/ddpg/oa_ddpg_fixed_2/oa_ddpg_fixed.zip
+  trajectories: 0
+- row: 'DDPG, the 15 fixed pairs: training seed 2'
+  experiment: oa_ddpg_fixed
+  algo: ddpg
+  agent: results/trained_agents/ddpg/oa_ddpg_fixed_3/oa_ddpg_fixed.zip
+  trajectories: 0
+- row: 'DDPG, the 15 fixed pairs: 3 training seeds'
+  experiment: oa_ddpg_fixed
+  algo: ddpg
+  agent: results/trained_agents/ddpg/oa_ddpg_fixed_1/oa_ddpg_fixed.zip
+  pool:
+  - DDPG, the 15 fixed pairs
+  - 'DDPG, the 15 fixed pairs: training seed 1'
+  - 'DDPG, the 15 fixed pairs: training seed 2'
   paper:
     success@100: '> 0.5'
 - row: TD3, the 15 fixed pairs
@@ -106,6 +127,32 @@ rows:
   - 'beyond: DDPG with r_goal 100 (arriving worth about what the approach pays), the 15 fixed pairs'
   - 'beyond: DDPG with r_goal 100 (arriving worth about what the approach pays), the 15 fixed pairs: training seed 1'
   - 'beyond: DDPG with r_goal 100 (arriving worth about what the approach pays), the 15 fixed pairs: training seed 2'
+  paper:
+    success@100: '> 0.5'
+- row: 'beyond: DDPG with its paper''s two rates (the actor 1e-4, the critic 1e-3), the 15 fixed pairs'
+  experiment: oa_ddpg_fixed_two_rates
+  algo: ddpg
+  agent: results/trained_agents/ddpg/oa_ddpg_fixed_two_rates_1/oa_ddpg_fixed_two_rates.zip
+  paper:
+    success@100: '> 0.5'
+- row: 'beyond: DDPG with its paper''s two rates (the actor 1e-4, the critic 1e-3), the 15 fixed pairs: training seed 1'
+  experiment: oa_ddpg_fixed_two_rates
+  algo: ddpg
+  agent: results/trained_agents/ddpg/oa_ddpg_fixed_two_rates_2/oa_ddpg_fixed_two_rates.zip
+  trajectories: 0
+- row: 'beyond: DDPG with its paper''s two rates (the actor 1e-4, the critic 1e-3), the 15 fixed pairs: training seed 2'
+  experiment: oa_ddpg_fixed_two_rates
+  algo: ddpg
+  agent: results/trained_agents/ddpg/oa_ddpg_fixed_two_rates_3/oa_ddpg_fixed_two_rates.zip
+  trajectories: 0
+- row: 'beyond: DDPG with its paper''s two rates (the actor 1e-4, the critic 1e-3), the 15 fixed pairs: 3 training seeds'
+  experiment: oa_ddpg_fixed_two_rates
+  algo: ddpg
+  agent: results/trained_agents/ddpg/oa_ddpg_fixed_two_rates_1/oa_ddpg_fixed_two_rates.zip
+  pool:
+  - 'beyond: DDPG with its paper''s two rates (the actor 1e-4, the critic 1e-3), the 15 fixed pairs'
+  - 'beyond: DDPG with its paper''s two rates (the actor 1e-4, the critic 1e-3), the 15 fixed pairs: training seed 1'
+  - 'beyond: DDPG with its paper''s two rates (the actor 1e-4, the critic 1e-3), the 15 fixed pairs: training seed 2'
   paper:
     success@100: '> 0.5'
 - row: 'beyond: DDPG with 5x the budget (1e6 steps), the 15 fixed pairs'
@@ -385,4 +432,16 @@ notes: 'Success@100 is success over the first 100 test episodes, as the seed cou
   agent-steps and twice the gradient steps per env step is the better row. make her-goals: its
   episodes get a median 3.11 m from their start and visit 79.1% of the free cells. One seed, so
   no claim compares it with SAC or TD3; the configured 5e5 row (oa_tqc_her_random_recipe_long)
-  stays untrained.'
+  stays untrained.
+
+  The rows of session 25 (issue 18). DDPG on the fixed pairs from 3 training seeds: oa_ddpg_fixed
+  from seeds 1 and 2 (1928 and 3097 s on loaded cores) succeeds in 25.4% and 5.2%, beside seed 0''s
+  44.2%, so 24.9% pooled: seed 0 was the lucky one, and plain DDPG does not meet the seed''s 50%
+  over seeds. One change on it, DDPG''s own two rates (Lillicrap et al. 2016: the actor 1e-4, the
+  critic 1e-3; oa_ddpg_fixed_two_rates, the critic''s rate given by qf_learning_rate,
+  experiments/algos/ddpg.py; 2930, 2488 and 1823 s): 12.0%, 24.4% and 16.4%, pooled
+  17.6%; the slower actor does not lift DDPG, and its failures are timeouts. progress_at_timeout
+  (new this session) says where those timeouts end: the share of the start''s distance to the goal
+  closed when the step limit ends the episode, near 100% when the robot parks next to its goal, the
+  failure the review found. r_goal 100 (oa_ddpg_fixed_goal100, 94.5% pooled) stays the row that lifts
+  DDPG.'

@@ -1,0 +1,10 @@
+algo: ddpg
+completed: true
+cpu: x86_64
+env: swarmzoo/ObstacleAvoidance-v0
+experiment: oa_ddpg_fixed_two_rates
+n_timesteps: 200000
+resumed_from: null
+seed: 1
+torch_threads: 1
+wall_time_s: 2487.6
