@@ -24,7 +24,8 @@
     - {algo: ddqn, exp: ct_ddqn_baseline}
     - {algo: ddqn, exp: ct_ddqn_horizon_baseline}
     - {algo: message_ddqn, exp: ct_msg_undirected_nonconvex}
-    - {algo: qrdqn, exp: ct_qrdqn_baseline_progress_cos, against: dqn ct_dqn_baseline}  # 50 quantiles
+    - {algo: qrdqn, exp: ct_qrdqn_baseline_progress_cos, params: ["upstream_loss:True"], label: upstream_loss}
+    - {algo: qrdqn, exp: ct_qrdqn_baseline_progress_cos, against: qrdqn upstream_loss}  # our loss
 - env: idrl_navigation_v0
   env_kwargs: {obstacle_size: "1-2"}
   peer: mpe2 simple_spread_v3 (N=3)

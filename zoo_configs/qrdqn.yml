@@ -1,5 +1,7 @@
-# sb3-contrib's QR-DQN (Dabney et al. 2018: 50 quantiles of the return per action) on seed
-# 002, beyond the paper (issue 18 welcomes a distributional DQN as a beyond row): the DQN
+# sb3-contrib's QR-DQN (Dabney et al. 2018: the return of each action as quantiles; 200 on Atari) on seed
+# 002, beyond the paper (issue 18 welcomes a distributional DQN as a beyond row), here with 25
+# quantiles (the loss compares every pair, so its cost grows with their square: at 50 one
+# gradient step took 3x as long as at 25; experiments/algos/qrdqn.py), and the DQN
 # recipe of zoo_configs/dqn.yml (8 env copies, batch 256, lr 1e-4 RMSprop, the target copied
 # every 1000 gradient steps, epsilon 1 -> 0.01 over 1.2M agent-steps, gamma 0.995) with the
 # env of ct_dqn_baseline_dueling_progress_cos (potential shaping of the paper's gamma, cos of
@@ -22,4 +24,4 @@ ct_qrdqn_baseline_progress_cos:
   exploration_fraction: 0.15
   exploration_initial_eps: 1.0
   exploration_final_eps: 0.01
-  policy_kwargs: "dict(net_arch=[64, 128], n_quantiles=50, optimizer_class=th.optim.RMSprop)"
+  policy_kwargs: "dict(net_arch=[64, 128], n_quantiles=25, optimizer_class=th.optim.RMSprop)"
