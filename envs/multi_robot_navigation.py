@@ -105,6 +105,10 @@ class NavigationParams:
         the thesis: a termination, worth nothing after it, so arriving within the limit is
         what pays; a policy must then be able to tell the time, as a recurrent one can from
         its episode start; Pardo et al. 2018, Time Limits in Reinforcement Learning).
+    :param observe_time: beyond the thesis, the share of the episode's steps left,
+        1 - steps / max_steps, appended to eq. 3.4's observation (Pardo et al. 2018's
+        time-awareness): with ``timeout="terminate"`` the step limit is part of the task,
+        and a policy without memory needs the clock for its observation to say where it is.
     :param random_starts: beyond the thesis, each robot starts anywhere free in the arena,
         heading anywhere, instead of at the map's start (a start curriculum's first stage:
         routes of every length to the same goals).
@@ -125,6 +129,7 @@ class NavigationParams:
     distance_reward: str = "per_step"
     heading_range: str = "0_2pi"
     timeout: str = "truncate"
+    observe_time: bool = False
     random_starts: bool = False
 
     def __post_init__(self) -> None:
@@ -167,8 +172,10 @@ class MultiRobotNavigationEnv(StudyParallelEnv):
 
     @classmethod
     def variants(cls) -> list[dict]:
-        """One constructor argument set per distinct setting (map), for conformance tests."""
-        return [{"map_name": m} for m in available_maps(ROBOTS)]
+        """One constructor argument set per distinct setting (map, and the clock's longer
+        observation), for conformance tests."""
+        clock = {"map_name": "fig6_1", "observe_time": True, "timeout": "terminate"}
+        return [{"map_name": m} for m in available_maps(ROBOTS)] + [clock]
 
     def setup(self) -> None:
         self.map = load_map(self.params.map_name)
@@ -202,11 +209,13 @@ class MultiRobotNavigationEnv(StudyParallelEnv):
 
     def _make_observation_space(self) -> gymnasium.spaces.Box:
         """Eq. 3.4's true bounds: lasers / l_max in [0, 1], the goal's unit vector in
-        [-1, 1], heading / 2 pi in [0, 1) (or [-0.5, 0.5) for ``heading_range="pm_pi"``)."""
+        [-1, 1], heading / 2 pi in [0, 1) (or [-0.5, 0.5) for ``heading_range="pm_pi"``);
+        then, with ``observe_time``, the share of steps left in [0, 1]."""
         n_laser = self.params.n_frames * self.params.n_beams
         heading = (-0.5, 0.5) if self.params.heading_range == "pm_pi" else (0.0, 1.0)
-        low = np.concatenate([np.zeros(n_laser), [-1.0, -1.0, heading[0]]])
-        high = np.concatenate([np.ones(n_laser), [1.0, 1.0, heading[1]]])
+        clock = ([0.0], [1.0]) if self.params.observe_time else ([], [])
+        low = np.concatenate([np.zeros(n_laser), [-1.0, -1.0, heading[0]], clock[0]])
+        high = np.concatenate([np.ones(n_laser), [1.0, 1.0, heading[1]], clock[1]])
         return gymnasium.spaces.Box(low.astype(np.float32), high.astype(np.float32))
 
     def observation_space(self, agent: str) -> gymnasium.spaces.Box:
@@ -380,7 +389,8 @@ class MultiRobotNavigationEnv(StudyParallelEnv):
         return self._observation_eq_3_4(self._idx, self._lasers)
 
     def _observation_eq_3_4(self, idx, lasers: np.ndarray | None = None) -> np.ndarray:
-        """Push ``lasers`` as the newest frame of robots ``idx`` (none at reset), then eq. 3.4."""
+        """Push ``lasers`` as the newest frame of robots ``idx`` (none at reset), then eq. 3.4
+        (and the clock, with ``observe_time``)."""
         frames = self.frames[idx]
         obs = observation_eq_3_4(
             frames, lasers if lasers is not None else frames[:, 0], lasers is not None,
@@ -389,6 +399,9 @@ class MultiRobotNavigationEnv(StudyParallelEnv):
         )  # fmt: skip
         if not isinstance(idx, slice):
             self.frames[idx] = frames
+        if self.params.observe_time:
+            left = np.float32(1.0 - self.steps / self.max_steps)
+            obs = np.concatenate([obs, np.full((len(obs), 1), left, dtype=np.float32)], axis=1)
         return obs
 
     # --- rendering ---------------------------------------------------------------------------

@@ -104,6 +104,27 @@ def test_timeout_rule_makes_the_step_limit_a_termination_and_changes_nothing_els
         make_env(map_name="fig6_1", timeout="stop")
 
 
+def test_the_clock_counts_the_steps_left_down_to_0_and_changes_nothing_else(make_env):
+    clocked, plain = (
+        make_env(map_name="fig6_1", max_steps=4, observe_time=True),
+        make_env(map_name="fig6_1", max_steps=4),
+    )
+    space = clocked.observation_space("circle_0")
+    assert space.shape == (4 * 16 + 4,) and (space.low[-1], space.high[-1]) == (0, 1)
+    obs, _ = clocked.reset(seed=5)
+    reference, _ = plain.reset(seed=5)
+    clocks = [obs["circle_0"][-1]]
+    while clocked.agents:
+        obs, rewards, *_ = clocked.step({a: 2 for a in clocked.agents})
+        reference, expected, *_ = plain.step({a: 2 for a in plain.agents})
+        assert rewards == expected
+        for agent, o in obs.items():
+            np.testing.assert_array_equal(o[:-1], reference[agent])
+            assert space.contains(o)
+        clocks.append(obs["circle_0"][-1])
+    assert clocks == [1.0, 0.75, 0.5, 0.25, 0.0]  # 4 steps: no robot is home before the limit
+
+
 def test_random_starts_cover_the_free_arena_and_are_seeded(make_env):
     env = make_env(map_name="difficult", random_starts=True)
     corners = make_env(map_name="difficult")
