@@ -7,7 +7,7 @@ import torch as th
 from sb3_contrib.common.utils import quantile_huber_loss as contrib_loss
 from sb3_contrib.qrdqn import qrdqn as contrib_qrdqn
 
-from experiments.algos.qrdqn import QRDQN, _contrib_loss, quantile_huber_loss
+from experiments.algos.qrdqn import CONTRIB_LOSS, QRDQN, _contrib_loss, quantile_huber_loss
 from experiments.registry import get_algo
 
 
@@ -44,7 +44,7 @@ def _learned(cls: type) -> list[th.Tensor]:
 def test_training_is_sb3_contribs_update_for_update_and_leaves_its_loss_in_place():
     ours, theirs = _learned(QRDQN), _learned(sb3_contrib.QRDQN)
     assert all(th.equal(a, b) for a, b in zip(ours, theirs, strict=True))
-    assert contrib_qrdqn.quantile_huber_loss is contrib_loss
+    assert contrib_qrdqn.quantile_huber_loss is contrib_loss is CONTRIB_LOSS
     assert get_algo("qrdqn") is QRDQN
 
 

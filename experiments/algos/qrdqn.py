@@ -18,6 +18,8 @@ import torch.nn.functional as F
 from sb3_contrib import QRDQN as ContribQRDQN
 from sb3_contrib.qrdqn import qrdqn as contrib_qrdqn
 
+CONTRIB_LOSS = contrib_qrdqn.quantile_huber_loss
+
 
 def quantile_huber_loss(current_quantiles: th.Tensor, target_quantiles: th.Tensor) -> th.Tensor:
     """sb3-contrib's loss with ``sum_over_quantiles=True`` and the quantile midpoints tau.
@@ -64,9 +66,8 @@ class QRDQN(ContribQRDQN):
     def train(self, gradient_steps: int, batch_size: int = 100) -> None:
         if self.upstream_loss:
             return super().train(gradient_steps, batch_size)
-        contrib_loss = contrib_qrdqn.quantile_huber_loss
         contrib_qrdqn.quantile_huber_loss = _contrib_loss
         try:
             super().train(gradient_steps, batch_size)
-        finally:
-            contrib_qrdqn.quantile_huber_loss = contrib_loss
+        finally:  # two models training in threads may each meet either loss: the same bits
+            contrib_qrdqn.quantile_huber_loss = CONTRIB_LOSS
