@@ -73,6 +73,34 @@ rows:
     failure: 0.0
   paper_std:
     team_reward: 158.1
+- row: '1q. baseline, QR-DQN (25 quantiles) + potential shaping + cos(goal angle) (beyond, issue 18)'
+  curve_label: 'QR-DQN, seed 0'
+  experiment: ct_qrdqn_baseline_progress_cos
+  algo: qrdqn
+  agent: results/trained_agents/qrdqn/ct_qrdqn_baseline_progress_cos_1/best_model.zip
+- row: '1q. baseline, QR-DQN (25 quantiles) + potential shaping + cos(goal angle) (beyond, issue 18): training seed 1'
+  curve_label: 'QR-DQN, seed 1'
+  experiment: ct_qrdqn_baseline_progress_cos
+  algo: qrdqn
+  agent: results/trained_agents/qrdqn/ct_qrdqn_baseline_progress_cos_2/best_model.zip
+- row: '1q. baseline, QR-DQN (25 quantiles) + potential shaping + cos(goal angle) (beyond, issue 18): training seed 2'
+  curve_label: 'QR-DQN, seed 2'
+  experiment: ct_qrdqn_baseline_progress_cos
+  algo: qrdqn
+  agent: results/trained_agents/qrdqn/ct_qrdqn_baseline_progress_cos_3/best_model.zip
+- row: '1q. baseline, QR-DQN (25 quantiles) + potential shaping + cos(goal angle) (beyond, issue 18): 3 training seeds'
+  experiment: ct_qrdqn_baseline_progress_cos
+  algo: qrdqn
+  agent: results/trained_agents/qrdqn/ct_qrdqn_baseline_progress_cos_1/best_model.zip
+  pool:
+  - '1q. baseline, QR-DQN (25 quantiles) + potential shaping + cos(goal angle) (beyond, issue 18)'
+  - '1q. baseline, QR-DQN (25 quantiles) + potential shaping + cos(goal angle) (beyond, issue 18): training seed 1'
+  - '1q. baseline, QR-DQN (25 quantiles) + potential shaping + cos(goal angle) (beyond, issue 18): training seed 2'
+  paper:
+    team_reward: -1787.7
+    failure: 0.0
+  paper_std:
+    team_reward: 158.1
 - row: '2. baseline, DDQN + recipe'
   curve_label: 'DDQN, seed 0'
   experiment: ct_ddqn_baseline_dueling_progress
@@ -410,6 +438,16 @@ claims:
   metric: failure
   a: '1c. baseline, DQN + recipe + cos(goal angle) (beyond, issue 15): 3 training seeds'
   b: '1. baseline, DQN + recipe: 3 training seeds'
+  holds_if: a better than b
+- claim: 'beyond the paper: the distributional QR-DQN brings a higher team reward than the dueling DQN, both with potential shaping and cos(goal angle) (3 training seeds against 3)'
+  metric: team_reward
+  a: '1q. baseline, QR-DQN (25 quantiles) + potential shaping + cos(goal angle) (beyond, issue 18): 3 training seeds'
+  b: '1c. baseline, DQN + recipe + cos(goal angle) (beyond, issue 15): 3 training seeds'
+  holds_if: a better than b
+- claim: 'beyond the paper: the distributional QR-DQN fails less than the dueling DQN, both with potential shaping and cos(goal angle) (3 training seeds against 3)'
+  metric: failure
+  a: '1q. baseline, QR-DQN (25 quantiles) + potential shaping + cos(goal angle) (beyond, issue 18): 3 training seeds'
+  b: '1c. baseline, DQN + recipe + cos(goal angle) (beyond, issue 15): 3 training seeds'
   holds_if: a better than b
 notes: >-
   Issue 15's recipe for the transport learners, found by diagnosis (zoo_configs/ddqn.yml

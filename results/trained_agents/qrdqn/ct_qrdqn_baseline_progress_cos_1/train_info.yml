@@ -1,0 +1,10 @@
+algo: qrdqn
+completed: true
+cpu: x86_64
+env: collective_transport_v0
+experiment: ct_qrdqn_baseline_progress_cos
+n_timesteps: 8000000
+resumed_from: null
+seed: 0
+torch_threads: 1
+wall_time_s: 6283.9
