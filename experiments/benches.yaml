@@ -15,6 +15,12 @@
   train:
     - {algo: ddpg, exp: oa_ddpg_fixed}
     - {algo: td3, exp: oa_td3_fixed}
+- env: swarmzoo/ObstacleAvoidanceGoal-v0
+  env_kwargs: {pairs: random}
+  peer: gymnasium LunarLanderContinuous-v3
+  train:
+    - {algo: tqc, exp: oa_tqc_her_random_recipe_300k, params: ["upstream_loss:True"], label: upstream_loss}
+    - {algo: tqc, exp: oa_tqc_her_random_recipe_300k, against: tqc upstream_loss}  # our loss
 - env: collective_transport_v0
   env_kwargs: {layout: nonconvex}
   peer: mpe2 simple_spread_v3 (N=3)

@@ -10,12 +10,13 @@ DDPG on a ``Discrete`` env is refused by name before anything is built
 from dataclasses import dataclass
 
 from gymnasium import spaces
-from sb3_contrib import TQC, MaskablePPO, RecurrentPPO
+from sb3_contrib import MaskablePPO, RecurrentPPO
 from stable_baselines3 import A2C, DQN, PPO, SAC, TD3
 
 from experiments.algos import ACTION_SPACES, ALGO_CLASSES
 from experiments.algos.ddpg import DDPG  # SB3's, with qf_learning_rate (the critic's rate)
 from experiments.algos.qrdqn import QRDQN  # sb3-contrib's, with a cheaper loss of equal bits
+from experiments.algos.tqc import TQC  # the same
 
 ANY_SPACE = (spaces.Space,)
 SB3_METHODS = ("learn", "predict", "save", "load")

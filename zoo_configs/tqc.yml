@@ -8,6 +8,9 @@
 # Cost, measured (a 3000-step profile on 2 loaded cores, five trainings at once): 96 ms a
 # gradient step (backward 38%, the quantile Huber loss 13%, HER's info deepcopy 6%), so the
 # 1e5 gradient steps of 2e5 agent-steps take hours here; untrained (SAC's peer row first).
+# Since session 27 `tqc` is sb3-contrib's TQC with our quantile loss of equal bits
+# (experiments/algos/quantile_loss.py): 100 gradient steps of oa_tqc_her_random_recipe_300k
+# took 62-77 ms a step against sb3-contrib's 81-110 ms, interleaved, beside two trainings.
 
 oa_tqc_her_fixed: &oa_tqc_her
   env: swarmzoo/ObstacleAvoidanceGoal-v0
