@@ -10,13 +10,19 @@ and ``train_info.yml`` (wall time, steps). ``-i`` resumes from a saved model
 (and its VecNormalize statistics). A run stopped early, by an interruption or by
 ``--max-wall-time``, also saves an off-policy learner's ``replay_buffer.pkl`` beside
 ``<exp>.zip`` (a completed one with ``--save-replay-buffer``, the RL Zoo's flag);
-``-i <run>/<exp>.zip -n <remaining>`` resumes it with that buffer.
+``-i <run>/<exp>.zip -n <remaining>`` resumes it with that buffer. SIGTERM (``kill``, the end
+of a session) interrupts a run as Ctrl-C does, and so does SIGINT where the shell ignores it
+(a background job of a script), so either leaves a run that ``-i`` resumes.
 """
 
 import argparse
 import platform
+import signal
 import sys
+import threading
 import time
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 
 import torch
@@ -178,13 +184,14 @@ def train(args: argparse.Namespace) -> Path:
         model.set_logger(configure(str(run_dir), ["csv", *(["stdout"] if args.verbose else [])]))
     start, stopped_by = time.time(), "an interruption"
     try:
-        model.learn(
-            n_timesteps,
-            callback=callbacks,
-            progress_bar=not args.no_progress,
-            tb_log_name=exp.name,
-            reset_num_timesteps=not args.trained_agent,
-        )
+        with interrupted_by_signals():
+            model.learn(
+                n_timesteps,
+                callback=callbacks,
+                progress_bar=not args.no_progress,
+                tb_log_name=exp.name,
+                reset_num_timesteps=not args.trained_agent,
+            )
         stopped_by = None
         if wall_clock is not None and wall_clock.reached:
             stopped_by = f"the wall-clock limit of {args.max_wall_time:g} s"
@@ -217,6 +224,27 @@ def train(args: argparse.Namespace) -> Path:
         venv.close()
         eval_env.close()
     return run_dir
+
+
+@contextmanager
+def interrupted_by_signals() -> Iterator[None]:
+    """Inside, SIGTERM and SIGINT raise ``KeyboardInterrupt`` (named by the signal), whatever
+    handler or ignore flag the process started with; the previous handlers come back after,
+    so a second signal during the save that follows acts as it did before. Python lets only
+    its main thread set handlers; elsewhere nothing changes."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def interrupt(signum: int, frame) -> None:
+        raise KeyboardInterrupt(signal.Signals(signum).name)
+
+    previous = {s: signal.signal(s, interrupt) for s in (signal.SIGTERM, signal.SIGINT)}
+    try:
+        yield
+    finally:
+        for signum, handler in previous.items():
+            signal.signal(signum, handler)
 
 
 def repo_relative(path: str | None) -> str | None:

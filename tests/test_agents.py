@@ -275,6 +275,36 @@ def test_a_run_past_its_wall_clock_limit_stops_and_keeps_its_replay_buffer(tmp_p
     assert (run / "ct_dqn_baseline.zip").is_file()
 
 
+def test_sigterm_stops_a_run_as_ctrl_c_does_and_it_is_saved_for_resuming(tmp_path, monkeypatch):
+    import os
+    import signal
+    import time
+
+    from stable_baselines3 import DQN
+
+    learn = DQN.learn
+
+    def learn_then_killed(self, *args, **kwargs):
+        learn(self, 64, reset_num_timesteps=True)  # a replay buffer worth keeping
+        os.kill(os.getpid(), signal.SIGTERM)
+        time.sleep(5)  # the handler raises before this ends
+        raise AssertionError("SIGTERM did not interrupt the run")
+
+    monkeypatch.setattr(DQN, "learn", learn_then_killed)
+    before = signal.getsignal(signal.SIGTERM)
+    dqn = ["--algo", "dqn", "--env", "ct_dqn_baseline", "--no-progress", "-v", "0", "-n", "9999",
+           "--eval-freq", "-1", "--save-freq", "-1", "-f", str(tmp_path)]  # fmt: skip
+    with pytest.raises(KeyboardInterrupt, match="SIGTERM"):
+        train.main(dqn)
+    assert signal.getsignal(signal.SIGTERM) is before
+    run = tmp_path / "dqn" / "ct_dqn_baseline_1"
+    info = yaml.safe_load((run / "train_info.yml").read_text())
+    assert info["completed"] is False and info["stopped_by"] == "KeyboardInterrupt: SIGTERM"
+    assert info["n_timesteps"] >= 64
+    assert (run / agents.REPLAY_BUFFER).is_file()
+    assert (run / "ct_dqn_baseline.zip").is_file()
+
+
 def test_a_completed_run_keeps_its_replay_buffer_only_when_asked(tmp_path):
     dqn = ["--algo", "dqn", "--env", "ct_dqn_baseline", "--no-progress", "-v", "0",
            "--eval-freq", "-1", "--save-freq", "-1", "-f", str(tmp_path), "-n", "64"]  # fmt: skip
