@@ -142,6 +142,8 @@ time-loss: $(STAMP)
 	  --model results/trained_agents/ppo/nav_circle3_fig6_1_tuned_2/nav_circle3_fig6_1_tuned.zip $(ARGS)
 	$(PY) -m experiments.analysis.time_loss --env nav_circle3_fig6_1_tuned_near \
 	  --model results/trained_agents/ppo/nav_circle3_fig6_1_tuned_near_1/nav_circle3_fig6_1_tuned_near.zip $(ARGS)
+	$(PY) -m experiments.analysis.time_loss --env nav_circle3_fig6_1_tuned_near_clock \
+	  --model results/trained_agents/ppo/nav_circle3_fig6_1_tuned_near_clock_1/nav_circle3_fig6_1_tuned_near_clock.zip $(ARGS)
 	$(PY) -m experiments.analysis.time_loss --env nav_car2_random_penalty \
 	  --model results/trained_agents/ppo/nav_car2_random_penalty_1/nav_car2_random_penalty.zip $(ARGS)
 	@for exp in nav_circle3_fig6_1_tuned_near_short nav_car2_random_short \

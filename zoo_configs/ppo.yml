@@ -117,13 +117,14 @@ nav_circle3_fig6_1_tuned_heading:  # Table 6.1's laser penalty and direction rew
 # (the env's timeout='terminate': arriving within the 126 steps is what pays) and the clock
 # observed (observe_time: the share of steps left, so the feed-forward policy's state stays
 # Markov; Pardo et al. 2018). The failures it aims at are timeouts of the robot whose path
-# crosses both others'. Trained from scratch for the 12.8M agent-steps of
-# nav_circle3_fig6_1_tuned_near's chain, with its weights (l_neg 0.2) from the start:
+# crosses both others'. Trained from scratch with nav_circle3_fig6_1_tuned_near's weights
+# (l_neg 0.2) for the thesis's budget, 9.8M agent-steps (first started for 12.8M and stopped
+# at 9.8M: seed 0 trained in three chunks resumed with -i, sessions 26-27):
 #   python -m experiments.train --algo ppo --env nav_circle3_fig6_1_tuned_near_clock -f logs --seed 0
 nav_circle3_fig6_1_tuned_near_clock:
   <<: *thesis_ppo
   env_kwargs: {<<: *tuned_near_weights, timeout: terminate, observe_time: true}
-  n_timesteps: !!float 1.28e7
+  n_timesteps: 9830400
 
 # Table 6.4, two more tries from nav_car2_random_penalty_1 (9M), 3M more each. With the
 # robot-robot penalty at 10, the cars that time out stand still 41% of their steps

@@ -51,6 +51,11 @@ rows:
     algo: ppo_lstm
     agent: results/trained_agents/ppo_lstm/nav_circle3_fig6_1_tuned_near_10m_timeout_lr1e4_2/nav_circle3_fig6_1_tuned_near_10m_timeout_lr1e4.zip
     paper: *table_6_2
+  - row: 'beyond: 3 circle robots, Fig. 6.1 map: PPO without memory, time-aware (the step limit a termination, the share of steps left observed), Optuna-tuned weights with l_neg 0.2, 9.8M agent-steps from scratch'
+    experiment: nav_circle3_fig6_1_tuned_near_clock
+    algo: ppo
+    agent: results/trained_agents/ppo/nav_circle3_fig6_1_tuned_near_clock_1/nav_circle3_fig6_1_tuned_near_clock.zip
+    paper: *table_6_2
   - row: '2 cars, random maps of Fig. 6.9: PPO without memory, Table 6.1 weights, 3M agent-steps'
     experiment: nav_car2_random
     algo: ppo
@@ -152,4 +157,22 @@ notes: >-
   and the cars that hit a wall are still those whose straight path crosses the other's, at full speed
   after 0.72 of their straight line (time_loss_nav_car2_random_9m_penalty_wall3.md): a larger price on
   the walls does not teach the crossing cars a way round at this budget. 60% is not met. One training
-  seed each: no claim.
+  seed each: no claim. Session 27 tried a time-aware policy without memory (Pardo et al. 2018): the step limit a
+  termination (the env's timeout='terminate', so that arriving within the 126 steps is part of the
+  return PPO maximises) and the share of the episode's steps left appended to eq. 3.4's observation
+  (observe_time, so that the feed-forward policy's state stays Markov), with the l_neg 0.2 weights and
+  the thesis's PPO settings from scratch for the thesis's budget of 9.8M agent-steps
+  (zoo_configs/ppo.yml's nav_circle3_fig6_1_tuned_near_clock, training seed 0, three chunks resumed
+  with -i: 0.64M in 7196 s beside three trainings, 6.66M in 6307 s beside the test suite and 2.53M in
+  1978 s; the first two chunks' records stayed in logs/, so the table counts the last chunk's time
+  only). It succeeds in 98.6% of the 1000 test episodes' robots, with timeouts 0.9% and robot-robot
+  collisions 0.5%: issue 18's 90% is met, where the feed-forward l_neg 0.2 row at 12.8M has 83.6% and
+  the best recurrent row 88.6%. Its checkpoints on the same 1000 test episodes (python -m
+  experiments.evaluate --algo ppo --env nav_circle3_fig6_1_tuned_near_clock --model <run>/<checkpoint>.zip
+  --n-episodes 1000): 86.9% at 3.6M agent-steps and 97.2% at 7.3M. By crossings
+  (results/tables/time_loss_nav_circle3_fig6_1_tuned_near_clock.md, 200 test episodes) the robots that
+  cross both others time out in 4.2% [2.0%, 8.6%], against 39.4% for the feed-forward row and 29.7%
+  for the best recurrent one. Both changes came at once, as they go together (a clock without the
+  limit in the return is noise, the limit without the clock is not Markov), so the row does not say
+  which of them does the work; and it has one training seed, so its comparison with the other rows is
+  not a claim (training seed 1 was started at the end of session 27).
