@@ -8,7 +8,7 @@ operations and the weight from three more, each tracked by autograd; on one CPU 
 loss took 45 ms of each QR-DQN gradient step, where a whole DQN step of seed 002 takes 6.4 ms.
 Here the Huber term is torch's fused ``huber_loss`` (one kernel each way) and the weight
 ``|tau - 1{u < 0}|`` one ``where`` outside the graph: 17 ms, the same loss and gradients to
-the last bit (``tests/test_qrdqn_loss.py``). Those times are of the loss alone, forward and
+the last bit (``tests/test_quantile_loss.py``). Those times are of the loss alone, forward and
 backward at 50 quantiles beside two trainings; ``make bench`` measures the training rate
 against sb3-contrib's loss (``upstream_loss=True``) in the same run.
 
