@@ -80,7 +80,8 @@ select-checkpoint: $(STAMP)
 	$(PY) -m experiments.select_checkpoint --algo $(ALGO) --env $(EXP) --run $(RUN) --last $(LAST) $(ARGS)
 
 # A shipped agent is its run folder without the checkpoints and replay buffer (kept small; best_model.zip,
-# EvalCallback's or select-checkpoint's, is kept); a run that
+# EvalCallback's or select-checkpoint's, is kept), with the records of the runs it was resumed from
+# (train_chain.yml, so that its training time sums in any clone); a run that
 # stopped early (train_info.yml: completed: false) is refused.
 ship: $(STAMP)
 	test -f $(RUN)/train_info.yml
@@ -88,7 +89,8 @@ ship: $(STAMP)
 	  echo "error: $(RUN) did not complete ($$(grep stopped_by $(RUN)/train_info.yml)); resume it with -i"; exit 1; fi
 	d=results/trained_agents/$$(basename $$(dirname $(RUN)))/$(or $(SHIP_AS),$$(basename $(RUN))); \
 	  mkdir -p $$d && cp -r $$(ls -d $(RUN)/* | grep -v -e rl_model_ -e replay_buffer) $$d/ && \
-	  $(PY) -m experiments.slim_agent --algo $$(basename $$(dirname $(RUN))) $$d/*.zip && echo "shipped $$d"
+	  $(PY) -m experiments.slim_agent --algo $$(basename $$(dirname $(RUN))) $$d/*.zip && \
+	  $(PY) -m experiments.train_records $(RUN) $$d && echo "shipped $$d"
 
 enjoy: $(STAMP)
 	$(PY) -m experiments.enjoy --algo $(ALGO) --env $(EXP) $(ARGS)

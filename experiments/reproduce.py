@@ -23,8 +23,6 @@ from contextlib import nullcontext
 from multiprocessing import get_context
 from pathlib import Path
 
-import yaml
-
 import envs
 from experiments import cli
 from experiments.agents import load_agent, write_text_atomic
@@ -35,26 +33,7 @@ from experiments.metrics import lookup, summarize
 from experiments.paths import ROOT
 from experiments.table_spec import RowSpec, TableSpec, check_spec, load_specs
 from experiments.table_writers import RowResult, table_csv, table_markdown
-
-
-def train_chain(agent: Path) -> dict:
-    """The agent's ``train_info.yml``, its wall time summed over every run it resumed from."""
-    info_path = agent.parent / "train_info.yml"
-    if not info_path.is_file():
-        return {}
-    info = yaml.safe_load(info_path.read_text())
-    total, seen, parent = info.get("wall_time_s", 0.0), {info_path}, info.get("resumed_from")
-    while parent:
-        earlier = (ROOT / parent).parent / "train_info.yml"
-        if earlier in seen:
-            break
-        if not earlier.is_file():  # e.g. a run killed before it wrote its record
-            return {**info, "total_wall_time_s": total, "unrecorded_parent": parent}
-        seen.add(earlier)
-        step = yaml.safe_load(earlier.read_text())
-        total += step.get("wall_time_s", 0.0)
-        parent = step.get("resumed_from")
-    return {**info, "total_wall_time_s": total}
+from experiments.train_records import train_chain
 
 
 def row_experiment(row: RowSpec, max_steps: int | None = None) -> Experiment:

@@ -20,8 +20,8 @@ from envs.core.metrics import Metric
 from experiments.agents import write_text_atomic
 from experiments.metrics import lookup
 from experiments.paths import ROOT
-from experiments.reproduce import train_chain
 from experiments.table_spec import BOUND, TableSpec, load_specs
+from experiments.train_records import train_chain
 
 MARKERS = {"results": ("<!-- results:begin -->", "<!-- results:end -->"),
            "bench": ("<!-- bench:begin -->", "<!-- bench:end -->")}  # fmt: skip

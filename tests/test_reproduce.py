@@ -6,7 +6,7 @@ import pytest
 import yaml
 
 import envs
-from experiments import reproduce, table_writers
+from experiments import reproduce, table_writers, train_records
 from experiments.metrics import lookup
 from experiments.paths import ROOT
 from experiments.table_spec import check_spec, load_specs, parse_spec
@@ -272,9 +272,33 @@ def test_train_chain_sums_wall_time_and_names_an_unrecorded_parent(tmp_path):
     (first / "train_info.yml").write_text("wall_time_s: 60.0\n")
     (second / "train_info.yml").write_text(f"wall_time_s: 30.0\nresumed_from: {first / 'm.zip'}\n")
     (third / "train_info.yml").write_text(f"wall_time_s: 10.0\nresumed_from: {second / 'm.zip'}\n")
-    info = reproduce.train_chain(third / "a.zip")
+    info = train_records.train_chain(third / "a.zip")
     assert info["total_wall_time_s"] == 100.0 and "unrecorded_parent" not in info
     (first / "train_info.yml").unlink()
-    info = reproduce.train_chain(third / "a.zip")
+    info = train_records.train_chain(third / "a.zip")
     assert info["total_wall_time_s"] == 40.0
     assert info["unrecorded_parent"] == str(first / "m.zip")
+
+
+def test_a_shipped_agent_keeps_its_earlier_runs_records_when_the_runs_are_gone(tmp_path):
+    runs = [tmp_path / "logs" / f"a_{k}" for k in (1, 2, 3)]
+    for k, d in enumerate(runs):
+        d.mkdir(parents=True)
+        parent = f"resumed_from: {runs[k - 1] / 'm.zip'}\n" if k else ""
+        (d / "train_info.yml").write_text(f"wall_time_s: {10.0 ** (2 - k)}\n{parent}")
+    shipped = tmp_path / "results" / "a_1"
+    shipped.mkdir(parents=True)
+    (shipped / "train_info.yml").write_text((runs[2] / "train_info.yml").read_text())
+    assert train_records.main([str(runs[2]), str(shipped)]) == 0
+    for d in runs:
+        (d / "train_info.yml").unlink()
+    info = train_records.train_chain(shipped / "m.zip")
+    assert info["total_wall_time_s"] == 111.0 and "unrecorded_parent" not in info
+    copies = yaml.safe_load((shipped / train_records.CHAIN_FILE).read_text())
+    assert set(copies) == {str(runs[0] / "m.zip"), str(runs[1] / "m.zip")}
+
+
+def test_shipping_records_refuses_a_folder_without_a_record(tmp_path, capsys):
+    with pytest.raises(SystemExit):
+        train_records.main([str(tmp_path), str(tmp_path / "dest")])
+    assert "has no train_info.yml" in capsys.readouterr().err

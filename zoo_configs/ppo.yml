@@ -144,6 +144,20 @@ nav_car2_random_progress:
   n_timesteps: !!float 3e6
   batch_size: 640
 
+# Issue 18, the time-aware recipe of nav_circle3_fig6_1_tuned_near_clock on the 2 cars, with
+# the robot-robot penalty of 10 of the best feed-forward car row (nav_car2_random_penalty).
+# Why: by crossings (300 test episodes), that row's cars whose straight path crosses the
+# other's succeed in 18.7% and time out in 32.3%, standing still where nothing forces them
+# to (a truncated timeout is bootstrapped, so standing is free); the cars that do not cross
+# succeed in 80.1%. From scratch, 6M agent-steps (nav_car2_random's budget), seed 0:
+#   python -m experiments.train --algo ppo --env nav_car2_random_penalty_clock -f logs --seed 0
+nav_car2_random_penalty_clock:
+  <<: *thesis_ppo
+  env_kwargs:
+    {map_name: car2_random, distance_reward: progress, c_agent: 10.0, timeout: terminate, observe_time: true}
+  n_timesteps: !!float 6e6
+  batch_size: 640
+
 nav_circle3_fig6_1_printed:       # Table 6.2 with eq. 4.5 as printed
   <<: *thesis_ppo
   env_kwargs: {map_name: fig6_1, distance_reward: per_step}

@@ -164,9 +164,8 @@ notes: >-
   the thesis's PPO settings from scratch for the thesis's budget of 9.8M agent-steps
   (zoo_configs/ppo.yml's nav_circle3_fig6_1_tuned_near_clock, training seed 0, three chunks resumed
   with -i: 0.64M in 7196 s beside three trainings, 6.66M in 6307 s beside the test suite and 2.53M in
-  1978 s; the first two chunks' records are in logs/, not shipped, so the time above sums the three
-  chunks where logs/ holds them, 258 min, and a fresh clone shows the last chunk's plus the
-  unrecorded rest). It succeeds in 98.6% of the 1000 test episodes' robots, with timeouts 0.9% and robot-robot
+  1978 s; the agent's folder keeps the first two chunks' records in train_chain.yml, so the time
+  above sums the three, 258 min, in any clone). It succeeds in 98.6% of the 1000 test episodes' robots, with timeouts 0.9% and robot-robot
   collisions 0.5%: issue 18's 90% is met, where the feed-forward l_neg 0.2 row at 12.8M has 83.6% and
   the best recurrent row 88.6%. Its checkpoints on the same 1000 test episodes (python -m
   experiments.evaluate --algo ppo --env nav_circle3_fig6_1_tuned_near_clock --model <run>/<checkpoint>.zip
