@@ -80,9 +80,12 @@ def test_measure_splits_timeouts_by_crossings():
         "goal": np.array([4.0, 5.0]),
     }
     result = time_loss.measure([{"robots": {"a": a, "b": b, "c": c}}], v_step=0.1)
-    shares = result["timeout_by_crossings"]
+    shares = {c: r["timeout"] for c, r in result["by_crossings"].items()}
     assert {c: (r["rate"], r["n_robots"]) for c, r in shares.items()} == {0: (0.0, 1), 1: (0.5, 2)}
     assert shares[1]["ci_low"] < 0.5 < shares[1]["ci_high"]
+    success = {c: r["success"]["rate"] for c, r in result["by_crossings"].items()}
+    assert success == {0: 1.0, 1: 0.5}
+    assert all(r["collision_world"]["rate"] == 0.0 for r in result["by_crossings"].values())
 
 
 def test_the_crossing_shares_interval_counts_an_episode_once():
@@ -92,11 +95,13 @@ def test_the_crossing_shares_interval_counts_an_episode_once():
         return {"robots": {k: {"outcome": outcome} for k in "ab"}}, np.array([1, 1])
 
     (e1, c1), (e2, c2) = episode("timeout"), episode("success")
-    together = time_loss.timeouts_by_crossings([e1, e2] * 5, [c1, c2] * 5)[1]
-    apart = time_loss.timeouts_by_crossings(
+    outcomes = ("success", "timeout")
+    together = time_loss.outcomes_by_crossings([e1, e2] * 5, [c1, c2] * 5, outcomes)[1]["timeout"]
+    apart = time_loss.outcomes_by_crossings(
         [{"robots": {"a": {"outcome": "timeout"}, "b": {"outcome": "success"}}}] * 10,
         [np.array([1, 1])] * 10,
-    )[1]
+        outcomes,
+    )[1]["timeout"]
     assert together["rate"] == apart["rate"] == 0.5 and together["n_robots"] == 20
     assert together["ci_high"] - together["ci_low"] > apart["ci_high"] - apart["ci_low"]
 
@@ -114,3 +119,4 @@ def test_cli_writes_its_table(tmp_path):
     text = (tmp_path / "tables" / "time_loss_nav_circle3_fig6_1.md").read_text()
     assert "| outcome | robots |" in text and "2 test episodes" in text
     assert "| crossings |" in text
+    assert "| crossings | robots | success | collision_world | collision_agent | timeout |" in text

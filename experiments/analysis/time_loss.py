@@ -14,9 +14,10 @@ their *slow* steps, in which the goal distance shrank by less than half of v_max
 with the distance to the nearest other robot in slow and in other steps (a robot that
 yields where paths cross is slow near another robot). Per outcome also the number of
 other robots whose straight start-goal segment crosses the robot's own (the crossings a
-goal assignment forces). Written to ``results/tables/time_loss_<experiment>.md``, with
-the first episodes that have a timeout drawn in
-``results/figures/time_loss_<experiment>.png``.
+goal assignment forces), and per crossing count the share of robots in each outcome (the
+cars that cross fail by collisions, the circles by timeouts). Written to
+``results/tables/time_loss_<experiment>.md``, with the first episodes that have a timeout
+drawn in ``results/figures/time_loss_<experiment>.png``.
 """
 
 import sys
@@ -26,6 +27,7 @@ import numpy as np
 
 import envs
 from envs.core.units import DT
+from envs.multi_robot_navigation import OUTCOMES
 from experiments import cli
 from experiments.agents import write_text_atomic
 from experiments.evaluate import run_episodes
@@ -102,28 +104,39 @@ def nearest_other(trajectories: list[np.ndarray], i: int) -> np.ndarray:
     return nearest
 
 
-def timeouts_by_crossings(episodes: list[dict], crossed: list[np.ndarray]) -> dict[int, dict]:
-    """Per crossing count, the share of its robots that time out (:func:`clustered_rate`: its
-    95% interval allows for robots of one episode agreeing).
+def outcomes_by_crossings(
+    episodes: list[dict], crossed: list[np.ndarray], outcomes: tuple[str, ...]
+) -> dict[int, dict[str, dict]]:
+    """Per crossing count, the share of its robots that end in each outcome
+    (:func:`clustered_rate`: its 95% interval allows for robots of one episode agreeing).
 
     :param episodes: played episodes, their ``robots`` in the order of ``crossed``'s rows.
     :param crossed: per episode, each robot's crossings (:func:`crossings`).
+    :param outcomes: the outcomes to count (the env's ``outcomes``).
+    :return: ``{crossings: {outcome: clustered_rate(...)}}``.
     """
     out = {}
     for count in sorted({int(c) for row in crossed for c in row}):
-        hits, robots = [], []
+        mine = []
         for episode, row in zip(episodes, crossed, strict=True):
-            outcomes = [info["outcome"] for info in episode["robots"].values()]
-            mine = [o for o, c in zip(outcomes, row, strict=True) if c == count]
-            if mine:
-                hits.append(sum(o == "timeout" for o in mine))
-                robots.append(len(mine))
-        out[count] = clustered_rate(np.array(hits), np.array(robots))
+            ends = [info["outcome"] for info in episode["robots"].values()]
+            here = [o for o, c in zip(ends, row, strict=True) if c == count]
+            if here:
+                mine.append(here)
+        robots = np.array([len(m) for m in mine])
+        out[count] = {
+            o: clustered_rate(np.array([m.count(o) for m in mine]), robots) for o in outcomes
+        }
     return out
 
 
-def measure(episodes: list[dict], v_step: float) -> dict:
-    """Per-outcome statistics and the timed-out robots' profile over played episodes."""
+def measure(episodes: list[dict], v_step: float, outcomes: tuple[str, ...] = OUTCOMES) -> dict:
+    """Per-outcome statistics and the timed-out robots' profile over played episodes.
+
+    :param episodes: played episodes with each robot's ``trajectory`` and ``goal``.
+    :param v_step: the longest step, v_max times the step time [m].
+    :param outcomes: the env's outcomes, counted per crossing count.
+    """
     by_outcome: dict[str, list[dict]] = {}
     ranks, profiles, near_slow, near_other, crossed_per_episode = [], [], [], [], []
     for episode in episodes:
@@ -148,7 +161,7 @@ def measure(episodes: list[dict], v_step: float) -> dict:
             near_other += nearest[~s["slow"]].tolist()
     length = min((len(p) for p in profiles), default=0)
     return {
-        "timeout_by_crossings": timeouts_by_crossings(episodes, crossed_per_episode),
+        "by_crossings": outcomes_by_crossings(episodes, crossed_per_episode, outcomes),
         "by_outcome": by_outcome,
         "ranks": np.bincount(ranks, minlength=len(episodes[0]["robots"]) + 1)[1:]
         if ranks
@@ -161,6 +174,8 @@ def measure(episodes: list[dict], v_step: float) -> dict:
 
 
 def report(result: dict, exp_name: str, agent: Path, n_episodes: int, v_step: float) -> str:
+    by_crossings = result["by_crossings"]
+    outcomes = tuple(next(iter(by_crossings.values())))
     shown = agent.relative_to(ROOT) if agent.is_relative_to(ROOT) else agent
     lines = [
         f"# Where the robots lose their time: `{exp_name}`",
@@ -188,10 +203,21 @@ def report(result: dict, exp_name: str, agent: Path, n_episodes: int, v_step: fl
         "the robot's own. Share of robots that time out, by their crossings: "
         + ", ".join(
             f"{c}: {r['rate']:.1%} of {r['n_robots']} [{r['ci_low']:.1%}, {r['ci_high']:.1%}]"
-            for c, r in sorted(result["timeout_by_crossings"].items())
+            for c, r in ((c, shares["timeout"]) for c, shares in sorted(by_crossings.items()))
         )
         + " (95% intervals clustered by episode; every agent plays the same test episodes).",
+        "",
+        "Every outcome by the robot's crossings (95% intervals clustered by episode):",
+        "",
+        "| crossings | robots | " + " | ".join(outcomes) + " |",
+        "|---|---|" + "---|" * len(outcomes),
     ]
+    for c, shares in sorted(by_crossings.items()):
+        cells = [
+            f"{shares[o]['rate']:.1%} [{shares[o]['ci_low']:.1%}, {shares[o]['ci_high']:.1%}]"
+            for o in outcomes
+        ]
+        lines.append(f"| {c} | {shares[outcomes[0]]['n_robots']} | " + " | ".join(cells) + " |")
     ranks = result["ranks"]
     if len(ranks):
         lines += [
@@ -226,7 +252,8 @@ def main(argv: list[str] | None = None) -> int:
         model, exp.env_id, exp.env_kwargs, args.n_episodes, args.seed,
         normalizer=normalizer, record_trajectories=True,
     )  # fmt: skip
-    text = report(measure(episodes, v_step), exp.name, agent, args.n_episodes, v_step)
+    outcomes = envs.env_class(exp.env_id).outcomes
+    text = report(measure(episodes, v_step, outcomes), exp.name, agent, args.n_episodes, v_step)
     write_text_atomic(Path(args.out) / "tables" / f"time_loss_{exp.name}.md", text)
     timed_out = [
         e for e in episodes if any(r["outcome"] == "timeout" for r in e["robots"].values())
@@ -234,7 +261,7 @@ def main(argv: list[str] | None = None) -> int:
     if timed_out:
         plot_trajectories(
             timed_out[:FIGURE_EPISODES],
-            envs.env_class(exp.env_id).outcomes,
+            outcomes,
             f"{exp.name}: the first test episodes with a timeout",
             Path(args.out) / "figures" / f"time_loss_{exp.name}.png",
         )
