@@ -95,9 +95,7 @@ def available_maps(robots: tuple[str, ...] | None = None) -> list[str]:
     names = sorted(p.stem for p in MAP_DIR.glob("*.yaml"))
     if robots is None:
         return names
-    return [
-        n for n in names if yaml.safe_load((MAP_DIR / f"{n}.yaml").read_text())["robot"] in robots
-    ]
+    return [n for n in names if load_map(n).robot in robots]
 
 
 def _rectangle(x0: float, y0: float, x1: float, y1: float) -> np.ndarray:
