@@ -148,6 +148,8 @@ time-loss: $(STAMP)
 	  --model results/trained_agents/ppo/nav_circle3_fig6_1_tuned_near_clock_1/nav_circle3_fig6_1_tuned_near_clock.zip $(ARGS)
 	$(PY) -m experiments.analysis.time_loss --env nav_car2_random_penalty \
 	  --model results/trained_agents/ppo/nav_car2_random_penalty_1/nav_car2_random_penalty.zip $(ARGS)
+	$(PY) -m experiments.analysis.time_loss --env nav_car2_random_penalty_clock \
+	  --model results/trained_agents/ppo/nav_car2_random_penalty_clock_1/nav_car2_random_penalty_clock.zip $(ARGS)
 	@for exp in nav_circle3_fig6_1_tuned_near_short nav_car2_random_short \
 	    nav_circle3_fig6_1_tuned_near_6m nav_car2_random_5m nav_car2_random_5m_penalty \
 	    nav_circle3_fig6_1_tuned_near_8m nav_circle3_fig6_1_tuned_near_8m_timeout \

@@ -151,6 +151,9 @@ nav_car2_random_progress:
 # to (a truncated timeout is bootstrapped, so standing is free); the cars that do not cross
 # succeed in 80.1%. From scratch, 6M agent-steps (nav_car2_random's budget), seed 0:
 #   python -m experiments.train --algo ppo --env nav_car2_random_penalty_clock -f logs --seed 0
+# Result (seed 0, 3267 s beside one other training): 39.7% of the 1000 test episodes' cars
+# succeed, timeouts 32.2%: below nav_car2_random at the same 6M (43.9%); the time-aware
+# cars still stand, now about 4 m from their goal (results/tables/time_loss_nav_car2_random_penalty_clock.md).
 nav_car2_random_penalty_clock:
   <<: *thesis_ppo
   env_kwargs:

@@ -56,6 +56,12 @@ rows:
     algo: ppo
     agent: results/trained_agents/ppo/nav_circle3_fig6_1_tuned_near_clock_1/nav_circle3_fig6_1_tuned_near_clock.zip
     paper: *table_6_2
+  - row: 'beyond: 3 circle robots, Fig. 6.1 map: PPO without memory, time-aware (the step limit a termination, the share of steps left observed), Optuna-tuned weights with l_neg 0.2, 9.8M agent-steps from scratch: training seed 1'
+    experiment: nav_circle3_fig6_1_tuned_near_clock
+    algo: ppo
+    agent: results/trained_agents/ppo/nav_circle3_fig6_1_tuned_near_clock_2/nav_circle3_fig6_1_tuned_near_clock.zip
+    trajectories: 0
+    paper: *table_6_2
   - row: '2 cars, random maps of Fig. 6.9: PPO without memory, Table 6.1 weights, 3M agent-steps'
     experiment: nav_car2_random
     algo: ppo
@@ -87,6 +93,11 @@ rows:
     experiment: nav_car2_random_9m_penalty_wall3
     algo: ppo_lstm
     agent: results/trained_agents/ppo_lstm/nav_car2_random_9m_penalty_wall3_1/nav_car2_random_9m_penalty_wall3.zip
+    paper: *table_6_4
+  - row: 'beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, time-aware (the step limit a termination, the share of steps left observed), robot-robot penalty 10, 6M agent-steps from scratch'
+    experiment: nav_car2_random_penalty_clock
+    algo: ppo
+    agent: results/trained_agents/ppo/nav_car2_random_penalty_clock_1/nav_car2_random_penalty_clock.zip
     paper: *table_6_4
 notes: >-
   Issue 18: every failure of the best feed-forward row is a timeout, and the robots that time out
@@ -175,4 +186,25 @@ notes: >-
   for the best recurrent one. Both changes came at once, as they go together (a clock without the
   limit in the return is noise, the limit without the clock is not Markov), so the row does not say
   which of them does the work; and it has one training seed, so its comparison with the other rows is
-  not a claim (training seed 1 was started at the end of session 27).
+  not a claim (training seed 1 was started at the end of session 27). Sessions 28-29 tried the same
+  time-aware recipe on the 2 cars, with the robot-robot penalty of 10 of the best feed-forward car
+  rows (zoo_configs/ppo.yml's nav_car2_random_penalty_clock: from scratch, 6M agent-steps, training
+  seed 0, 3267 s beside one other training; the last row). Why: by crossings (make time-loss) the
+  feed-forward penalty row's cars that do not cross the other's path succeed in 80.2%, those that
+  cross in 20.2%, failing by walls (43.4%) and timeouts (30.8%), and the timeouts stand still. It
+  succeeds in 39.7% of the 1000 test episodes' cars (timeouts 32.2%), below the feed-forward row
+  with Table 6.1's weights at the same 6M (43.9%): the clock did not take the cars' timeouts away.
+  By crossings (time_loss_nav_car2_random_penalty_clock.md) the cars that do not cross succeed in
+  65.3% and time out in 25.2%, and the cars that time out come within about 4.3 m of their goal in 80
+  steps and then stand (34.3% of their steps), the other car a median 8.0 m away. In the first episodes with a
+  timeout (results/figures/time_loss_nav_car2_random_penalty_clock.png) most of them pass 1-2.5 m
+  beside their goal, outside its tolerance of 1 m, and stop beyond it: with a turning radius of 5.5 m
+  (Table 3.3's wheelbase and steering limit) a second try is a loop longer than the steps left, and
+  the time-aware policy stands instead. 60% is not met; one
+  training seed, so no claim. The feed-forward cars that time out freeze under the deterministic
+  (argmax) action; sampled actions break the freeze but not the failure (python -m
+  experiments.evaluate ... --stochastic, 1000 test episodes): the penalty row of Table 6.4 48.5%
+  with its argmax actions (timeouts 21.4%) and 50.3% sampled (timeouts 3.8%, walls 36.7%), the
+  recurrent 7M penalty row 50.0% and 49.4% sampled, the time-aware car row 39.7% and 48.2%
+  sampled: a car that no longer stands hits a wall or the other car instead. The tables keep the
+  deterministic actions.
