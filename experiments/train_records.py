@@ -4,7 +4,7 @@ Each run writes ``train_info.yml`` beside its model (wall time, steps, seed, and
 resumed from with ``-i``). A run resumed in chunks points at earlier runs in ``logs/``, which a
 clone does not have; so ``make ship`` also copies the earlier runs' records into the shipped
 folder as :data:`CHAIN_FILE`, keyed by the model path each run was resumed from, and
-:func:`train_chain` reads them there when the run itself is gone.
+:func:`train_chain` reads them there first (the path may be gone, or hold a newer run).
 
     python -m experiments.train_records logs/ppo/<exp>_5 results/trained_agents/ppo/<exp>_1
 """
@@ -30,6 +30,9 @@ def _read(path: Path) -> dict:
 def earlier_records(run_dir: Path) -> dict[str, dict]:
     """The records of the runs ``run_dir`` resumed from, newest first, as far as they are found.
 
+    A shipped copy wins over the record now at that path: run folders are numbered anew in
+    a fresh ``logs/`` (``<exp>_1``, ``<exp>_2``, ...), so the path may hold another run.
+
     :param run_dir: a run's folder (or a shipped agent's), holding its ``train_info.yml``.
     :return: ``{model path as written in resumed_from: that run's train_info record}``.
     """
@@ -39,10 +42,10 @@ def earlier_records(run_dir: Path) -> dict[str, dict]:
     parent = _read(run_dir / INFO_FILE).get("resumed_from")
     while parent and parent not in records:
         on_disk = (ROOT / parent).parent / INFO_FILE
-        if on_disk.is_file():
-            records[parent] = _read(on_disk)
-        elif parent in copies:
+        if parent in copies:
             records[parent] = copies[parent]
+        elif on_disk.is_file():
+            records[parent] = _read(on_disk)
         else:
             break
         parent = records[parent].get("resumed_from")

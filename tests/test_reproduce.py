@@ -298,6 +298,21 @@ def test_a_shipped_agent_keeps_its_earlier_runs_records_when_the_runs_are_gone(t
     assert set(copies) == {str(runs[0] / "m.zip"), str(runs[1] / "m.zip")}
 
 
+def test_a_shipped_record_wins_over_a_newer_run_at_the_same_path(tmp_path):
+    """A fresh logs/ numbers its runs anew, so a resumed_from path may now hold another run."""
+    first, second = tmp_path / "logs" / "a_1", tmp_path / "logs" / "a_2"
+    for d in (first, second):
+        d.mkdir(parents=True)
+    (first / "train_info.yml").write_text("wall_time_s: 100.0\n")
+    (second / "train_info.yml").write_text(f"wall_time_s: 10.0\nresumed_from: {first / 'm.zip'}\n")
+    shipped = tmp_path / "results" / "a_1"
+    shipped.mkdir(parents=True)
+    (shipped / "train_info.yml").write_text((second / "train_info.yml").read_text())
+    assert train_records.main([str(second), str(shipped)]) == 0
+    (first / "train_info.yml").write_text("wall_time_s: 4000.0\nseed: 2\n")  # another run
+    assert train_records.train_chain(shipped / "m.zip")["total_wall_time_s"] == 110.0
+
+
 def test_shipping_records_refuses_a_folder_without_a_record(tmp_path, capsys):
     with pytest.raises(SystemExit):
         train_records.main([str(tmp_path), str(tmp_path / "dest")])

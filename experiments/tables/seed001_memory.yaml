@@ -62,6 +62,21 @@ rows:
     agent: results/trained_agents/ppo/nav_circle3_fig6_1_tuned_near_clock_2/nav_circle3_fig6_1_tuned_near_clock.zip
     trajectories: 0
     paper: *table_6_2
+  - row: 'beyond: 3 circle robots, Fig. 6.1 map: PPO without memory, time-aware (the step limit a termination, the share of steps left observed), Optuna-tuned weights with l_neg 0.2, 9.8M agent-steps from scratch: training seed 2'
+    experiment: nav_circle3_fig6_1_tuned_near_clock
+    algo: ppo
+    agent: results/trained_agents/ppo/nav_circle3_fig6_1_tuned_near_clock_3/nav_circle3_fig6_1_tuned_near_clock.zip
+    trajectories: 0
+    paper: *table_6_2
+  - row: 'beyond: 3 circle robots, Fig. 6.1 map: PPO without memory, time-aware (the step limit a termination, the share of steps left observed), Optuna-tuned weights with l_neg 0.2, 9.8M agent-steps from scratch: 3 training seeds'
+    experiment: nav_circle3_fig6_1_tuned_near_clock
+    algo: ppo
+    agent: results/trained_agents/ppo/nav_circle3_fig6_1_tuned_near_clock_1/nav_circle3_fig6_1_tuned_near_clock.zip
+    pool:
+    - 'beyond: 3 circle robots, Fig. 6.1 map: PPO without memory, time-aware (the step limit a termination, the share of steps left observed), Optuna-tuned weights with l_neg 0.2, 9.8M agent-steps from scratch'
+    - 'beyond: 3 circle robots, Fig. 6.1 map: PPO without memory, time-aware (the step limit a termination, the share of steps left observed), Optuna-tuned weights with l_neg 0.2, 9.8M agent-steps from scratch: training seed 1'
+    - 'beyond: 3 circle robots, Fig. 6.1 map: PPO without memory, time-aware (the step limit a termination, the share of steps left observed), Optuna-tuned weights with l_neg 0.2, 9.8M agent-steps from scratch: training seed 2'
+    paper: *table_6_2
   - row: '2 cars, random maps of Fig. 6.9: PPO without memory, Table 6.1 weights, 3M agent-steps'
     experiment: nav_car2_random
     algo: ppo
@@ -99,6 +114,11 @@ rows:
     algo: ppo
     agent: results/trained_agents/ppo/nav_car2_random_penalty_clock_1/nav_car2_random_penalty_clock.zip
     paper: *table_6_4
+claims:
+- claim: "issue 18's target: the time-aware 3 circle robots succeed in at least 90% (3 training seeds pooled)"
+  metric: success
+  a: 'beyond: 3 circle robots, Fig. 6.1 map: PPO without memory, time-aware (the step limit a termination, the share of steps left observed), Optuna-tuned weights with l_neg 0.2, 9.8M agent-steps from scratch: 3 training seeds'
+  holds_if: a >= 0.9
 notes: >-
   Issue 18: every failure of the best feed-forward row is a timeout, and the robots that time out
   are those whose straight path crosses the others' (make time-loss); a robot senses the others
@@ -177,7 +197,7 @@ notes: >-
   with -i: 0.64M in 7196 s beside three trainings, 6.66M in 6307 s beside the test suite and 2.53M in
   1978 s; the agent's folder keeps the first two chunks' records in train_chain.yml, so the time
   above sums the three, 258 min, in any clone). It succeeds in 98.6% of the 1000 test episodes' robots, with timeouts 0.9% and robot-robot
-  collisions 0.5%: issue 18's 90% is met, where the feed-forward l_neg 0.2 row at 12.8M has 83.6% and
+  collisions 0.5%: on this training seed issue 18's 90% is met, where the feed-forward l_neg 0.2 row at 12.8M has 83.6% and
   the best recurrent row 88.6%. Its checkpoints on the same 1000 test episodes (python -m
   experiments.evaluate --algo ppo --env nav_circle3_fig6_1_tuned_near_clock --model <run>/<checkpoint>.zip
   --n-episodes 1000): 86.9% at 3.6M agent-steps and 97.2% at 7.3M. By crossings
@@ -185,8 +205,17 @@ notes: >-
   cross both others time out in 4.2% [2.0%, 8.6%], against 39.4% for the feed-forward row and 29.7%
   for the best recurrent one. Both changes came at once, as they go together (a clock without the
   limit in the return is noise, the limit without the clock is not Markov), so the row does not say
-  which of them does the work; and it has one training seed, so its comparison with the other rows is
-  not a claim (training seed 1 was started at the end of session 27). Sessions 28-29 tried the same
+  which of them does the work. Training seeds 1 and 2 (sessions 28-29, the same config from scratch,
+  each in one run: 4181 and 4209 s beside one other training) succeed in 87.7% [86.4%, 88.8%] and
+  89.6% [88.5%, 90.7%]: seed 0's 98.6% is the best of three, the three pooled give 92.0% (range
+  87.7%-98.6%), and the claim that the pooled row meets issue 18's 90% holds, on the mean of three
+  seeds of which two fall short of it. Seed 1 at 7.5M and 9.0M agent-steps has 86.9% and 88.2%,
+  seed 2 at 6.0M and 7.5M 87.0% and 88.1% (the same 1000 test episodes): they level off near 88%
+  where seed 0 rose to 97.2% by 7.3M. By crossings (python -m experiments.analysis.time_loss --env
+  nav_circle3_fig6_1_tuned_near_clock --model <seed 1's shipped agent> --out <folder>, 200 test
+  episodes) seed 1's robots that cross both others time out in 36.4%, as the
+  feed-forward row's (39.4%), against seed 0's 4.2%: what seed 0 learnt for the robots that cross
+  both others, seeds 1 and 2 did not, at this budget. Sessions 28-29 tried the same
   time-aware recipe on the 2 cars, with the robot-robot penalty of 10 of the best feed-forward car
   rows (zoo_configs/ppo.yml's nav_car2_random_penalty_clock: from scratch, 6M agent-steps, training
   seed 0, 3267 s beside one other training; the last row). Why: by crossings (make time-loss) the

@@ -1,0 +1,10 @@
+algo: ppo
+completed: true
+cpu: x86_64
+env: multi_robot_navigation_v0
+experiment: nav_circle3_fig6_1_tuned_near_clock
+n_timesteps: 9830400
+resumed_from: null
+seed: 2
+torch_threads: 1
+wall_time_s: 4208.8
