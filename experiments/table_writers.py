@@ -108,8 +108,23 @@ def verdict(paper, summary: dict, higher_is_better: bool) -> str:
     return "better" if better else "worse"
 
 
-def _training_line(res: RowResult) -> str:
-    ti = res.train_info
+def leaves(res: RowResult) -> list[RowResult]:
+    """The evaluated rows under a row: itself, or a pool's parts (pools of pools too)."""
+    return [leaf for part in res.parts for leaf in leaves(part)] if res.parts else [res]
+
+
+def _training_lines(res: RowResult) -> list[str]:
+    """How the row's agent was trained; for a pool, each pooled agent's own record."""
+    if not res.parts:
+        return [line] if (line := _training_line(res.train_info)) else []
+    lines = ["Each pooled agent's training:", ""]
+    for leaf in leaves(res):
+        record = _training_line(leaf.train_info) or "no training record."
+        lines.append(f"- `{leaf.spec.agent}`: {record}")
+    return [*lines, ""]
+
+
+def _training_line(ti: dict) -> str:
     if not ti:
         return ""
     minutes = ti.get("total_wall_time_s", ti.get("wall_time_s", 0.0)) / 60
@@ -193,13 +208,13 @@ def table_markdown(spec: TableSpec, results: list[RowResult]) -> str:
             "",
             f"## {res.spec.row}",
             "",
-            f"Agent `{res.spec.agent}` ({res.spec.algo}, experiment "
+            ("The pooled rows' agents" if res.parts else f"Agent `{res.spec.agent}`")
+            + f" ({res.spec.algo}, experiment "
             f"`{res.spec.experiment}` on `{res.exp.env_id}`"
             + "".join(f", {k}={v!r}" for k, v in res.spec.env_kwargs.items())
             + f"), {episodes}.",
         ]
-        if line := _training_line(res):
-            lines.append(line)
+        lines += _training_lines(res)
         if res.parts:
             per_part = []
             for name in spec.metrics:

@@ -317,3 +317,23 @@ def test_shipping_records_refuses_a_folder_without_a_record(tmp_path, capsys):
     with pytest.raises(SystemExit):
         train_records.main([str(tmp_path), str(tmp_path / "dest")])
     assert "has no train_info.yml" in capsys.readouterr().err
+
+
+def test_a_pooled_rows_training_lists_every_pooled_agents_own_record():
+    spec = next(s for s in load_specs() if any(r.pool for r in s.rows))
+    row = next(r for r in spec.rows if not r.pool)
+    info = {"n_timesteps": 100, "wall_time_s": 120.0, "torch_threads": 1}
+    parts = [
+        RowResult(dataclasses.replace(row, agent=f"a{seed}.zip"), None, {}, 1,
+                  {**info, "seed": seed}, [])
+        for seed in (0, 1, 2)
+    ]  # fmt: skip
+    inner = RowResult(row, None, {}, 2, parts[0].train_info, [], parts[:2])
+    pooled = RowResult(row, None, {}, 3, parts[0].train_info, [], [inner, parts[2]])
+    lines = table_writers._training_lines(pooled)
+    listed = [line for line in lines if line.startswith("- ")]
+    assert [line.split("`")[1] for line in listed] == ["a0.zip", "a1.zip", "a2.zip"]
+    assert [line.endswith(f"seed {s}.") for s, line in enumerate(listed)] == [True] * 3
+    assert table_writers._training_lines(parts[1]) == [
+        table_writers._training_line(parts[1].train_info)
+    ]
