@@ -109,6 +109,12 @@ class NavigationParams:
         1 - steps / max_steps, appended to eq. 3.4's observation (Pardo et al. 2018's
         time-awareness): with ``timeout="terminate"`` the step limit is part of the task,
         and a policy without memory needs the clock for its observation to say where it is.
+    :param observe_index: beyond the thesis, the robot's one-hot index appended last (after
+        the clock, if any): one shared policy can then act differently for each robot, so
+        two robots facing each other symmetrically need not swerve alike (what SuperSuit's
+        ``agent_indicator_v0`` adds as a wrapper; an env argument here, so that training,
+        every evaluation path and the analyses see the same observation; Terry et al. 2020,
+        Revisiting Parameter Sharing in Multi-Agent Deep RL).
     :param random_starts: beyond the thesis, each robot starts anywhere free in the arena,
         heading anywhere, instead of at the map's start (a start curriculum's first stage:
         routes of every length to the same goals).
@@ -130,6 +136,7 @@ class NavigationParams:
     heading_range: str = "0_2pi"
     timeout: str = "truncate"
     observe_time: bool = False
+    observe_index: bool = False
     random_starts: bool = False
 
     def __post_init__(self) -> None:
@@ -172,10 +179,11 @@ class MultiRobotNavigationEnv(StudyParallelEnv):
 
     @classmethod
     def variants(cls) -> list[dict]:
-        """One constructor argument set per distinct setting (map, and the clock's longer
-        observation), for conformance tests."""
+        """One constructor argument set per distinct setting (map, and the longer
+        observations of the clock and the index), for conformance tests."""
         clock = {"map_name": "fig6_1", "observe_time": True, "timeout": "terminate"}
-        return [{"map_name": m} for m in available_maps(ROBOTS)] + [clock]
+        index = {"map_name": "car2_random", "observe_index": True}
+        return [{"map_name": m} for m in available_maps(ROBOTS)] + [clock, index]
 
     def setup(self) -> None:
         self.map = load_map(self.params.map_name)
@@ -210,12 +218,16 @@ class MultiRobotNavigationEnv(StudyParallelEnv):
     def _make_observation_space(self) -> gymnasium.spaces.Box:
         """Eq. 3.4's true bounds: lasers / l_max in [0, 1], the goal's unit vector in
         [-1, 1], heading / 2 pi in [0, 1) (or [-0.5, 0.5) for ``heading_range="pm_pi"``);
-        then, with ``observe_time``, the share of steps left in [0, 1]."""
+        then, with ``observe_time``, the share of steps left in [0, 1], and with
+        ``observe_index`` the robot's one-hot index."""
         n_laser = self.params.n_frames * self.params.n_beams
         heading = (-0.5, 0.5) if self.params.heading_range == "pm_pi" else (0.0, 1.0)
         clock = ([0.0], [1.0]) if self.params.observe_time else ([], [])
-        low = np.concatenate([np.zeros(n_laser), [-1.0, -1.0, heading[0]], clock[0]])
-        high = np.concatenate([np.ones(n_laser), [1.0, 1.0, heading[1]], clock[1]])
+        index = self.map.n_robots if self.params.observe_index else 0
+        low = np.concatenate(
+            [np.zeros(n_laser), [-1.0, -1.0, heading[0]], clock[0], np.zeros(index)]
+        )
+        high = np.concatenate([np.ones(n_laser), [1.0, 1.0, heading[1]], clock[1], np.ones(index)])
         return gymnasium.spaces.Box(low.astype(np.float32), high.astype(np.float32))
 
     def observation_space(self, agent: str) -> gymnasium.spaces.Box:
@@ -390,7 +402,7 @@ class MultiRobotNavigationEnv(StudyParallelEnv):
 
     def _observation_eq_3_4(self, idx, lasers: np.ndarray | None = None) -> np.ndarray:
         """Push ``lasers`` as the newest frame of robots ``idx`` (none at reset), then eq. 3.4
-        (and the clock, with ``observe_time``)."""
+        (and the clock, with ``observe_time``; the index, with ``observe_index``)."""
         frames = self.frames[idx]
         obs = observation_eq_3_4(
             frames, lasers if lasers is not None else frames[:, 0], lasers is not None,
@@ -402,6 +414,9 @@ class MultiRobotNavigationEnv(StudyParallelEnv):
         if self.params.observe_time:
             left = np.float32(1.0 - self.steps / self.max_steps)
             obs = np.concatenate([obs, np.full((len(obs), 1), left, dtype=np.float32)], axis=1)
+        if self.params.observe_index:
+            one_hot = np.eye(self.map.n_robots, dtype=np.float32)[idx]
+            obs = np.concatenate([obs, one_hot], axis=1)
         return obs
 
     # --- rendering ---------------------------------------------------------------------------

@@ -125,6 +125,34 @@ def test_the_clock_counts_the_steps_left_down_to_0_and_changes_nothing_else(make
     assert clocks == [1.0, 0.75, 0.5, 0.25, 0.0]  # 4 steps: no robot is home before the limit
 
 
+def test_the_index_is_each_robots_one_hot_and_changes_nothing_else(make_env):
+    indexed, plain = (
+        make_env(map_name="car2_random", max_steps=30, observe_index=True),
+        make_env(map_name="car2_random", max_steps=30),
+    )
+    space = indexed.observation_space("car_0")
+    assert space.shape == (4 * 16 + 3 + 2,)
+    # car_1 starts at its goal and stops at the first step; car_0 drives on alone
+    options = {"poses": [[4.0, 5.0, 0.0], [19.6, 13.0, 0.0]], "goals": [[20.0, 5.0], [20.0, 13.0]]}
+    obs, _ = indexed.reset(seed=3, options=options)
+    reference, _ = plain.reset(seed=3, options=options)
+    ended_alone = False
+    while True:
+        for k, agent in enumerate(indexed.possible_agents):
+            if agent in obs:
+                assert space.contains(obs[agent])
+                np.testing.assert_array_equal(obs[agent][-2:], np.eye(2)[k])
+                np.testing.assert_array_equal(obs[agent][:-2], reference[agent])
+        if not indexed.agents:
+            break
+        actions = dict.fromkeys(indexed.agents, 1)
+        obs, rewards, *_ = indexed.step(actions)
+        reference, expected, *_ = plain.step(actions)
+        assert rewards == expected
+        ended_alone |= len(indexed.agents) == 1
+    assert ended_alone  # the one-hot rows follow the live robots once one has stopped
+
+
 def test_random_starts_cover_the_free_arena_and_are_seeded(make_env):
     env = make_env(map_name="difficult", random_starts=True)
     corners = make_env(map_name="difficult")

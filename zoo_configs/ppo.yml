@@ -161,6 +161,19 @@ nav_car2_random_penalty_clock:
   n_timesteps: !!float 6e6
   batch_size: 640
 
+# Issue 18, the 2 cars with their index observed (observe_index): by crossings (make
+# time-loss), the cars whose straight path crosses the other's succeed in 20% and hit a wall
+# in 43% (nav_car2_random_penalty; 80% success without a crossing). The two cars run one
+# shared policy and see each other alike, so both swerve; with its one-hot index a car can
+# learn a rule such as "car_1 yields". One change against nav_car2_random (Table 6.1
+# weights, 6M agent-steps, 43.85%): the index. From scratch, seed 0:
+#   python -m experiments.train --algo ppo --env nav_car2_random_index -f logs --seed 0
+nav_car2_random_index:
+  <<: *thesis_ppo
+  env_kwargs: {map_name: car2_random, distance_reward: progress, observe_index: true}
+  n_timesteps: !!float 6e6
+  batch_size: 640
+
 nav_circle3_fig6_1_printed:       # Table 6.2 with eq. 4.5 as printed
   <<: *thesis_ppo
   env_kwargs: {map_name: fig6_1, distance_reward: per_step}
