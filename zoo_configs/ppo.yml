@@ -138,6 +138,12 @@ nav_car2_random_clearance:
   n_timesteps: !!float 3e6
   batch_size: 640
 
+# A longer budget for this row (issue 18), resumed from its 12M agent with the same settings:
+#   python -m experiments.train --algo ppo --env nav_car2_random_progress -f logs --seed 0 -n 6000000 -i results/trained_agents/ppo/nav_car2_random_progress_1/nav_car2_random_progress.zip --save-freq 1000000
+# stopped at 15M (about 2000 s beside one other training). Success on 200 test episodes
+# (python -m experiments.evaluate ... --n-episodes 200), the checkpoints: 12M (shipped) 51.75%,
+# 13M 45.5%, 14M 52.25%, 15M 46.5%. It wanders within the 200 episodes' interval (about
+# +-6%) and does not climb; not shipped.
 nav_car2_random_progress:
   <<: *thesis_ppo
   env_kwargs: {map_name: car2_random, distance_reward: progress, c_agent: 10.0, r_dist_max: 2.0}
