@@ -8,6 +8,7 @@ import zipfile
 from pathlib import Path
 
 import yaml
+from stable_baselines3.common.save_util import load_from_zip_file
 from stable_baselines3.common.vec_env import VecNormalize
 
 from experiments.registry import get_algo
@@ -105,6 +106,23 @@ def load_model(algo: str, path: Path, **kwargs):
         raise ValueError(
             f"{path} is not a loadable {algo} model ({type(exc).__name__}: {exc})"
         ) from None
+
+
+def saved_spaces(path: Path) -> dict:
+    """The ``observation_space`` and ``action_space`` a model was saved with, read from its
+    zip by SB3's ``load_from_zip_file`` without building the model (SB3's ``load`` of a
+    model with ``HerReplayBuffer`` asserts an env, whose spaces are what is being checked).
+
+    :param path: the model's ``.zip``.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(f"no trained agent at {path}")
+    try:
+        data, _, _ = load_from_zip_file(path, device="cpu")
+    except (zipfile.BadZipFile, KeyError, ValueError, RuntimeError, EOFError, OSError) as exc:
+        raise ValueError(f"{path} is not a loadable model ({type(exc).__name__}: {exc})") from None
+    return {name: (data or {}).get(name) for name in ("observation_space", "action_space")}
 
 
 def normalizer_path(model_path: Path) -> Path:

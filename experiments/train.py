@@ -39,6 +39,7 @@ from experiments.agents import (
     save_model_atomic,
     save_normalizer_atomic,
     save_replay_buffer_atomic,
+    saved_spaces,
     write_yaml_atomic,
 )
 from experiments.callbacks import StopTrainingOnWallTime
@@ -90,10 +91,10 @@ def _resume(args, exp, venv, tb_log):
     change its learning rate, say, but not its ``policy_kwargs``); spaces that differ only in
     bounds are accepted (the saved bounds are replaced by the env's, so a model survives a
     tightened Box)."""
-    saved = load_model(args.algo, Path(args.trained_agent))
+    saved = saved_spaces(Path(args.trained_agent))
     custom = {}
     for name in ("observation_space", "action_space"):
-        old, new = getattr(saved, name, None), getattr(venv, name)
+        old, new = saved[name], getattr(venv, name)
         if getattr(old, "shape", None) == getattr(new, "shape", None) and type(old) is type(new):
             custom[name] = new
     model = load_model(

@@ -322,3 +322,22 @@ def test_a_negative_wall_clock_limit_is_refused(capsys):
 
     with pytest.raises(ValueError, match="max_seconds"):
         StopTrainingOnWallTime(0)
+
+
+def test_a_her_run_resumes_with_its_replay_buffer(tmp_path, capsys):
+    # SB3's load of a HerReplayBuffer model asserts an env; -i must still read its spaces
+    sac = ["--algo", "sac", "--env", "oa_sac_her_fixed", "--no-progress", "-v", "0",
+           "--eval-freq", "-1", "--save-freq", "-1", "-f", str(tmp_path)]  # fmt: skip
+    assert train.main([*sac, "-n", "200", "--save-replay-buffer"]) == 0
+    run = tmp_path / "sac" / "oa_sac_her_fixed_1"
+    assert train.main([*sac, "-n", "100", "-i", str(run / "oa_sac_her_fixed.zip")]) == 0
+    assert "resumed with the replay buffer" in capsys.readouterr().out
+    info = yaml.safe_load((tmp_path / "sac" / "oa_sac_her_fixed_2" / "train_info.yml").read_text())
+    assert info["completed"] is True and info["n_timesteps"] >= 300
+
+
+def test_the_spaces_of_a_corrupt_model_are_a_clear_error(tmp_path):
+    bad = tmp_path / "bad.zip"
+    bad.write_bytes(b"not a zip")
+    with pytest.raises(ValueError, match="bad.zip is not a loadable model"):
+        agents.saved_spaces(bad)
