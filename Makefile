@@ -136,7 +136,8 @@ visibility: $(STAMP)
 
 # Where the robots lose their time (speed, detours, crossings, who yields), for the
 # 9.8M Optuna-weights agent, the best three-circle agent (its laser penalty at Table
-# 6.1's), the two cars with the robot-robot penalty, and the recurrent (ppo_lstm) agents
+# 6.1's), the two cars (Table 6.1's weights, the robot-robot penalty, the clock, each
+# car's index), and the recurrent (ppo_lstm) agents
 # of seed001_memory: results/tables/time_loss_<exp>.md
 time-loss: $(STAMP)
 	$(PY) -m experiments.analysis.time_loss --env nav_circle3_fig6_1_tuned \
@@ -150,6 +151,10 @@ time-loss: $(STAMP)
 	  --model results/trained_agents/ppo/nav_car2_random_penalty_1/nav_car2_random_penalty.zip $(ARGS)
 	$(PY) -m experiments.analysis.time_loss --env nav_car2_random_penalty_clock \
 	  --model results/trained_agents/ppo/nav_car2_random_penalty_clock_1/nav_car2_random_penalty_clock.zip $(ARGS)
+	$(PY) -m experiments.analysis.time_loss --env nav_car2_random \
+	  --model results/trained_agents/ppo/nav_car2_random_2/nav_car2_random.zip $(ARGS)
+	$(PY) -m experiments.analysis.time_loss --env nav_car2_random_index \
+	  --model results/trained_agents/ppo/nav_car2_random_index_1/nav_car2_random_index.zip $(ARGS)
 	@for exp in nav_circle3_fig6_1_tuned_near_short nav_car2_random_short \
 	    nav_circle3_fig6_1_tuned_near_6m nav_car2_random_5m nav_car2_random_5m_penalty \
 	    nav_circle3_fig6_1_tuned_near_8m nav_circle3_fig6_1_tuned_near_8m_timeout \

@@ -174,6 +174,10 @@ nav_car2_random_penalty_clock:
 # learn a rule such as "car_1 yields". One change against nav_car2_random (Table 6.1
 # weights, 6M agent-steps, 43.85%): the index. From scratch, seed 0:
 #   python -m experiments.train --algo ppo --env nav_car2_random_index -f logs --seed 0
+# Result (training seeds 0 and 1, 2988 s and 2831 s beside one other training): 45.0% and
+# 39.8% of the 1000 test episodes' cars succeed, pooled 42.4%, against 43.9% without the
+# index: sooner (3M: 37.0% and 42.3% of 200 test episodes against 26.0%) but no higher; the
+# crossing cars still hit each other (67.7%, make time-loss). seed001_memory's last rows.
 nav_car2_random_index:
   <<: *thesis_ppo
   env_kwargs: {map_name: car2_random, distance_reward: progress, observe_index: true}

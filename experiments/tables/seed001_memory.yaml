@@ -114,11 +114,38 @@ rows:
     algo: ppo
     agent: results/trained_agents/ppo/nav_car2_random_penalty_clock_1/nav_car2_random_penalty_clock.zip
     paper: *table_6_4
+  - row: "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, Table 6.1 weights, 6M agent-steps from scratch"
+    experiment: nav_car2_random_index
+    algo: ppo
+    agent: results/trained_agents/ppo/nav_car2_random_index_1/nav_car2_random_index.zip
+    paper: *table_6_4
+  - row: "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, Table 6.1 weights, 6M agent-steps from scratch: training seed 1"
+    experiment: nav_car2_random_index
+    algo: ppo
+    agent: results/trained_agents/ppo/nav_car2_random_index_2/nav_car2_random_index.zip
+    paper: *table_6_4
+  - row: "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, Table 6.1 weights, 6M agent-steps from scratch: 2 training seeds"
+    experiment: nav_car2_random_index
+    algo: ppo
+    agent: results/trained_agents/ppo/nav_car2_random_index_1/nav_car2_random_index.zip
+    paper: *table_6_4
+    pool:
+    - "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, Table 6.1 weights, 6M agent-steps from scratch"
+    - "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, Table 6.1 weights, 6M agent-steps from scratch: training seed 1"
 claims:
 - claim: "issue 18's target: the time-aware 3 circle robots succeed in at least 90% (3 training seeds pooled)"
   metric: success
   a: 'beyond: 3 circle robots, Fig. 6.1 map: PPO without memory, time-aware (the step limit a termination, the share of steps left observed), Optuna-tuned weights with l_neg 0.2, 9.8M agent-steps from scratch: 3 training seeds'
   holds_if: a >= 0.9
+- claim: "beyond: the cars' index raises their success over the same PPO without it at 6M agent-steps (the index from 2 training seeds, without it from 1)"
+  metric: success
+  a: "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, Table 6.1 weights, 6M agent-steps from scratch: 2 training seeds"
+  b: '2 cars, random maps of Fig. 6.9: PPO without memory, Table 6.1 weights, 6M agent-steps (the first row of Table 6.4)'
+  holds_if: a better than b
+- claim: "issue 18's target: the 2 cars with their index succeed in at least 60% (2 training seeds pooled)"
+  metric: success
+  a: "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, Table 6.1 weights, 6M agent-steps from scratch: 2 training seeds"
+  holds_if: a >= 0.6
 notes: >-
   Issue 18: every failure of the best feed-forward row is a timeout, and the robots that time out
   are those whose straight path crosses the others' (make time-loss); a robot senses the others
@@ -236,4 +263,21 @@ notes: >-
   with its argmax actions (timeouts 21.4%) and 50.3% sampled (timeouts 3.8%, walls 36.7%), the
   recurrent 7M penalty row 50.0% and 49.4% sampled, the time-aware car row 39.7% and 48.2%
   sampled: a car that no longer stands hits a wall or the other car instead. The tables keep the
-  deterministic actions.
+  deterministic actions. Session 30 gave each car its one-hot index (observe_index; the
+  last three rows): the two cars run one shared policy and see each other alike, so a car whose path
+  crosses the other's has no way to know which of them should yield; with its index a car can learn
+  a rule such as "car_1 yields" (what SuperSuit's agent_indicator_v0 adds; Terry et al. 2020). One
+  change against the Table 6.1 row at 6M agent-steps: the index (zoo_configs/ppo.yml's
+  nav_car2_random_index, from scratch, training seeds 0 and 1, 2988 s and 2831 s beside one other
+  training). It learns sooner: on the first 200 test episodes seed 0 succeeds in 37.0% at 3M
+  agent-steps and seed 1 in 42.3%, the row without the index (nav_car2_random_1, 3M) in 26.0%. At 6M
+  it is where the row without it is: 45.0% and 39.8% on the 1000 test episodes, pooled 42.4%, against
+  43.9%; the claim that the index raises success does not hold. The policy does read its index:
+  with the two cars' indices swapped, 124 of the 400 cars of the first 200 test episodes end
+  otherwise and success falls from 183 to 136 cars (a probe outside the Makefile, session 30's note).
+  But it did not learn to yield. By crossings (make time-loss:
+  results/tables/time_loss_nav_car2_random_index.md against time_loss_nav_car2_random.md, 200 test
+  episodes) the cars that cross the other's path succeed in 12.1% with the index and 10.1% without,
+  and hit the other car in 67.7% and 58.6%: Table 6.1's robot-robot penalty of 1.5 is small beside
+  the progress reward, so neither car has reason to give way; the index with the penalty of 10 is the
+  next try. 60% is not met.
