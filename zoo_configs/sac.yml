@@ -52,11 +52,11 @@ oa_sac_her_fixed_g98:
 # 100), and the recipe's 5e5 agent-steps on random pairs.
 # Result (seed 0, 8674 s beside other trainings): 97.8% of the random pairs (collisions 1.0%)
 # and 100% of the fixed ones, 500 test episodes each (results/tables/seed004_obstacle_avoidance.md).
-# Training seed 1 (--seed 1), stopped at 267,656 of the 5e5 agent-steps (3647 s beside one
-# other training) to give its core to the car rows: 82.8% of 500 random pairs (collisions
-# 0.6%, timeouts 16.6%; python -m experiments.evaluate --algo sac --env
-# oa_sac_her_random_recipe_long --model <run>/oa_sac_her_random_recipe_long.zip --n-episodes 500).
-# Not shipped: seeds 1 and 2 of the full budget are still to train.
+# Training seed 1 (--seed 1) in two chunks: stopped at 267,656 agent-steps (3647 s beside one
+# other training; 82.8% of 500 random pairs there), then resumed with -i and its replay buffer
+# for the rest (2824 s): 92.0% of the random pairs and 91.6% of the fixed ones, 500 test
+# episodes each; seeds 0 and 1 pooled meet both HER targets (seed004_obstacle_avoidance's
+# claims). Seed 2 is untrained.
 oa_sac_her_random_recipe_long:
   <<: *oa_sac_her
   env_kwargs: {pairs: random, c_collision: 150.0}

@@ -296,6 +296,32 @@ rows:
   agent: results/trained_agents/sac/oa_sac_her_random_recipe_long_1/oa_sac_her_random_recipe_long.zip
   env_kwargs: {pairs: fixed}
   trajectories: 0
+- row: 'beyond: SAC + HER (goal variant), random pairs, issue 18''s three findings together (the TD3 recipe''s, 5e5 agent-steps): training seed 1'
+  experiment: oa_sac_her_random_recipe_long
+  algo: sac
+  agent: results/trained_agents/sac/oa_sac_her_random_recipe_long_2/oa_sac_her_random_recipe_long.zip
+  trajectories: 0
+- row: 'beyond: the three-findings SAC + HER at 5e5 agent-steps (trained on random pairs) on the 15 fixed pairs: training seed 1'
+  experiment: oa_sac_her_random_recipe_long
+  algo: sac
+  agent: results/trained_agents/sac/oa_sac_her_random_recipe_long_2/oa_sac_her_random_recipe_long.zip
+  env_kwargs: {pairs: fixed}
+  trajectories: 0
+- row: 'beyond: SAC + HER (goal variant), random pairs, issue 18''s three findings together (the TD3 recipe''s, 5e5 agent-steps): 2 training seeds'
+  experiment: oa_sac_her_random_recipe_long
+  algo: sac
+  agent: results/trained_agents/sac/oa_sac_her_random_recipe_long_1/oa_sac_her_random_recipe_long.zip
+  pool:
+  - 'beyond: SAC + HER (goal variant), random pairs, issue 18''s three findings together (the TD3 recipe''s, 5e5 agent-steps)'
+  - 'beyond: SAC + HER (goal variant), random pairs, issue 18''s three findings together (the TD3 recipe''s, 5e5 agent-steps): training seed 1'
+- row: 'beyond: the three-findings SAC + HER at 5e5 agent-steps (trained on random pairs) on the 15 fixed pairs: 2 training seeds'
+  experiment: oa_sac_her_random_recipe_long
+  algo: sac
+  agent: results/trained_agents/sac/oa_sac_her_random_recipe_long_1/oa_sac_her_random_recipe_long.zip
+  env_kwargs: {pairs: fixed}
+  pool:
+  - 'beyond: the three-findings SAC + HER at 5e5 agent-steps (trained on random pairs) on the 15 fixed pairs'
+  - 'beyond: the three-findings SAC + HER at 5e5 agent-steps (trained on random pairs) on the 15 fixed pairs: training seed 1'
 - row: 'beyond: TQC + HER (goal variant), random pairs, issue 18''s three findings together (3e5 agent-steps, one gradient step per 4)'
   experiment: oa_tqc_her_random_recipe_300k
   algo: tqc
@@ -313,6 +339,14 @@ rows:
   agent: results/trained_agents/td3/oa_td3_her_fixed_terminal_1/oa_td3_her_fixed_terminal.zip
   trajectories: 0
 claims:
+- claim: 'issue 18''s target: a HER row succeeds in at least 90% of the random pairs (SAC with the three findings at 5e5 agent-steps, 2 training seeds)'
+  metric: success
+  a: 'beyond: SAC + HER (goal variant), random pairs, issue 18''s three findings together (the TD3 recipe''s, 5e5 agent-steps): 2 training seeds'
+  holds_if: a >= 0.9
+- claim: 'issue 18''s target: a HER row succeeds in at least 80% of the fixed pairs (SAC with the three findings at 5e5 agent-steps, trained on random pairs, 2 training seeds)'
+  metric: success
+  a: 'beyond: the three-findings SAC + HER at 5e5 agent-steps (trained on random pairs) on the 15 fixed pairs: 2 training seeds'
+  holds_if: a >= 0.8
 - claim: 'DDPG succeeds in more than half of its episodes (the seed''s Results, Figs. 8-9; ours with r_goal 100, 3 training seeds)'
   metric: success
   a: 'beyond: DDPG with r_goal 100 (arriving worth about what the approach pays), the 15 fixed pairs: 3 training seeds'
@@ -418,7 +452,10 @@ notes: 'Success@100 is success over the first 100 test episodes, as the seed cou
   other trainings) succeeds in 97.8% of the random pairs (collisions 1.0%, timeouts 1.2%) and,
   trained on random pairs, in 100% of the fixed ones: on its one training seed SAC meets both HER
   targets, where TD3''s recipe meets them only pooled over 3 seeds. One seed, so no claim compares
-  the two; seeds 1 and 2 are untrained. make her-goals: its episodes get a median 3.52 m from their
+  the two. Training seed 1 (session 30; two chunks, 268k agent-steps in 3647 s and the rest resumed
+  with -i and its replay buffer in 2824 s, beside one other training each; a HER model could not be
+  resumed before that session) succeeds in 92.0% of the random pairs and 91.6% of the fixed ones:
+  pooled over the two seeds SAC meets both HER targets (the claims above); seed 2 is untrained. make her-goals: its episodes get a median 3.52 m from their
   start and visit 77.4% of the free cells, as the TD3 recipe''s (3.48 m, 79.7%).
 
   The rows of session 23 (issue 18). TQC + HER with the same three findings
