@@ -214,6 +214,7 @@ class MultiRobotNavigationEnv(StudyParallelEnv):
         self._live_array = np.zeros(0, dtype=np.int64)
         self.paths: list[list[np.ndarray]] = [[] for _ in range(n)]
         self.world.set_obstacles(self.map.obstacles, self.map.circles)
+        self._one_hot = np.eye(n, dtype=np.float32)  # observe_index's rows, one per robot
 
     def _make_observation_space(self) -> gymnasium.spaces.Box:
         """Eq. 3.4's true bounds: lasers / l_max in [0, 1], the goal's unit vector in
@@ -415,8 +416,7 @@ class MultiRobotNavigationEnv(StudyParallelEnv):
             left = np.float32(1.0 - self.steps / self.max_steps)
             obs = np.concatenate([obs, np.full((len(obs), 1), left, dtype=np.float32)], axis=1)
         if self.params.observe_index:
-            one_hot = np.eye(self.map.n_robots, dtype=np.float32)[idx]
-            obs = np.concatenate([obs, one_hot], axis=1)
+            obs = np.concatenate([obs, self._one_hot[idx]], axis=1)
         return obs
 
     # --- rendering ---------------------------------------------------------------------------
