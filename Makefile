@@ -11,7 +11,7 @@ TRIALS ?= 40
 FOLDER ?= logs
 ARGS ?=
 
-.PHONY: help venv test test-all test-rllib maddpg-check lint format train train-table ship enjoy reproduce-table select-checkpoint visibility time-loss passages her-goals transport-diagnosis coverage-diagnosis gifs bench tune clean
+.PHONY: help venv test test-all test-rllib maddpg-check lint format train train-table ship enjoy reproduce-table select-checkpoint visibility index-swap time-loss passages her-goals transport-diagnosis coverage-diagnosis gifs bench tune clean
 
 help:
 	@echo "make test              run the test suite (fast; slow training checks: make test-all)"
@@ -24,6 +24,7 @@ help:
 	@echo "make gifs              a GIF of every shipped agent (results/figures/<exp>.gif)"
 	@echo "make bench             env and training speed, written to results/bench.json"
 	@echo "make visibility        do the two cars see each other? (beam hits, by distance)"
+	@echo "make index-swap        does the car policy that observes its index act on it? (indices shifted)"
 	@echo "make time-loss         where the navigation robots lose their time (three circles, two cars)"
 	@echo "make passages          why the robots of the difficult map do not go round (routes, returns, beams)"
 	@echo "make her-goals         how much of seed 004's arena the HER agents' episodes reach"
@@ -101,6 +102,7 @@ reproduce-table: $(STAMP)
 	@start=$$(date +%s); log=$$(mktemp); \
 	( $(PY) -m experiments.analysis.maddpg_check && \
 	  $(MAKE) -s visibility ARGS="--n-episodes 100" && \
+	  $(MAKE) -s index-swap ARGS= && \
 	  $(MAKE) -s time-loss ARGS= && \
 	  $(MAKE) -s passages ARGS= && \
 	  $(MAKE) -s her-goals ARGS= && \
@@ -133,6 +135,12 @@ her-goals: $(STAMP)
 visibility: $(STAMP)
 	$(PY) -m experiments.analysis.visibility --env nav_car2_random \
 	  --model results/trained_agents/ppo/nav_car2_random_2/nav_car2_random.zip $(ARGS)
+
+# Does a car policy that observes its one-hot index act on it? The test episodes as given and
+# with each car handed the other's index (results/tables/index_swap_<exp>.md)
+index-swap: $(STAMP)
+	$(PY) -m experiments.analysis.index_swap --env nav_car2_random_index \
+	  --model results/trained_agents/ppo/nav_car2_random_index_1/nav_car2_random_index.zip $(ARGS)
 
 # Where the robots lose their time (speed, detours, crossings, who yields), for the
 # 9.8M Optuna-weights agent, the best three-circle agent (its laser penalty at Table

@@ -184,6 +184,16 @@ nav_car2_random_index:
   n_timesteps: !!float 6e6
   batch_size: 640
 
+# The index with the robot-robot penalty of the best car rows (c_agent 10): with Table 6.1's
+# 1.5 neither car has reason to give way, so the index taught no yielding. One change
+# against nav_car2_random_index (6M agent-steps from scratch): the penalty. Seed 0:
+#   python -m experiments.train --algo ppo --env nav_car2_random_index_penalty -f logs --seed 0
+nav_car2_random_index_penalty:
+  <<: *thesis_ppo
+  env_kwargs: {map_name: car2_random, distance_reward: progress, observe_index: true, c_agent: 10.0}
+  n_timesteps: !!float 6e6
+  batch_size: 640
+
 nav_circle3_fig6_1_printed:       # Table 6.2 with eq. 4.5 as printed
   <<: *thesis_ppo
   env_kwargs: {map_name: fig6_1, distance_reward: per_step}

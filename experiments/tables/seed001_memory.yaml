@@ -274,7 +274,8 @@ notes: >-
   it is where the row without it is: 45.0% and 39.8% on the 1000 test episodes, pooled 42.4%, against
   43.9%; the claim that the index raises success does not hold. The policy does read its index:
   with the two cars' indices swapped, 124 of the 400 cars of the first 200 test episodes end
-  otherwise and success falls from 183 to 136 cars (a probe outside the Makefile, session 30's note).
+  otherwise and success falls from 183 to 136 cars (make index-swap,
+  results/tables/index_swap_nav_car2_random_index.md).
   But it did not learn to yield. By crossings (make time-loss:
   results/tables/time_loss_nav_car2_random_index.md against time_loss_nav_car2_random.md, 200 test
   episodes) the cars that cross the other's path succeed in 12.1% with the index and 10.1% without,
