@@ -12,7 +12,8 @@ and ``train_info.yml`` (wall time, steps). ``-i`` resumes from a saved model
 ``<exp>.zip`` (a completed one with ``--save-replay-buffer``, the RL Zoo's flag);
 ``-i <run>/<exp>.zip -n <remaining>`` resumes it with that buffer. SIGTERM (``kill``, the end
 of a session) interrupts a run as Ctrl-C does, and so does SIGINT where the shell ignores it
-(a background job of a script), so either leaves a run that ``-i`` resumes.
+(a background job of a script), so either leaves a run that ``-i`` resumes. ``--surgery -i``
+starts from a saved agent that observed fewer entries (:mod:`experiments.surgery`).
 """
 
 import argparse
@@ -46,6 +47,7 @@ from experiments.callbacks import StopTrainingOnWallTime
 from experiments.config import ConfigError, get_experiment, with_overrides
 from experiments.paths import ROOT
 from experiments.registry import get_algo
+from experiments.surgery import transplant
 from experiments.vectorize import make_vec_env
 
 EVAL_SEED_OFFSET = 10_000
@@ -61,6 +63,11 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
     p.add_argument("-f", "--folder", "--log-folder", default="logs", help="where runs are written")
     p.add_argument("-tb", "--tensorboard-log", default="", help="TensorBoard log dir")
     p.add_argument("-i", "--trained-agent", default="", help="model .zip to continue training")
+    p.add_argument(
+        "--surgery", action="store_true",
+        help="with -i: the saved agent observed fewer entries (appended since); start from its "
+        "weights, the new entries' at zero, with a fresh optimizer (experiments/surgery.py)",
+    )  # fmt: skip
     p.add_argument("--save-freq", type=int, default=200_000, help="checkpoint every N steps")
     p.add_argument(
         "--eval-freq", type=int, default=100_000, help="evaluate every N steps, -1 never"
@@ -82,6 +89,8 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
     cli.check_positive(p, args, "eval_episodes", "num_threads")
     if args.max_wall_time < 0:
         p.error("--max-wall-time must be 0 (no limit) or positive")
+    if args.surgery and not args.trained_agent:
+        p.error("--surgery needs -i, the saved agent to start from")
     return args
 
 
@@ -124,6 +133,8 @@ def train(args: argparse.Namespace) -> Path:
     n_timesteps = exp.n_timesteps if args.n_timesteps < 0 else args.n_timesteps
     if args.trained_agent and not Path(args.trained_agent).is_file():
         raise FileNotFoundError(f"no trained agent at {args.trained_agent}")
+    if args.surgery and exp.normalize is not None:
+        raise ConfigError(f"{exp.name} normalises its observations: --surgery cannot widen them")
     run_dir = make_run_dir(Path(args.folder), args.algo, exp.name)
     params_dir = run_dir / exp.name
     write_yaml_atomic(params_dir / "config.yml", {**exp.raw, "n_timesteps": n_timesteps})
@@ -168,7 +179,7 @@ def train(args: argparse.Namespace) -> Path:
         wall_clock = StopTrainingOnWallTime(args.max_wall_time)
         callbacks.append(wall_clock)
     tb_log = args.tensorboard_log or None
-    if args.trained_agent:
+    if args.trained_agent and not args.surgery:
         model = _resume(args, exp, venv, tb_log)
         model.set_random_seed(args.seed)
     else:
@@ -181,6 +192,8 @@ def train(args: argparse.Namespace) -> Path:
             device="cpu",
             **exp.algo_kwargs,
         )
+        if args.surgery:
+            transplant(model, Path(args.trained_agent))
     if not tb_log and hasattr(model, "set_logger"):  # SB3 CSV logger: <run>/progress.csv
         model.set_logger(configure(str(run_dir), ["csv", *(["stdout"] if args.verbose else [])]))
     start, stopped_by = time.time(), "an interruption"
@@ -218,6 +231,7 @@ def train(args: argparse.Namespace) -> Path:
                 "torch_threads": args.num_threads,
                 "cpu": platform.processor() or platform.machine(),
                 "resumed_from": repo_relative(args.trained_agent),
+                **({"surgery": True} if args.surgery else {}),
                 "completed": stopped_by is None,
                 **({"stopped_by": stopped_by} if stopped_by else {}),
             },

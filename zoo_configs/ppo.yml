@@ -194,6 +194,18 @@ nav_car2_random_index_penalty:
   n_timesteps: !!float 6e6
   batch_size: 640
 
+# The index given to the best car agent (nav_car2_random_progress_1, 12M agent-steps, 51.2%)
+# by surgery (experiments/surgery.py: the index's weights start at zero, so it starts as that
+# agent drives), its weights kept, 3M agent-steps more. One change against continuing that
+# agent as it was (12M -> 15M: 51.75 / 45.5 / 52.25 / 46.5% at 12-15M, 200 test episodes):
+#   python -m experiments.train --algo ppo --env nav_car2_random_index_best -f logs --seed 0 --surgery -i results/trained_agents/ppo/nav_car2_random_progress_1/nav_car2_random_progress.zip
+nav_car2_random_index_best:
+  <<: *thesis_ppo
+  env_kwargs:
+    {map_name: car2_random, distance_reward: progress, c_agent: 10.0, r_dist_max: 2.0, observe_index: true}
+  n_timesteps: !!float 3e6
+  batch_size: 640
+
 nav_circle3_fig6_1_printed:       # Table 6.2 with eq. 4.5 as printed
   <<: *thesis_ppo
   env_kwargs: {map_name: fig6_1, distance_reward: per_step}
