@@ -139,8 +139,10 @@ visibility: $(STAMP)
 # Does a car policy that observes its one-hot index act on it? The test episodes as given and
 # with each car handed the other's index (results/tables/index_swap_<exp>.md)
 index-swap: $(STAMP)
-	$(PY) -m experiments.analysis.index_swap --env nav_car2_random_index \
-	  --model results/trained_agents/ppo/nav_car2_random_index_1/nav_car2_random_index.zip $(ARGS)
+	@for exp in nav_car2_random_index nav_car2_random_index_penalty nav_car2_random_index_best; do \
+	  $(PY) -m experiments.analysis.index_swap --env $$exp \
+	    --model results/trained_agents/ppo/$${exp}_1/$$exp.zip $(ARGS) > /dev/null || exit 1; \
+	  echo "wrote results/tables/index_swap_$$exp.md"; done
 
 # Where the robots lose their time (speed, detours, crossings, who yields), for the
 # 9.8M Optuna-weights agent, the best three-circle agent (its laser penalty at Table
@@ -163,6 +165,8 @@ time-loss: $(STAMP)
 	  --model results/trained_agents/ppo/nav_car2_random_2/nav_car2_random.zip $(ARGS)
 	$(PY) -m experiments.analysis.time_loss --env nav_car2_random_index \
 	  --model results/trained_agents/ppo/nav_car2_random_index_1/nav_car2_random_index.zip $(ARGS)
+	$(PY) -m experiments.analysis.time_loss --env nav_car2_random_index_penalty \
+	  --model results/trained_agents/ppo/nav_car2_random_index_penalty_1/nav_car2_random_index_penalty.zip $(ARGS)
 	@for exp in nav_circle3_fig6_1_tuned_near_short nav_car2_random_short \
 	    nav_circle3_fig6_1_tuned_near_6m nav_car2_random_5m nav_car2_random_5m_penalty \
 	    nav_circle3_fig6_1_tuned_near_8m nav_circle3_fig6_1_tuned_near_8m_timeout \

@@ -33,6 +33,7 @@ def test_compare_counts_only_the_robots_whose_outcome_differs():
     assert result["robots"] == 3
     assert result["given"]["success"] == 2 and result["shifted"]["success"] == 2
     assert result["changed"] == {("timeout", "success"): 1, ("success", "collision_world"): 1}
+    assert result["by_robot"] == {("a", "success"): 2, ("b", "timeout"): 1}
     with pytest.raises(ValueError, match="different robots"):
         index_swap.compare(given, {(0, "a"): "success"})
 

@@ -199,6 +199,11 @@ nav_car2_random_index_penalty:
 # agent drives), its weights kept, 3M agent-steps more. One change against continuing that
 # agent as it was (12M -> 15M: 51.75 / 45.5 / 52.25 / 46.5% at 12-15M, 200 test episodes):
 #   python -m experiments.train --algo ppo --env nav_car2_random_index_best -f logs --seed 0 --surgery -i results/trained_agents/ppo/nav_car2_random_progress_1/nav_car2_random_progress.zip
+# Result (seed 0, 2000 s beside two other trainings): 38.3% of the 1000 test episodes' cars
+# succeed, against 46.65% for the same 3M without the index (that run's 15M checkpoint,
+# python -m experiments.evaluate ... --n-episodes 1000); the cars now rarely hit each other
+# (1.5% against 11.55%): car_0 yields, and where it stands it does not restart (timeouts 21.4%;
+# car_0 times out in 35.5% of the first 200 test episodes, car_1 in 13.5%: make index-swap).
 nav_car2_random_index_best:
   <<: *thesis_ppo
   env_kwargs:

@@ -8,8 +8,8 @@ one-hot index. The agent plays the same seeded test episodes once as given and o
 every index moved on by one (robot i is handed robot i+1's, mod n: for two cars, each the
 other's). Everything else a robot observes is unchanged, so a robot whose episode ends
 otherwise ended otherwise because of its index. Written to
-``results/tables/index_swap_<experiment>.md``: the outcomes of both runs, the robots whose
-outcome changed and from what to what.
+``results/tables/index_swap_<experiment>.md``: the outcomes of both runs and of each robot,
+the robots whose outcome changed and from what to what.
 """
 
 import sys
@@ -55,6 +55,7 @@ def compare(given: dict, shifted: dict) -> dict:
     if given.keys() != shifted.keys():
         raise ValueError("the two runs played different robots")
     return {
+        "by_robot": Counter((k[1], o) for k, o in given.items()),
         "given": Counter(given.values()),
         "shifted": Counter(shifted.values()),
         "changed": Counter((given[k], shifted[k]) for k in given if given[k] != shifted[k]),
@@ -79,6 +80,18 @@ def report(result: dict, exp_name: str, agent: Path, n_episodes: int, seed: int)
         "|---|---|---|",
     ]
     lines += [f"| {o} | {result['given'][o]} | {result['shifted'][o]} |" for o in names]
+    robots = sorted({agent for agent, _ in result["by_robot"]})
+    lines += [
+        "",
+        "Outcomes by robot, index as given (which of them yields, if one does):",
+        "",
+        "| robot | " + " | ".join(names) + " |",
+        "|---|" + "---|" * len(names),
+    ]
+    lines += [
+        f"| {r} | " + " | ".join(str(result["by_robot"][r, o]) for o in names) + " |"
+        for r in robots
+    ]
     lines += [
         "",
         f"Robots whose outcome changed: {changed} of {n} ({changed / n:.1%}).",

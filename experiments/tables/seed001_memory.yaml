@@ -132,6 +132,16 @@ rows:
     pool:
     - "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, Table 6.1 weights, 6M agent-steps from scratch"
     - "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, Table 6.1 weights, 6M agent-steps from scratch: training seed 1"
+  - row: "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, robot-robot penalty 10, 6M agent-steps from scratch"
+    experiment: nav_car2_random_index_penalty
+    algo: ppo
+    agent: results/trained_agents/ppo/nav_car2_random_index_penalty_1/nav_car2_random_index_penalty.zip
+    paper: *table_6_4
+  - row: "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, the best car agent of Table 6.4 (12M) given each car's one-hot index by surgery, 3M agent-steps more"
+    experiment: nav_car2_random_index_best
+    algo: ppo
+    agent: results/trained_agents/ppo/nav_car2_random_index_best_1/nav_car2_random_index_best.zip
+    paper: *table_6_4
 claims:
 - claim: "issue 18's target: the time-aware 3 circle robots succeed in at least 90% (3 training seeds pooled)"
   metric: success

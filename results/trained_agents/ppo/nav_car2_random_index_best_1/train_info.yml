@@ -1,0 +1,11 @@
+algo: ppo
+completed: true
+cpu: x86_64
+env: multi_robot_navigation_v0
+experiment: nav_car2_random_index_best
+n_timesteps: 15001600
+resumed_from: results/trained_agents/ppo/nav_car2_random_progress_1/nav_car2_random_progress.zip
+seed: 0
+surgery: true
+torch_threads: 1
+wall_time_s: 1999.8
