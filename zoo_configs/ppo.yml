@@ -188,6 +188,11 @@ nav_car2_random_index:
 # 1.5 neither car has reason to give way, so the index taught no yielding. One change
 # against nav_car2_random_index (6M agent-steps from scratch): the penalty. Seed 0:
 #   python -m experiments.train --algo ppo --env nav_car2_random_index_penalty -f logs --seed 0
+# Result (seed 0, 3876 s beside two other trainings): 54.2% of the 1000 test episodes' cars
+# succeed (3M: 44.25% of 200), the best car row so far, against 45.0% / 39.8% for the index
+# with Table 6.1's penalty; the crossing cars succeed in 36.9% (12.1%) and the cars now time
+# out instead (31.1%), standing 43% of their steps (make time-loss). With the indices shifted
+# 220 successes of 400 cars fall to 87 (make index-swap). seed001_memory's rows.
 nav_car2_random_index_penalty:
   <<: *thesis_ppo
   env_kwargs: {map_name: car2_random, distance_reward: progress, observe_index: true, c_agent: 10.0}
