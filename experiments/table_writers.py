@@ -113,12 +113,18 @@ def leaves(res: RowResult) -> list[RowResult]:
     return [leaf for part in res.parts for leaf in leaves(part)] if res.parts else [res]
 
 
+def distinct_agents(res: RowResult) -> list[RowResult]:
+    """The row's evaluated rows, one per agent (a pool of one agent's test maps has one)."""
+    return list({leaf.spec.agent: leaf for leaf in leaves(res)}.values())
+
+
 def _training_lines(res: RowResult) -> list[str]:
-    """How the row's agent was trained; for a pool, each pooled agent's own record."""
-    if not res.parts:
-        return [line] if (line := _training_line(res.train_info)) else []
+    """How the row's agent was trained; for a pool of several, each agent's own record."""
+    agents = distinct_agents(res)
+    if len(agents) == 1:
+        return [line] if (line := _training_line(agents[0].train_info)) else []
     lines = ["Each pooled agent's training:", ""]
-    for leaf in leaves(res):
+    for leaf in agents:
         record = _training_line(leaf.train_info) or "no training record."
         lines.append(f"- `{leaf.spec.agent}`: {record}")
     return [*lines, ""]
@@ -208,7 +214,11 @@ def table_markdown(spec: TableSpec, results: list[RowResult]) -> str:
             "",
             f"## {res.spec.row}",
             "",
-            ("The pooled rows' agents" if res.parts else f"Agent `{res.spec.agent}`")
+            (
+                f"Agent `{distinct_agents(res)[0].spec.agent}`"
+                if len(distinct_agents(res)) == 1
+                else "The pooled rows' agents"
+            )
             + f" ({res.spec.algo}, experiment "
             f"`{res.spec.experiment}` on `{res.exp.env_id}`"
             + "".join(f", {k}={v!r}" for k, v in res.spec.env_kwargs.items())

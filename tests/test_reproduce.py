@@ -337,3 +337,7 @@ def test_a_pooled_rows_training_lists_every_pooled_agents_own_record():
     assert table_writers._training_lines(parts[1]) == [
         table_writers._training_line(parts[1].train_info)
     ]
+    # one agent on several test maps: its record once, as for an unpooled row
+    maps = [RowResult(row, None, {}, 1, parts[0].train_info, []) for _ in range(3)]
+    one_agent = RowResult(row, None, {}, 3, parts[0].train_info, [], maps)
+    assert table_writers._training_lines(one_agent) == table_writers._training_lines(maps[0])
