@@ -193,6 +193,13 @@ nav_car2_random_index:
 # with Table 6.1's penalty; the crossing cars succeed in 36.9% (12.1%) and the cars now time
 # out instead (31.1%), standing 43% of their steps (make time-loss). With the indices shifted
 # 220 successes of 400 cars fall to 87 (make index-swap). seed001_memory's rows.
+# Seed 0 continued 3M more with the same settings (2880 s beside two other trainings):
+#   python -m experiments.train --algo ppo --env nav_car2_random_index_penalty -f logs --seed 0 -n 3000000 -i logs/ppo/nav_car2_random_index_penalty_1/nav_car2_random_index_penalty.zip --save-freq 1000000
+#   python -m experiments.select_checkpoint --algo ppo --env nav_car2_random_index_penalty --run logs/ppo/nav_car2_random_index_penalty_3 --n-episodes 200 --last 3
+# Its checkpoints on 200 validation episodes (training seed + 10000): 7M 66.25%, 8M 52.0%,
+# 9M 40.25%: the standing grows (test timeouts 22.9% at 7M, 47.2% at 9M). The 7M checkpoint,
+# chosen so, succeeds in 63.0% [60.7%, 65.2%] of the 1000 test episodes' cars (the final 9M
+# model 36.65%); shipped as nav_car2_random_index_penalty_continued_1 (best_model.zip).
 nav_car2_random_index_penalty:
   <<: *thesis_ppo
   env_kwargs: {map_name: car2_random, distance_reward: progress, observe_index: true, c_agent: 10.0}

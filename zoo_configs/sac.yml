@@ -56,7 +56,8 @@ oa_sac_her_fixed_g98:
 # other training; 82.8% of 500 random pairs there), then resumed with -i and its replay buffer
 # for the rest (2824 s): 92.0% of the random pairs and 91.6% of the fixed ones, 500 test
 # episodes each; seeds 0 and 1 pooled meet both HER targets (seed004_obstacle_avoidance's
-# claims). Seed 2 is untrained.
+# claims). Seed 2 (session 31; 265k agent-steps in 4459 s, the rest resumed with -i in 4219 s):
+# 92.0% of the random pairs, 73.6% of the fixed; the three seeds pooled meet both targets.
 oa_sac_her_random_recipe_long:
   <<: *oa_sac_her
   env_kwargs: {pairs: random, c_collision: 150.0}

@@ -137,6 +137,24 @@ rows:
     algo: ppo
     agent: results/trained_agents/ppo/nav_car2_random_index_penalty_1/nav_car2_random_index_penalty.zip
     paper: *table_6_4
+  - row: "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, robot-robot penalty 10, 6M agent-steps from scratch: training seed 1"
+    experiment: nav_car2_random_index_penalty
+    algo: ppo
+    agent: results/trained_agents/ppo/nav_car2_random_index_penalty_2/nav_car2_random_index_penalty.zip
+    paper: *table_6_4
+  - row: "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, robot-robot penalty 10, 6M agent-steps from scratch: 2 training seeds"
+    experiment: nav_car2_random_index_penalty
+    algo: ppo
+    agent: results/trained_agents/ppo/nav_car2_random_index_penalty_1/nav_car2_random_index_penalty.zip
+    paper: *table_6_4
+    pool:
+    - "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, robot-robot penalty 10, 6M agent-steps from scratch"
+    - "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, robot-robot penalty 10, 6M agent-steps from scratch: training seed 1"
+  - row: "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, robot-robot penalty 10, the 6M row continued to 9M agent-steps, its best checkpoint on validation episodes (7M)"
+    experiment: nav_car2_random_index_penalty
+    algo: ppo
+    agent: results/trained_agents/ppo/nav_car2_random_index_penalty_continued_1/best_model.zip
+    paper: *table_6_4
   - row: "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, the best car agent of Table 6.4 (12M) given each car's one-hot index by surgery, 3M agent-steps more"
     experiment: nav_car2_random_index_best
     algo: ppo
@@ -155,6 +173,19 @@ claims:
 - claim: "issue 18's target: the 2 cars with their index succeed in at least 60% (2 training seeds pooled)"
   metric: success
   a: "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, Table 6.1 weights, 6M agent-steps from scratch: 2 training seeds"
+  holds_if: a >= 0.6
+- claim: "beyond: with their index, a robot-robot penalty of 10 raises the cars' success over Table 6.1's 1.5 at 6M agent-steps (2 training seeds each)"
+  metric: success
+  a: "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, robot-robot penalty 10, 6M agent-steps from scratch: 2 training seeds"
+  b: "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, Table 6.1 weights, 6M agent-steps from scratch: 2 training seeds"
+  holds_if: a better than b
+- claim: "issue 18's target: the 2 cars with their index and the penalty of 10 succeed in at least 60% (2 training seeds pooled)"
+  metric: success
+  a: "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, robot-robot penalty 10, 6M agent-steps from scratch: 2 training seeds"
+  holds_if: a >= 0.6
+- claim: "issue 18's target: the 2 cars with their index and the penalty of 10, continued to 9M and tested at their best checkpoint on validation episodes, succeed in at least 60% (one training seed)"
+  metric: success
+  a: "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, robot-robot penalty 10, the 6M row continued to 9M agent-steps, its best checkpoint on validation episodes (7M)"
   holds_if: a >= 0.6
 notes: >-
   Issue 18: every failure of the best feed-forward row is a timeout, and the robots that time out
@@ -292,3 +323,32 @@ notes: >-
   and hit the other car in 67.7% and 58.6%: Table 6.1's robot-robot penalty of 1.5 is small beside
   the progress reward, so neither car has reason to give way; the index with the penalty of 10 is the
   next try. 60% is not met.
+  Session 31 gave the index the robot-robot penalty of 10 of the best car rows
+  (zoo_configs/ppo.yml's nav_car2_random_index_penalty; one change against the index rows, c_agent
+  10 instead of 1.5; from scratch, 6M agent-steps, training seeds 0 and 1 in 3876 s and 4521 s beside
+  two other trainings). Seed 0 succeeds in 54.2% of the 1000 test episodes' cars and seed 1 in 45.75%,
+  pooled 50.0%, against 42.4% for the index with 1.5 (its two seeds pooled): the claim that the penalty raises the index rows' success is checked below, on the two seeds each, and the pooled row misses 60%. By crossings
+  (make time-loss: results/tables/time_loss_nav_car2_random_index_penalty.md, seed 0, 200 test
+  episodes) the cars that cross the other's path succeed in 36.9%, three times the index row's
+  12.1%, and hit the other car in 10.1% instead of 67.7%; what they lose now is time: 28.8% of the
+  cars time out, standing 43% of their steps, and so do 18.3% of those that cross nothing. The
+  policy acts on its index: with the indices shifted (make index-swap,
+  results/tables/index_swap_nav_car2_random_index_penalty.md) its 220 successes of 400 cars fall
+  to 87 (the index with 1.5: 183 to 136). Seed 0 continued 3M agent-steps more with the same
+  settings (2880 s) stands more as it goes: its checkpoints score 66.25%, 52.0% and 40.25% at 7M,
+  8M and 9M on 200 validation episodes (training seed + 10000, make select-checkpoint, as seed
+  002's rows), and the final 9M model succeeds in 36.65% of the test episodes' cars with 47.2%
+  timeouts (python -m experiments.evaluate). Its best checkpoint so chosen, 7M (the row 'continued
+  to 9M agent-steps, its best checkpoint on validation episodes'), succeeds in 63.0% [60.7%,
+  65.2%] of the 1000 test episodes' cars, timeouts 22.9%: issue 18's 60% for the 2 cars is met on
+  this one training seed at its validation-chosen checkpoint, the first car row to meet it; it
+  rests on one seed and on a checkpoint between two worse ones, so no claim compares it with
+  another row. The last row gives the best car agent of Table 6.4 (nav_car2_random_progress_1,
+  12M agent-steps, 51.2%) each car's index by surgery (train --surgery, experiments/surgery.py:
+  the weights that read the new entries start at zero, so the agent starts as it was; OpenAI
+  Five's surgery, Berner et al. 2019) and trains 3M more with its own weights
+  (nav_car2_random_index_best, 2000 s): 38.3%, below the same 3M without the index (46.65%, that
+  run's 15M checkpoint on the same 1000 test episodes, zoo_configs/ppo.yml). Its cars stop
+  hitting each other (1.5% against 11.55%) and car_0 becomes the one that yields: where it stands
+  it does not restart (car_0 times out in 35.5% of the first 200 test episodes, car_1 in 13.5%:
+  results/tables/index_swap_nav_car2_random_index_best.md).

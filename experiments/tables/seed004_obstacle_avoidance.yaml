@@ -307,14 +307,26 @@ rows:
   agent: results/trained_agents/sac/oa_sac_her_random_recipe_long_2/oa_sac_her_random_recipe_long.zip
   env_kwargs: {pairs: fixed}
   trajectories: 0
-- row: 'beyond: SAC + HER (goal variant), random pairs, issue 18''s three findings together (the TD3 recipe''s, 5e5 agent-steps): 2 training seeds'
+- row: 'beyond: SAC + HER (goal variant), random pairs, issue 18''s three findings together (the TD3 recipe''s, 5e5 agent-steps): training seed 2'
+  experiment: oa_sac_her_random_recipe_long
+  algo: sac
+  agent: results/trained_agents/sac/oa_sac_her_random_recipe_long_3/oa_sac_her_random_recipe_long.zip
+  trajectories: 0
+- row: 'beyond: the three-findings SAC + HER at 5e5 agent-steps (trained on random pairs) on the 15 fixed pairs: training seed 2'
+  experiment: oa_sac_her_random_recipe_long
+  algo: sac
+  agent: results/trained_agents/sac/oa_sac_her_random_recipe_long_3/oa_sac_her_random_recipe_long.zip
+  env_kwargs: {pairs: fixed}
+  trajectories: 0
+- row: 'beyond: SAC + HER (goal variant), random pairs, issue 18''s three findings together (the TD3 recipe''s, 5e5 agent-steps): 3 training seeds'
   experiment: oa_sac_her_random_recipe_long
   algo: sac
   agent: results/trained_agents/sac/oa_sac_her_random_recipe_long_1/oa_sac_her_random_recipe_long.zip
   pool:
   - 'beyond: SAC + HER (goal variant), random pairs, issue 18''s three findings together (the TD3 recipe''s, 5e5 agent-steps)'
   - 'beyond: SAC + HER (goal variant), random pairs, issue 18''s three findings together (the TD3 recipe''s, 5e5 agent-steps): training seed 1'
-- row: 'beyond: the three-findings SAC + HER at 5e5 agent-steps (trained on random pairs) on the 15 fixed pairs: 2 training seeds'
+  - 'beyond: SAC + HER (goal variant), random pairs, issue 18''s three findings together (the TD3 recipe''s, 5e5 agent-steps): training seed 2'
+- row: 'beyond: the three-findings SAC + HER at 5e5 agent-steps (trained on random pairs) on the 15 fixed pairs: 3 training seeds'
   experiment: oa_sac_her_random_recipe_long
   algo: sac
   agent: results/trained_agents/sac/oa_sac_her_random_recipe_long_1/oa_sac_her_random_recipe_long.zip
@@ -322,6 +334,7 @@ rows:
   pool:
   - 'beyond: the three-findings SAC + HER at 5e5 agent-steps (trained on random pairs) on the 15 fixed pairs'
   - 'beyond: the three-findings SAC + HER at 5e5 agent-steps (trained on random pairs) on the 15 fixed pairs: training seed 1'
+  - 'beyond: the three-findings SAC + HER at 5e5 agent-steps (trained on random pairs) on the 15 fixed pairs: training seed 2'
 - row: 'beyond: TQC + HER (goal variant), random pairs, issue 18''s three findings together (3e5 agent-steps, one gradient step per 4)'
   experiment: oa_tqc_her_random_recipe_300k
   algo: tqc
@@ -339,13 +352,13 @@ rows:
   agent: results/trained_agents/td3/oa_td3_her_fixed_terminal_1/oa_td3_her_fixed_terminal.zip
   trajectories: 0
 claims:
-- claim: 'issue 18''s target: a HER row succeeds in at least 90% of the random pairs (SAC with the three findings at 5e5 agent-steps, 2 training seeds)'
+- claim: 'issue 18''s target: a HER row succeeds in at least 90% of the random pairs (SAC with the three findings at 5e5 agent-steps, 3 training seeds)'
   metric: success
-  a: 'beyond: SAC + HER (goal variant), random pairs, issue 18''s three findings together (the TD3 recipe''s, 5e5 agent-steps): 2 training seeds'
+  a: 'beyond: SAC + HER (goal variant), random pairs, issue 18''s three findings together (the TD3 recipe''s, 5e5 agent-steps): 3 training seeds'
   holds_if: a >= 0.9
-- claim: 'issue 18''s target: a HER row succeeds in at least 80% of the fixed pairs (SAC with the three findings at 5e5 agent-steps, trained on random pairs, 2 training seeds)'
+- claim: 'issue 18''s target: a HER row succeeds in at least 80% of the fixed pairs (SAC with the three findings at 5e5 agent-steps, trained on random pairs, 3 training seeds)'
   metric: success
-  a: 'beyond: the three-findings SAC + HER at 5e5 agent-steps (trained on random pairs) on the 15 fixed pairs: 2 training seeds'
+  a: 'beyond: the three-findings SAC + HER at 5e5 agent-steps (trained on random pairs) on the 15 fixed pairs: 3 training seeds'
   holds_if: a >= 0.8
 - claim: 'DDPG succeeds in more than half of its episodes (the seed''s Results, Figs. 8-9; ours with r_goal 100, 3 training seeds)'
   metric: success
@@ -455,7 +468,7 @@ notes: 'Success@100 is success over the first 100 test episodes, as the seed cou
   the two. Training seed 1 (session 30; two chunks, 268k agent-steps in 3647 s and the rest resumed
   with -i and its replay buffer in 2824 s, beside one other training each; a HER model could not be
   resumed before that session) succeeds in 92.0% of the random pairs and 91.6% of the fixed ones:
-  pooled over the two seeds SAC meets both HER targets (the claims above); seed 2 is untrained. make her-goals: its episodes get a median 3.52 m from their
+  pooled over the two seeds SAC meets both HER targets. Training seed 2 (session 31; two chunks, 265k agent-steps in 4459 s and the rest resumed with -i and its replay buffer in 4219 s, beside two or three other trainings) succeeds in 92.0% of the random pairs and 73.6% of the fixed ones (collisions 17.2%): pooled over the three seeds SAC meets both HER targets (the claims above), the fixed pairs not on seed 2. make her-goals: its episodes get a median 3.52 m from their
   start and visit 77.4% of the free cells, as the TD3 recipe''s (3.48 m, 79.7%).
 
   The rows of session 23 (issue 18). TQC + HER with the same three findings

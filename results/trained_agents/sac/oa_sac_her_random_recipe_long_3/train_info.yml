@@ -1,0 +1,10 @@
+algo: sac
+completed: true
+cpu: x86_64
+env: swarmzoo/ObstacleAvoidanceGoal-v0
+experiment: oa_sac_her_random_recipe_long
+n_timesteps: 500000
+resumed_from: logs/sac/oa_sac_her_random_recipe_long_3/oa_sac_her_random_recipe_long.zip
+seed: 2
+torch_threads: 1
+wall_time_s: 4219.4
