@@ -11,11 +11,12 @@ TRIALS ?= 40
 FOLDER ?= logs
 ARGS ?=
 
-.PHONY: help venv test test-all test-rllib maddpg-check lint format train train-table ship enjoy reproduce-table select-checkpoint visibility index-swap time-loss passages her-goals transport-diagnosis coverage-diagnosis gifs bench tune clean
+.PHONY: help venv test test-all test-rllib maddpg-check lint format train train-table ship enjoy reproduce-table reproduce-beyond select-checkpoint visibility index-swap time-loss passages her-goals transport-diagnosis coverage-diagnosis gifs bench tune clean
 
 help:
 	@echo "make test              run the test suite (fast; slow training checks: make test-all)"
-	@echo "make reproduce-table   evaluate the shipped agents, write results/tables and figures"
+	@echo "make reproduce-table   the published tables: evaluate their shipped agents, write results/tables and figures"
+	@echo "make reproduce-beyond  our rows beyond the papers' tables, and the analyses beside them"
 	@echo "make train EXP=...     train one experiment of zoo_configs/$(ALGO).yml into $(FOLDER)/"
 	@echo "make train-table TABLE=...   train every row of experiments/tables/<TABLE>.yaml"
 	@echo "make select-checkpoint ALGO=... EXP=... RUN=logs/<algo>/<exp>_<N>   its best checkpoint"
@@ -96,9 +97,17 @@ ship: $(STAMP)
 enjoy: $(STAMP)
 	$(PY) -m experiments.enjoy --algo $(ALGO) --env $(EXP) $(ARGS)
 
-# The analyses beside the tables (one process) run alongside the tables' own processes;
-# the README summary is written once both are done.
+# The published tables (the specs of part paper in experiments/tables/), then the README
+# summary of every table written so far.
 reproduce-table: $(STAMP)
+	@start=$$(date +%s); \
+	$(PY) -m experiments.reproduce --part paper --n-episodes $(EPISODES) $(ARGS) && \
+	$(PY) -m experiments.summary && \
+	echo "make reproduce-table took $$(( $$(date +%s) - start )) s"
+
+# Our rows beyond the papers (the specs of part beyond) and the analyses (one process)
+# alongside the tables' own processes; the README summary is written once both are done.
+reproduce-beyond: $(STAMP)
 	@start=$$(date +%s); log=$$(mktemp); \
 	( $(PY) -m experiments.analysis.maddpg_check && \
 	  $(MAKE) -s visibility ARGS="--n-episodes 100" && \
@@ -108,11 +117,11 @@ reproduce-table: $(STAMP)
 	  $(MAKE) -s her-goals ARGS= && \
 	  $(PY) -m experiments.analysis.idrl_switching && \
 	  $(PY) -m experiments.analysis.idrl_factors ) > $$log 2>&1 & extras=$$!; \
-	$(PY) -m experiments.reproduce --n-episodes $(EPISODES) $(ARGS); tables=$$?; \
+	$(PY) -m experiments.reproduce --part beyond --n-episodes $(EPISODES) $(ARGS); tables=$$?; \
 	wait $$extras; extra=$$?; cat $$log; rm -f $$log; \
 	test $$tables -eq 0 -a $$extra -eq 0 && \
 	$(PY) -m experiments.summary && \
-	echo "make reproduce-table took $$(( $$(date +%s) - start )) s"
+	echo "make reproduce-beyond took $$(( $$(date +%s) - start )) s"
 
 # Why the four robots of Fig. 6.6 hit the walls instead of going round through a passage:
 # their shortest routes, two plans' returns and what their beams saw

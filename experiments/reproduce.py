@@ -1,5 +1,7 @@
 """Evaluate the shipped agents and print the published tables with our numbers beside them.
 
+    python -m experiments.reproduce --part paper             # the published tables
+    python -m experiments.reproduce --part beyond            # our rows beyond them
     python -m experiments.reproduce                          # every table, 1000 episodes a row
     python -m experiments.reproduce --n-episodes 20 --out /tmp/t --tables table_6_2 -j 1
 
@@ -31,7 +33,7 @@ from experiments.evaluate import TEST_SEED, run_episodes
 from experiments.figures import plot_training_curves, plot_trajectories
 from experiments.metrics import lookup, summarize
 from experiments.paths import ROOT
-from experiments.table_spec import RowSpec, TableSpec, check_spec, load_specs
+from experiments.table_spec import PARTS, RowSpec, TableSpec, check_spec, load_specs
 from experiments.table_writers import RowResult, table_csv, table_markdown
 from experiments.train_records import train_chain
 
@@ -163,6 +165,7 @@ def reproduce(
     out: Path,
     jobs: int = 1,
     max_steps: int | None = None,
+    part: str | None = None,
 ) -> list[Path]:
     """Evaluate every row of the chosen tables; write Markdown, CSV and figures under ``out``.
 
@@ -174,8 +177,10 @@ def reproduce(
     :param max_steps: for smoke runs of the pipeline: the ``max_steps`` of every env that
         has one set to this (the tables' parameters say so); None keeps each env's own
         limit, as the published tables need.
+    :param part: only the specs of this part (``paper``: the published tables, ``beyond``:
+        our rows past them; ``experiments.table_spec.PARTS``); None for both.
     """
-    specs = load_specs(names)
+    specs = load_specs(names, part)
     for spec in specs:  # every spec is checked before anything is evaluated or written
         check_spec(spec)
     groups: dict[str, tuple[int, list[tuple[int, int]]]] = {}  # key: (episodes cap, rows)
@@ -243,6 +248,11 @@ def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     p.add_argument("--n-episodes", type=int, default=1000, help="test episodes per row")
     p.add_argument("--tables", nargs="*", default=None, help="table names (default: all)")
+    p.add_argument(
+        "--part", choices=PARTS, default=None,
+        help="only the published tables (paper: make reproduce-table) or our rows beyond "
+        "them (beyond: make reproduce-beyond); default: both",
+    )  # fmt: skip
     p.add_argument("--out", default=str(ROOT / "results"), help="results folder")
     p.add_argument(
         "-j", "--jobs", type=int, default=os.cpu_count() or 1,
@@ -259,7 +269,9 @@ def main(argv: list[str] | None = None) -> int:
     if args.max_steps is not None:
         cli.check_positive(p, args, "max_steps")
     try:
-        reproduce(args.tables, args.n_episodes, Path(args.out), args.jobs, args.max_steps)
+        reproduce(
+            args.tables, args.n_episodes, Path(args.out), args.jobs, args.max_steps, args.part
+        )
     except (ConfigError, ValueError, FileNotFoundError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

@@ -1,6 +1,6 @@
 """The README's results and speed sections, written from ``results/`` (never by hand).
 
-    python -m experiments.summary          # after make reproduce-table or make bench
+    python -m experiments.summary          # after make reproduce-table, reproduce-beyond or bench
 
 Each table spec gives one README table: per row its headline metrics (the spec's
 ``headline``, else its first metric), ours with the 95% interval beside the paper's,
@@ -23,6 +23,10 @@ from experiments.paths import ROOT
 from experiments.table_spec import BOUND, TableSpec, load_specs
 from experiments.train_records import train_chain
 
+PART_HEADINGS = {
+    "paper": "**The published tables** (`make reproduce-table`)",
+    "beyond": "**Beyond the papers** (`make reproduce-beyond`): other learners, tries, checks",
+}
 MARKERS = {"results": ("<!-- results:begin -->", "<!-- results:end -->"),
            "bench": ("<!-- bench:begin -->", "<!-- bench:end -->")}  # fmt: skip
 
@@ -91,13 +95,16 @@ def table_section(spec: TableSpec, folder: Path) -> list[str]:
 
 def results_section(folder: Path) -> str:
     lines = [
-        "Written by `make reproduce-table` (`python -m experiments.summary`) from "
-        "`results/tables/`. Ours with its 95% interval, the paper's value in brackets; "
-        "training is agent-steps and wall time on this 2-core machine.",
+        "Written by `make reproduce-table` and `make reproduce-beyond` (`python -m "
+        "experiments.summary`) from `results/tables/`. Ours with its 95% interval, the "
+        "paper's value in brackets; training is agent-steps and wall time on this 2-core "
+        "machine.",
         "",
     ]
-    for spec in load_specs():
-        lines += table_section(spec, folder)
+    for part, heading in PART_HEADINGS.items():
+        lines += [heading, ""]
+        for spec in load_specs(part=part):
+            lines += table_section(spec, folder)
     return "\n".join(lines).rstrip() + "\n"
 
 

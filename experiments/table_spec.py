@@ -28,6 +28,9 @@ N_PARALLEL = 32
 """Env copies a row's evaluation steps together unless its spec sets ``n_parallel``."""
 FIGURE_EPISODES = 6
 """Test episodes drawn in a row's trajectory figure unless the spec or row says."""
+PARTS = ("paper", "beyond")
+"""A spec's part: ``paper`` reproduces a published table (``make reproduce-table``),
+``beyond`` holds our rows past it: other algorithms, tries, checks (``make reproduce-beyond``)."""
 BOUND = re.compile(r"^\s*(>=|<=|>|<)\s*([-+0-9.eE]+)\s*$")
 """A paper value given as a bound, e.g. ``"> 0.5"``."""
 
@@ -109,7 +112,7 @@ class CurveSpec:
 
 @dataclass(frozen=True)
 class TableSpec:
-    """One published table.
+    """One table: a published one, or our rows beyond it.
 
     :param table: its file name (``<folder>/<table>.md`` and ``.csv``).
     :param title: its heading.
@@ -124,6 +127,8 @@ class TableSpec:
     :param curves: its training-curve figures.
     :param claims: the paper's claims, checked on our rows (``experiments.claims``).
     :param notes: Markdown printed under the table.
+    :param part: ``paper`` (the published table, reproduced by ``make reproduce-table``) or
+        ``beyond`` (rows past the paper, ``make reproduce-beyond``); see :data:`PARTS`.
     """
 
     table: str
@@ -139,6 +144,7 @@ class TableSpec:
     curves: list[CurveSpec] = field(default_factory=list)
     claims: list[dict] = field(default_factory=list)
     notes: str = ""
+    part: str = "paper"
 
     def row_named(self, name: str) -> RowSpec:
         return next(row for row in self.rows if row.row == name)
@@ -211,13 +217,18 @@ def parse_spec(data: dict, name: str = "?") -> TableSpec:
         for k, c in enumerate(curves)
     ]
     spec = TableSpec(**{**data, "rows": parsed_rows, "curves": parsed_curves})
+    if spec.part not in PARTS:
+        raise ValueError(f"table spec {name}: part={spec.part!r} is not one of {list(PARTS)}")
     if spec.n_parallel < 1:
         raise ValueError(f"{name}: n_parallel={spec.n_parallel!r} must be a whole number >= 1")
     return spec
 
 
-def load_specs(names: list[str] | None = None) -> list[TableSpec]:
-    """The table specs, all or those named; ``ValueError`` naming an unknown one."""
+def load_specs(names: list[str] | None = None, part: str | None = None) -> list[TableSpec]:
+    """The table specs, all or those named, of one :data:`PARTS` entry or of both;
+    ``ValueError`` naming an unknown table or part."""
+    if part is not None and part not in PARTS:
+        raise ValueError(f"unknown part {part!r}; known: {list(PARTS)}")
     paths = sorted(TABLE_DIR.glob("*.yaml"))
     known = {p.stem: p for p in paths}
     if names:
@@ -225,7 +236,12 @@ def load_specs(names: list[str] | None = None) -> list[TableSpec]:
         if unknown:
             raise ValueError(f"unknown table(s) {unknown}; known: {sorted(known)}")
         paths = [known[n] for n in names]
-    return [parse_spec(yaml.safe_load(p.read_text()), p.stem) for p in paths]
+    specs = [parse_spec(yaml.safe_load(p.read_text()), p.stem) for p in paths]
+    if names and part is not None:
+        other = [s.table for s in specs if s.part != part]
+        if other:
+            raise ValueError(f"table(s) {other} are not of the part {part!r}")
+    return [s for s in specs if part is None or s.part == part]
 
 
 def check_spec(spec: TableSpec) -> None:

@@ -1,7 +1,7 @@
 """Train every row of a table spec, one after another (the shipped agents' recipe).
 
     python -m experiments.train_table --table seed004_obstacle_avoidance -f logs
-    python -m experiments.train_table --table seed004_obstacle_avoidance --rows oa_td3_fixed
+    python -m experiments.train_table --table seed004_obstacle_avoidance_beyond --rows oa_td3_fixed
 
 Each row runs ``experiments.train`` with the row's algorithm, experiment and
 config, its own seed 0, the rest of the command line passed through; a row

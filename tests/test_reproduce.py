@@ -140,6 +140,32 @@ def test_unknown_table_is_an_error(tmp_path, capsys):
     assert "table_9_9" in capsys.readouterr().err
 
 
+def test_the_two_parts_split_the_specs_and_a_table_of_the_other_part_is_refused(tmp_path, capsys):
+    paper, beyond = load_specs(part="paper"), load_specs(part="beyond")
+    assert {s.table for s in paper} | {s.table for s in beyond} == {s.table for s in load_specs()}
+    assert not {s.table for s in paper} & {s.table for s in beyond}
+    assert {"seed000_idrl", "table_6_2"} <= {s.table for s in paper}
+    assert {"seed000_idrl_beyond", "seed001_memory"} <= {s.table for s in beyond}
+    with pytest.raises(ValueError, match="seed001_memory"):
+        load_specs(["seed001_memory", "table_6_3"], part="paper")
+    with pytest.raises(ValueError, match="part 'extra'"):
+        load_specs(part="extra")
+    args = ["--n-episodes", "1", "--out", str(tmp_path), "--part", "paper"]
+    assert reproduce.main([*args, "--tables", "seed001_memory"]) == 2
+    assert "seed001_memory" in capsys.readouterr().err
+    assert not list(tmp_path.iterdir())  # nothing written
+
+
+def test_a_published_table_holds_only_the_papers_rows_and_what_its_claims_need():
+    """make reproduce-table's 15 minutes: a row of a paper spec has the paper's value, is
+    pooled into a row that has one, or is compared by one of the table's claims."""
+    for spec in load_specs(part="paper"):
+        needed = {name for row in spec.rows if row.paper for name in row.pool}
+        needed |= {c[k] for c in spec.claims for k in ("a", "b") if c.get(k)}
+        for row in spec.rows:
+            assert row.paper or row.row in needed, f"{spec.table}: {row.row!r} is beyond"
+
+
 def test_a_pooled_row_summarizes_its_parts_episodes():
     parts = [
         RowResult(None, None, {}, 2, {}, [{"seed": k, "robots": {}} for k in range(2)]),
@@ -201,6 +227,7 @@ def test_a_bad_n_parallel_is_refused_by_name(bad):
         (lambda d: d["rows"][0].update(n_episodes="many"), "n_episodes"),  # a wrong type
         (lambda d: d.update(metrics="success"), "metrics"),
         (lambda d: d.update(rows=[]), "rows"),
+        (lambda d: d.update(part="extra"), "part"),  # neither paper nor beyond
     ],
 )
 def test_a_malformed_spec_names_the_culprit(edit, named):
@@ -238,8 +265,10 @@ def test_the_readme_sections_are_written_from_the_tables(tiny_tables, tmp_path):
 
     text = summary.results_section(tiny_tables)
     assert "not yet reproduced" not in text
+    beyond_at = text.index(summary.PART_HEADINGS["beyond"])
     for spec in load_specs():
-        assert f"### {spec.title}" in text
+        at = text.index(f"### {spec.title}")
+        assert (at > beyond_at) == (spec.part == "beyond"), spec.table
     bench = tmp_path / "bench.json"
     row = {"env": "e()", "agents": 3, "agent_steps_per_s": 10, "raw_agent_steps_per_s": 20,
            "peer": "p", "peer_agent_steps_per_s": 5, "ratio_to_peer": 2.0,

@@ -12,11 +12,6 @@ rows:
     algo: ppo
     agent: results/trained_agents/ppo/nav_circle4_difficult_2/nav_circle4_difficult.zip
     paper: {success: "< 0.5", collision_world: "< 0.05", collision_agent: "< 0.05"}
-  - row: "beyond: the curriculum's first stage, 3M agent-steps from random starts (random_starts), tested from the thesis's corners"
-    experiment: nav_circle4_difficult_random_starts
-    algo: ppo
-    agent: results/trained_agents/ppo/nav_circle4_difficult_random_starts_1/nav_circle4_difficult_random_starts.zip
-    env_kwargs: {random_starts: false}
 notes: >-
   Ours: four rooms joined by passages 100 px wide (a robot is 60 px across), a robot
   starting in each corner, goals near the centre in random order, 256 steps an episode
@@ -38,13 +33,4 @@ notes: >-
   hit a beam saw into another room through a passage. What the policy lacks is a route it
   was never rewarded for: it must find one by exploring, and at 5M agent-steps it had not
   (a row that goes round is a next try: a longer budget, or a curriculum of goals one
-  room away). The second row (issue 18, session 23) is a start curriculum's first stage:
-  the same PPO and weights trained 3M agent-steps with every robot starting anywhere free in
-  the arena (the env's random_starts; zoo_configs/ppo.yml's nav_circle4_difficult_random_starts,
-  2591 s beside three trainings), so that routes through a passage begin next to one, and
-  tested from the thesis's corners. It learnt no passage either: its training success stayed
-  near the share of robots that start in their goal's room (its training curve), and from the
-  corners it succeeds about as often as the first row, every failure a wall hit. A second
-  stage resumed from the corners was therefore not run: starting next to a passage is not
-  enough for a policy that turns to its goal's bearing wherever it stands, as the direction
-  and distance rewards (eqs. 4.4-4.5) pay for closing the goal distance at every step.
+  room away). The start curriculum tried beyond the thesis (issue 18) is in fig_6_6_beyond (make reproduce-beyond).

@@ -352,3 +352,4 @@ notes: >-
   hitting each other (1.5% against 11.55%) and car_0 becomes the one that yields: where it stands
   it does not restart (car_0 times out in 35.5% of the first 200 test episodes, car_1 in 13.5%:
   results/tables/index_swap_nav_car2_random_index_best.md).
+part: beyond

@@ -206,3 +206,4 @@ notes: 'Issue 15''s tries at making the baseline DDQN of Table I (row 2) learn o
   5.0%) with the paper''s team reward -2706, -1298, -1919 (pooled -1974; the paper''s DDQN -2219, DQN
   -1788): both claims against the dueling network hold. Seeds 0 and 2 still lose some episodes late
   in training (their last tenths 91-92% arrivals), so the chosen checkpoint still matters.'
+part: beyond

@@ -48,3 +48,4 @@ notes: 'Why these tries: after 4M agent-steps the shaped row''s values were stil
   robot-episodes arrived), and their best checkpoints fail every test episode (the
   shaped row: 30.0% here, 23.8% on Table I''s 80), so on this seed both are worse; one seed
   cannot say whether they are worse in general, as the shaped row''s own seed 2 shows.'
+part: beyond

@@ -29,17 +29,7 @@ curves:
   - ct_ddqn_nonconvex
   - ct_ddqn_horizon_nonconvex
   - ct_msg_undirected_nonconvex
-  - ct_msg_bonus_nonconvex
-  - ct_ppo_nonconvex
   title: Team reward per training episode on the non-convex layout (mean of 20)
-- y: team_reward
-  x: steps
-  window: 20
-  name: team_reward_nonconvex_shaped
-  rows:
-  - ct_ddqn_nonconvex
-  - ct_ddqn_nonconvex_shaped
-  title: 'Non-convex: the paper''s team reward per training episode, row 8 and the shaped row (mean of 20)'
 claims:
 - claim: DDQN learns more stably than DQN (Figs. 4-5)
   metric: team_reward
@@ -95,24 +85,6 @@ claims:
   a: '11. non-convex, DDQN + horizon, undirected messages: 2 training seeds'
   b: 9. non-convex, DDQN + horizon
   holds_if: a not better than b
-- claim: 'beyond (the seed''s future work): a mutual-information message reward makes messages help (non-convex)'
-  metric: failure
-  a: 'beyond: non-convex, undirected messages + mutual-information message reward'
-  b: '11. non-convex, DDQN + horizon, undirected messages: 2 training seeds'
-  holds_if: a better than b
-- claim: 'beyond: with the paper''s gamma and potential shaping, DDQN brings the object past the V in most episodes'
-  metric: failure
-  a: 'beyond: non-convex, DDQN with the paper''s gamma and potential shaping: 3 training seeds'
-  holds_if: a <= 0.5
-- claim: 'beyond: shaping with the paper''s gamma fails less than the paper''s recipe (row 8, non-convex)'
-  metric: failure
-  a: 'beyond: non-convex, DDQN with the paper''s gamma and potential shaping: 3 training seeds'
-  b: '8. non-convex, DDQN: 4 training seeds'
-  holds_if: a better than b
-- claim: 'the non-convex DDQN goes round the V rather than into its pocket (the shaped agents, which pass it)'
-  metric: entered_v
-  a: 'beyond: non-convex, DDQN with the paper''s gamma and potential shaping: 3 training seeds'
-  holds_if: a <= 0.1
 rows:
 - row: 1. baseline, DQN
   curve_label: ct_dqn_baseline, seed 0
@@ -150,12 +122,6 @@ rows:
     failure: 0.0
   paper_std:
     team_reward: 158.1
-- row: '1. baseline, DQN: training seed 0, the final model (not the best checkpoint)'
-  n_episodes: 30
-  experiment: ct_dqn_baseline
-  algo: dqn
-  agent: results/trained_agents/dqn/ct_dqn_baseline_1/ct_dqn_baseline.zip
-  trajectories: 0
 - row: 2. baseline, DDQN
   curve_label: ct_ddqn_baseline, seed 0
   experiment: ct_ddqn_baseline
@@ -192,12 +158,6 @@ rows:
     failure: 0.0
   paper_std:
     team_reward: 404.0
-- row: '2. baseline, DDQN: training seed 0, the final model (not the best checkpoint)'
-  n_episodes: 30
-  experiment: ct_ddqn_baseline
-  algo: ddqn
-  agent: results/trained_agents/ddqn/ct_ddqn_baseline_1/ct_ddqn_baseline.zip
-  trajectories: 0
 - row: 3. baseline, DDQN + horizon
   n_episodes: 30
   experiment: ct_ddqn_horizon_baseline
@@ -394,159 +354,52 @@ rows:
   experiment: ct_dqn_obstacles
   algo: dqn
   agent: results/trained_agents/dqn/ct_dqn_obstacles_1/best_model.zip
-- row: 'beyond: 2 obstacles, DDQN with SB3''s 5-step returns'
-  n_episodes: 20
-  experiment: ct_ddqn_nstep_obstacles
-  algo: ddqn
-  agent: results/trained_agents/ddqn/ct_ddqn_nstep_obstacles_1/best_model.zip
-  trajectories: 0
-- row: 'beyond: non-convex, DDQN with the paper''s gamma and potential shaping'
-  curve_label: ct_ddqn_nonconvex_shaped, seed 0
-  experiment: ct_ddqn_nonconvex_shaped
-  algo: ddqn
-  agent: results/trained_agents/ddqn/ct_ddqn_nonconvex_shaped_1/best_model.zip
-- row: 'beyond: non-convex, DDQN with the paper''s gamma and potential shaping: training seed 1'
-  curve_label: ct_ddqn_nonconvex_shaped, seed 1
-  experiment: ct_ddqn_nonconvex_shaped
-  algo: ddqn
-  agent: results/trained_agents/ddqn/ct_ddqn_nonconvex_shaped_2/best_model.zip
-  trajectories: 0
-- row: 'beyond: non-convex, DDQN with the paper''s gamma and potential shaping: training seed 2'
-  curve_label: ct_ddqn_nonconvex_shaped, seed 2
-  experiment: ct_ddqn_nonconvex_shaped
-  algo: ddqn
-  agent: results/trained_agents/ddqn/ct_ddqn_nonconvex_shaped_3/best_model.zip
-  trajectories: 0
-- row: 'beyond: non-convex, DDQN with the paper''s gamma and potential shaping: 3 training seeds'
-  experiment: ct_ddqn_nonconvex_shaped
-  algo: ddqn
-  agent: results/trained_agents/ddqn/ct_ddqn_nonconvex_shaped_1/best_model.zip
-  pool:
-  - 'beyond: non-convex, DDQN with the paper''s gamma and potential shaping'
-  - 'beyond: non-convex, DDQN with the paper''s gamma and potential shaping: training seed 1'
-  - 'beyond: non-convex, DDQN with the paper''s gamma and potential shaping: training seed 2'
-- row: 'beyond: baseline, DDQN with the paper''s gamma and potential shaping'
-  experiment: ct_ddqn_baseline_shaped
-  algo: ddqn
-  agent: results/trained_agents/ddqn/ct_ddqn_baseline_shaped_1/best_model.zip
-  trajectories: 0
-- row: 'beyond: non-convex, undirected messages + mutual-information message reward'
-  n_episodes: 20
-  experiment: ct_msg_bonus_nonconvex
-  algo: message_ddqn
-  agent: results/trained_agents/message_ddqn/ct_msg_bonus_nonconvex_1/best_model.zip
-  trajectories: 0
-- row: 'beyond: non-convex, PPO'
-  n_episodes: 10
-  experiment: ct_ppo_nonconvex
-  algo: ppo
-  agent: results/trained_agents/ppo/ct_ppo_nonconvex_1/ct_ppo_nonconvex.zip
-- row: 'beyond: V moved onto the start-goal line each episode, DDQN'
-  n_episodes: 10
-  experiment: ct_ddqn_nonconvex_random
-  algo: ddqn
-  agent: results/trained_agents/ddqn/ct_ddqn_nonconvex_random_1/ct_ddqn_nonconvex_random.zip
-- row: 'beyond: non-convex in a narrow arena (5 m), DDQN'
-  n_episodes: 10
-  experiment: ct_ddqn_nonconvex_narrow
-  algo: ddqn
-  agent: results/trained_agents/ddqn/ct_ddqn_nonconvex_narrow_1/ct_ddqn_nonconvex_narrow.zip
-  trajectories: 0
-- row: 'beyond: 2 obstacles, scripted potential field (no learning)'
-  experiment: ct_field_obstacles
-  algo: transport_field
-  agent: results/trained_agents/transport_field/ct_field_obstacles_1/ct_field_obstacles.zip
-  n_episodes: 40
-  trajectories: 0
-- row: 'beyond: non-convex, scripted potential field (no learning)'
-  experiment: ct_field_nonconvex
-  algo: transport_field
-  agent: results/trained_agents/transport_field/ct_field_nonconvex_1/ct_field_nonconvex.zip
-  n_episodes: 40
-notes: >-
-  What changed for this table (issue 15). Two defects of the env were fixed first, each
-  with a test: the drive solve now warm-starts from the last tick's impulses (before,
-  its 20 cold Gauss-Seidel sweeps never reached the 25 N of ground friction when the
-  wheels asked for 0.001 m/s, so a slow but feasible push moved nothing; now the rear
-  robot at +0.001 m/s and the front one at -0.001 m/s move the object at 0.001 m/s), and
-  the timeout tick pays the normal reward instead of 0. With the warm start, uniform
-  random actions move the object 3.66 m in a test episode, 2.59 m of it towards the goal
-  (make transport-diagnosis, 5 episodes; the issue measured 0.35 m in 1500 ticks before). The DQN family's config (zoo_configs/dqn.yml, ddqn.yml,
-  message_ddqn.yml) became: 8 env copies stepped together, one gradient step of batch 256
-  per step (32 robot transitions), buffer 1e6, epsilon 1 -> 0.01 over the first 1.2M
-  agent-steps, the target copied every 1000 gradient steps (the authors' "every 1000
-  steps"), 8M agent-steps (about 500 training episodes, half the paper's 1000; 17-20
-  minutes a row on this machine). The diagnosis behind the target interval: each copy of
-  the target lets the Q-values grow by one factor gamma, so with copies every 1000
-  gradient steps their scale grows slowly (mean Q at the start state -14 after 0.2M
-  agent-steps, -95 after 2M, -160 after 8M) and the early targets are nearly the
-  immediate reward, whose direction term cos(alpha) is what the team can learn first;
-  with copies every 125 gradient steps Q reached -281 by 1.2M agent-steps, the greedy
-  robots all chose one action (every shared action cancels: the held-actions table of
-  the diagnosis) and none of 112 training episodes arrived in 2M agent-steps (the
-  command is in zoo_configs/dqn.yml). Kept from
-  the paper: its action (+-0.001 m/s increments of a wheel speed capped at 0.1 m/s, the
-  summary's units read as cm/s), its network (64-128, RMSprop, lr 1e-4), its reward;
-  ours: gamma 0.995 (the paper's 0.99997 makes the values -66,000-scale), SB3's Huber
-  loss. The paper tested "the best models learned from each" training: our learned rows
-  test the checkpoint (saved every 200k agent-steps) with the best mean team reward on 10
-  validation episodes among the last 20 (make select-checkpoint; the episodes are seeded
-  from the training seed + 10000, never a test seed); rows 1 and 2 also show seed 0's
-  final model. Rows 1, 2, 4 and 8 are trained from 3 training seeds (0, 1, 2); their
-  pooled row gives each seed's value, the mean and the range, and the claims compare the
-  pooled rows. The other learned rows (3, 5, 6, 7, 9, 10, 11, the DQN check with 2
-  obstacles, and the beyond rows with 5-step returns and with the message reward) were
-  retrained with the same config from training seed 0 alone (8M agent-steps each, 17-25
-  minutes; the wall times of rows 6 and 7 include a 106 s pause, those of row 11 and the
-  DQN check 192 s, the trainings stopped while make bench measured RLlib), and test their
-  best checkpoint chosen the same way; so the claims on horizon learning and messages compare
-  single training seeds, which rows 1, 2, 4 and 8 show to differ by far more than these
-  claims' differences (seed-to-seed failure 3% to 100% for DDQN on the baseline): read
-  them as one draw each. Row 3 (horizon, baseline) has a second training seed (1), trained
-  later on a machine about 4 times slower (81.6 minutes for the same 8M agent-steps, beside
-  other runs), so the horizon claim compares its 2 seeds' pooled row with DDQN's 3. Row 8
-  (non-convex, DDQN) has a fourth training seed (3) and row 11 (undirected messages,
-  non-convex) a second (1), trained together in a later session (59.3 and 67.5 minutes for
-  8M agent-steps each); the claims read row 8's 4 seeds pooled and row 11's 2. Not
-  retrained (no time left in the session): the beyond rows PPO, V on
-  the start-goal line and narrow arena, whose agents are the earlier ones (0.5M
-  agent-steps, the old physics and config), which never moved the object. Evaluation: 80 seeded test episodes for each seed row of rows 1, 2, 4 and 8
-  (240 a pooled row; the paper: 1000), 30 for seed 0's final models and the other paper
-  rows, 20 for the retrained beyond rows, 10 for the earlier agents (standing still) and
-  40 for the scripted rows: with 100, 40 and 20 make reproduce-table took 937 s, over its
-  15 minutes, as our learners still fail many episodes, each of which runs the full 4500
-  ticks (a failing 100-episode row costs 20-30 s of one core). A
-  failed episode is a timeout (the object not within 2 m of the goal after 4500 ticks);
-  entered_v says whether the object's centre ever entered the V's pocket. The DQN rows use
-  SB3's DQN; the DDQN rows its subclass experiments/algos/dqn_family.py (the online
-  network picks the next action, the target network values it); horizon learning samples
-  runs of 10 consecutive transitions; the message rows add a second Double DQN head
-  choosing the symbol; the mutual-information row (beyond) pays the sender the pointwise
-  mutual information between its symbol and the receiver's next motion action. The
-  scripted potential-field rows show what the physics allows.
-  Why row 8 fails, and rows that pass the V (beyond the paper, a later session). Row 8's
-  agents fail by a slow drift, not at the V: in greedy test episodes of seed 3 the object
-  moves towards the goal at 0.010-0.013 m/s (v_max 0.1) and ends in front of the V, 7.4
-  to 8.2 m from the goal. That is what the paper's reward asks for at gamma 0.995: any
-  motion towards the goal pays -1 a tick whatever its speed, so speed buys only the
-  episode's end, at least 1500 ticks away, worth gamma^T / (1 - gamma) = 0.1 against the
-  -200 of drifting for ever, and a detour round the V (ticks at -2) never pays; with the
-  target copied every 1000 gradient steps the learned values see about 250 ticks (mean Q
-  -160 at the start state after 8M agent-steps). Two tries at a longer horizon, from
-  training seed 0, did not learn: gamma 0.999 alone (2M agent-steps on the baseline, 11.8
-  minutes: the second half of its training episodes averaged -6928 with 16% arriving,
-  against -7481 and 10% at 0.995 over the same steps, but its final greedy policy held
-  the object still), and actions held 10 ticks with gamma 0.9997 a tick and the target
-  copied every 500 gradient steps (zoo_configs/ddqn.yml, ct_ddqn_*_hold10, stopped after
-  1.9M and 2.3M decisions: no training episode arrived; Q at the start state -1325 with
-  its 9 actions within 0.56, the values' common growth swamping the actions'
-  differences). The rows 'with the paper's gamma and potential shaping' take the values'
-  scale out: the paper's gamma 0.99997 and, in the learner's reward only, F = gamma
-  Phi(s') - Phi(s) (Ng, Harada and Russell 1999), Phi minus the object's path to the
-  goal round the V in ticks at v_max (the env's shaping; with the learner's own gamma the
-  shaped task has the paper's optimal policies); the table reports the paper's team
-  reward. 4M agent-steps (half of row 8's), epsilon over the first 1.2M as in row 8, the
-  rest row 8's config; the non-convex row from 3 training seeds (32.3, 33.9 and 33.3
-  minutes, trained two or three at a time), the baseline one from seed 0 with 2M
-  agent-steps (epsilon over 0.6M; 13.5 minutes); each tests its best checkpoint chosen
-  as the other rows' are (best at 2.8M, 1.2M and 3.4M; baseline 1.4M).
+notes: 'What changed for this table (issue 15). Two defects of the env were fixed first, each with a test:
+  the drive solve now warm-starts from the last tick''s impulses (before, its 20 cold Gauss-Seidel sweeps
+  never reached the 25 N of ground friction when the wheels asked for 0.001 m/s, so a slow but feasible
+  push moved nothing; now the rear robot at +0.001 m/s and the front one at -0.001 m/s move the object
+  at 0.001 m/s), and the timeout tick pays the normal reward instead of 0. With the warm start, uniform
+  random actions move the object 3.66 m in a test episode, 2.59 m of it towards the goal (make transport-diagnosis,
+  5 episodes; the issue measured 0.35 m in 1500 ticks before). The DQN family''s config (zoo_configs/dqn.yml,
+  ddqn.yml, message_ddqn.yml) became: 8 env copies stepped together, one gradient step of batch 256 per
+  step (32 robot transitions), buffer 1e6, epsilon 1 -> 0.01 over the first 1.2M agent-steps, the target
+  copied every 1000 gradient steps (the authors'' "every 1000 steps"), 8M agent-steps (about 500 training
+  episodes, half the paper''s 1000; 17-20 minutes a row on this machine). The diagnosis behind the target
+  interval: each copy of the target lets the Q-values grow by one factor gamma, so with copies every 1000
+  gradient steps their scale grows slowly (mean Q at the start state -14 after 0.2M agent-steps, -95 after
+  2M, -160 after 8M) and the early targets are nearly the immediate reward, whose direction term cos(alpha)
+  is what the team can learn first; with copies every 125 gradient steps Q reached -281 by 1.2M agent-steps,
+  the greedy robots all chose one action (every shared action cancels: the held-actions table of the diagnosis)
+  and none of 112 training episodes arrived in 2M agent-steps (the command is in zoo_configs/dqn.yml).
+  Kept from the paper: its action (+-0.001 m/s increments of a wheel speed capped at 0.1 m/s, the summary''s
+  units read as cm/s), its network (64-128, RMSprop, lr 1e-4), its reward; ours: gamma 0.995 (the paper''s
+  0.99997 makes the values -66,000-scale), SB3''s Huber loss. The paper tested "the best models learned
+  from each" training: our learned rows test the checkpoint (saved every 200k agent-steps) with the best
+  mean team reward on 10 validation episodes among the last 20 (make select-checkpoint; the episodes are
+  seeded from the training seed + 10000, never a test seed); rows 1 and 2 also show seed 0''s final model.
+  Rows 1, 2, 4 and 8 are trained from 3 training seeds (0, 1, 2); their pooled row gives each seed''s
+  value, the mean and the range, and the claims compare the pooled rows. The other learned rows (3, 5,
+  6, 7, 9, 10, 11, the DQN check with 2 obstacles,) were retrained with the same config from training
+  seed 0 alone (8M agent-steps each, 17-25 minutes; the wall times of rows 6 and 7 include a 106 s pause,
+  those of row 11 and the DQN check 192 s, the trainings stopped while make bench measured RLlib), and
+  test their best checkpoint chosen the same way; so the claims on horizon learning and messages compare
+  single training seeds, which rows 1, 2, 4 and 8 show to differ by far more than these claims'' differences
+  (seed-to-seed failure 3% to 100% for DDQN on the baseline): read them as one draw each. Row 3 (horizon,
+  baseline) has a second training seed (1), trained later on a machine about 4 times slower (81.6 minutes
+  for the same 8M agent-steps, beside other runs), so the horizon claim compares its 2 seeds'' pooled
+  row with DDQN''s 3. Row 8 (non-convex, DDQN) has a fourth training seed (3) and row 11 (undirected messages,
+  non-convex) a second (1), trained together in a later session (59.3 and 67.5 minutes for 8M agent-steps
+  each); the claims read row 8''s 4 seeds pooled and row 11''s 2. Evaluation: 80 seeded test episodes
+  for each seed row of rows 1, 2, 4 and 8 (240 a pooled row; the paper: 1000), 30 for seed 0''s final
+  models and the other paper rows, 20 for the retrained beyond rows, 10 for the earlier agents (standing
+  still) and 40 for the scripted rows: with 100, 40 and 20 make reproduce-table took 937 s, over its 15
+  minutes, as our learners still fail many episodes, each of which runs the full 4500 ticks (a failing
+  100-episode row costs 20-30 s of one core). A failed episode is a timeout (the object not within 2 m
+  of the goal after 4500 ticks); entered_v says whether the object''s centre ever entered the V''s pocket.
+  The DQN rows use SB3''s DQN; the DDQN rows its subclass experiments/algos/dqn_family.py (the online
+  network picks the next action, the target network values it); horizon learning samples runs of 10 consecutive
+  transitions; the message rows add a second Double DQN head choosing the symbol.
+
+  The rows beyond the paper (5-step returns, the paper''s gamma with potential shaping, the mutual-information
+  message reward, PPO, the moved V, the narrow arena, the scripted potential field, seed 0''s final models)
+  and their claims are in seed002_table1_beyond (make reproduce-beyond), with why row 8 fails.'

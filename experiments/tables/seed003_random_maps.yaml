@@ -233,3 +233,4 @@ notes: 'Beyond the paper: the agents of these rows train on a new random map eve
   6M agent-steps (8047 s beside other work, session 20). One training seed each, so no claim compares them. The 9 test maps are those of
   seed003_coverage (envs/core/grids/), tested with 100 episodes each (sampled actions, test seeds
   1000000...); the frontier greedy (scripted) is the reference a learner should approach.'
+part: beyond
