@@ -24,7 +24,8 @@ CSV_COLUMNS = [
     "table", "row", "metric", "paper", "ours", "ci_low", "ci_high", "std", "paper_std", "n",
     "n_episodes",
 ]  # fmt: skip
-COMMAND = "make reproduce-table"
+COMMANDS = {"paper": "make reproduce-table", "beyond": "make reproduce-beyond"}
+"""The Makefile target that writes a spec of each part."""
 
 
 @dataclass
@@ -194,8 +195,8 @@ def _claims(spec: TableSpec, results: list[RowResult]) -> list[str]:
 def table_markdown(spec: TableSpec, results: list[RowResult]) -> str:
     lines = [f"# {spec.title}", "", f"Paper: {spec.source}.", ""]
     lines.append(
-        f"Ours: written by `{COMMAND}` (`python -m experiments.reproduce`). Rates are per "
-        "robot with 95% Wilson intervals on the episode-clustered effective sample size; "
+        f"Ours: written by `{COMMANDS[spec.part]}` (`python -m experiments.reproduce`). Rates "
+        "are per robot with 95% Wilson intervals on the episode-clustered effective sample size; "
         "means and times have 95% t intervals on episode-clustered variances. "
         "`metric@N` is the metric over the first N test episodes."
     )

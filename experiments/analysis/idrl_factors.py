@@ -120,7 +120,7 @@ def factors_table(results: dict[str, dict], n_episodes: int) -> str:
     lines = [
         "# Seed 000: IDRL's target choice and steering crossed with the scripted greedy's",
         "",
-        "Written by `make reproduce-table` (`python -m experiments.analysis.idrl_factors`): "
+        "Written by `make reproduce-beyond` (`python -m experiments.analysis.idrl_factors`): "
         f"the {n_episodes} test episodes {TEST_SEED}...{TEST_SEED + n_episodes - 1} of each "
         "trained agent, its target-selection network (choice `learned`) or the nearest "
         "unreached target (`nearest`), its steering (straight, or its avoidance actor mu "

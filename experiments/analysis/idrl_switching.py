@@ -127,7 +127,7 @@ def counts_table(counts: dict[str, dict[str, float]], seeds: range) -> str:
     lines = [
         "# Seed 000: how often IDRL changes its chosen target, before and after a switch cost",
         "",
-        "Written by `make reproduce-table` (`python -m experiments.analysis.idrl_switching`): "
+        "Written by `make reproduce-beyond` (`python -m experiments.analysis.idrl_switching`): "
         f"means over the {len(seeds)} test episodes {seeds.start}...{seeds.stop - 1} (U(1, 2) m"
         ", 3 robots), the target-selection network's greedy choice read at every step; a "
         f"change counts each robot's every change, a reversal one straight back to the target "

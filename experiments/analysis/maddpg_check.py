@@ -110,7 +110,7 @@ def table(ours: dict, random: dict, info: dict) -> str:
     return "\n".join([
         "# MADDPG check: MPE cooperative navigation (mpe2 simple_spread_v3, 3 agents)",
         "",
-        "Written by `make reproduce-table` (`python -m experiments.analysis.maddpg_check`), "
+        "Written by `make reproduce-beyond` (`python -m experiments.analysis.maddpg_check`), "
         f"{ours['episodes']} seeded episodes of {EPISODE} steps; our agent "
         f"`{AGENT.relative_to(ROOT)}` trained {info.get('n_timesteps')} agent-steps "
         f"({minutes:.1f} min on this machine).",

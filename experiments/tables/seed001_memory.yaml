@@ -155,6 +155,19 @@ rows:
     algo: ppo
     agent: results/trained_agents/ppo/nav_car2_random_index_penalty_continued_1/best_model.zip
     paper: *table_6_4
+  - row: "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, robot-robot penalty 10, the 6M row continued to 9M agent-steps, its best checkpoint on validation episodes (7M): training seed 1"
+    experiment: nav_car2_random_index_penalty
+    algo: ppo
+    agent: results/trained_agents/ppo/nav_car2_random_index_penalty_continued_2/best_model.zip
+    paper: *table_6_4
+  - row: "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, robot-robot penalty 10, the 6M row continued to 9M agent-steps, its best checkpoint on validation episodes (7M): 2 training seeds"
+    experiment: nav_car2_random_index_penalty
+    algo: ppo
+    agent: results/trained_agents/ppo/nav_car2_random_index_penalty_continued_1/best_model.zip
+    paper: *table_6_4
+    pool:
+    - "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, robot-robot penalty 10, the 6M row continued to 9M agent-steps, its best checkpoint on validation episodes (7M)"
+    - "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, robot-robot penalty 10, the 6M row continued to 9M agent-steps, its best checkpoint on validation episodes (7M): training seed 1"
   - row: "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, the best car agent of Table 6.4 (12M) given each car's one-hot index by surgery, 3M agent-steps more"
     experiment: nav_car2_random_index_best
     algo: ppo
@@ -186,6 +199,10 @@ claims:
 - claim: "issue 18's target: the 2 cars with their index and the penalty of 10, continued to 9M and tested at their best checkpoint on validation episodes, succeed in at least 60% (one training seed)"
   metric: success
   a: "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, robot-robot penalty 10, the 6M row continued to 9M agent-steps, its best checkpoint on validation episodes (7M)"
+  holds_if: a >= 0.6
+- claim: "issue 18's target: the 2 cars with their index and the penalty of 10, continued to 9M and tested at their best checkpoint on validation episodes, succeed in at least 60% (2 training seeds pooled)"
+  metric: success
+  a: "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, robot-robot penalty 10, the 6M row continued to 9M agent-steps, its best checkpoint on validation episodes (7M): 2 training seeds"
   holds_if: a >= 0.6
 notes: >-
   Issue 18: every failure of the best feed-forward row is a timeout, and the robots that time out
@@ -343,7 +360,12 @@ notes: >-
   65.2%] of the 1000 test episodes' cars, timeouts 22.9%: issue 18's 60% for the 2 cars is met on
   this one training seed at its validation-chosen checkpoint, the first car row to meet it; it
   rests on one seed and on a checkpoint between two worse ones, so no claim compares it with
-  another row. The last row gives the best car agent of Table 6.4 (nav_car2_random_progress_1,
+  another row. Training seed 1 continued the same way (session 32; nav_car2_random_index_penalty
+  resumed from its 6M row, 1601 s alone on one core) scores its 7M, 8M and 9M checkpoints at
+  48.75%, 46.25% and 48.25% of 200 validation episodes (make select-checkpoint), and its 7M one
+  succeeds in 47.35% [44.6%, 50.1%] of the test episodes' cars, failing by wall hits (45.1%)
+  rather than timeouts (4.65%): pooled over the 2 seeds the continued row misses 60%, so the
+  2-car target is met by one training seed only. The last row gives the best car agent of Table 6.4 (nav_car2_random_progress_1,
   12M agent-steps, 51.2%) each car's index by surgery (train --surgery, experiments/surgery.py:
   the weights that read the new entries start at zero, so the agent starts as it was; OpenAI
   Five's surgery, Berner et al. 2019) and trains 3M more with its own weights
