@@ -152,12 +152,16 @@ index-swap: $(STAMP)
 	  $(PY) -m experiments.analysis.index_swap --env $$exp \
 	    --model results/trained_agents/ppo/$${exp}_1/$$exp.zip $(ARGS) > /dev/null || exit 1; \
 	  echo "wrote results/tables/index_swap_$$exp.md"; done
+	@for run in nav_car2_random_index_penalty_continued_1 nav_car2_random_index_penalty_continued_2; do \
+	  $(PY) -m experiments.analysis.index_swap --env nav_car2_random_index_penalty --name $$run \
+	    --model results/trained_agents/ppo/$$run/best_model.zip $(ARGS) > /dev/null || exit 1; \
+	  echo "wrote results/tables/index_swap_$$run.md"; done
 
 # Where the robots lose their time (speed, detours, crossings, who yields), for the
 # 9.8M Optuna-weights agent, the best three-circle agent (its laser penalty at Table
 # 6.1's), the two cars (Table 6.1's weights, the robot-robot penalty, the clock, each
 # car's index), and the recurrent (ppo_lstm) agents
-# of seed001_memory: results/tables/time_loss_<exp>.md
+# of seed001_memory: results/tables/time_loss_<exp>.md (a chosen checkpoint's: _<run>.md)
 time-loss: $(STAMP)
 	$(PY) -m experiments.analysis.time_loss --env nav_circle3_fig6_1_tuned \
 	  -conf results/optuna/nav_circle3_fig6_1_rewards_best.yml \
@@ -176,6 +180,9 @@ time-loss: $(STAMP)
 	  --model results/trained_agents/ppo/nav_car2_random_index_1/nav_car2_random_index.zip $(ARGS)
 	$(PY) -m experiments.analysis.time_loss --env nav_car2_random_index_penalty \
 	  --model results/trained_agents/ppo/nav_car2_random_index_penalty_1/nav_car2_random_index_penalty.zip $(ARGS)
+	@for run in nav_car2_random_index_penalty_continued_1 nav_car2_random_index_penalty_continued_2; do \
+	  $(PY) -m experiments.analysis.time_loss --env nav_car2_random_index_penalty --name $$run \
+	    --model results/trained_agents/ppo/$$run/best_model.zip $(ARGS) || exit 1; done
 	@for exp in nav_circle3_fig6_1_tuned_near_short nav_car2_random_short \
 	    nav_circle3_fig6_1_tuned_near_6m nav_car2_random_5m nav_car2_random_5m_penalty \
 	    nav_circle3_fig6_1_tuned_near_8m nav_circle3_fig6_1_tuned_near_8m_timeout \

@@ -102,7 +102,17 @@ def analysis_parser(description: str, default_episodes: int) -> argparse.Argumen
         parents=[experiment_parent(), agent_parent(), episodes_parent(default_episodes)],
     )  # fmt: skip
     p.add_argument("--out", default=str(ROOT / "results"), help="results folder")
+    p.add_argument(
+        "--name", default=None,
+        help="the written files' name after their prefix (default: the experiment's; give "
+        "one when two agents of one experiment are analysed, e.g. a chosen checkpoint)",
+    )  # fmt: skip
     return p
+
+
+def output_name(args: argparse.Namespace, exp: Experiment) -> str:
+    """The name an analysis's files carry: ``--name``, else the experiment's."""
+    return args.name or exp.name
 
 
 def experiment_and_agent(args: argparse.Namespace) -> tuple[Experiment, Path, object, object]:

@@ -43,6 +43,9 @@ def test_the_cli_writes_its_table_and_refuses_an_agent_without_the_index(tmp_pat
     assert index_swap.main([*args, "--out", str(tmp_path)]) == 0
     text = (tmp_path / "tables" / "index_swap_nav_car2_random_index.md").read_text()
     assert "of 4 (" in text  # 2 episodes, 2 cars
+    assert index_swap.main([*args, "--out", str(tmp_path), "--name", "chosen"]) == 0
+    named = (tmp_path / "tables" / "index_swap_chosen.md").read_text()
+    assert named == text  # the same agent and episodes under another file name
     model = SHIPPED / "ppo" / "nav_car2_random_2" / "nav_car2_random.zip"
     none = ["--env", "nav_car2_random", "--model", str(model), "--out", str(tmp_path)]
     assert index_swap.main(none) == 2

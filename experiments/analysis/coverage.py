@@ -188,7 +188,9 @@ def main(argv: list[str] | None = None) -> int:
             "",
         ]
     )
-    write_text_atomic(Path(args.out) / "tables" / f"coverage_diagnosis_{exp.name}.md", text)
+    write_text_atomic(
+        Path(args.out) / "tables" / f"coverage_diagnosis_{cli.output_name(args, exp)}.md", text
+    )
     print(text)
     return 0
 

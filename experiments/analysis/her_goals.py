@@ -107,7 +107,9 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     result = measure(model, exp.env_id, exp.env_kwargs, args.n_episodes, args.seed)
     text = report(result, exp.name, agent, args.n_episodes, args.seed)
-    write_text_atomic(Path(args.out) / "tables" / f"her_goals_{exp.name}.md", text)
+    write_text_atomic(
+        Path(args.out) / "tables" / f"her_goals_{cli.output_name(args, exp)}.md", text
+    )
     print(text)
     return 0
 

@@ -124,7 +124,9 @@ def main(argv: list[str] | None = None) -> int:
     ]
     result = compare(*runs)
     text = report(result, exp.name, agent, args.n_episodes, args.seed)
-    write_text_atomic(Path(args.out) / "tables" / f"index_swap_{exp.name}.md", text)
+    write_text_atomic(
+        Path(args.out) / "tables" / f"index_swap_{cli.output_name(args, exp)}.md", text
+    )
     print(text)
     return 0
 

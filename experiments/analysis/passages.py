@@ -294,7 +294,7 @@ def main(argv: list[str] | None = None) -> int:
     exp, agent, model, _ = loaded
     result = measure(model, exp, args.n_episodes, args.seed)
     text = report(result, exp.name, agent, args.n_episodes, args.seed)
-    write_text_atomic(Path(args.out) / "tables" / f"passages_{exp.name}.md", text)
+    write_text_atomic(Path(args.out) / "tables" / f"passages_{cli.output_name(args, exp)}.md", text)
     print(text)
     return 0
 

@@ -254,7 +254,9 @@ def main(argv: list[str] | None = None) -> int:
     )  # fmt: skip
     outcomes = envs.env_class(exp.env_id).outcomes
     text = report(measure(episodes, v_step, outcomes), exp.name, agent, args.n_episodes, v_step)
-    write_text_atomic(Path(args.out) / "tables" / f"time_loss_{exp.name}.md", text)
+    write_text_atomic(
+        Path(args.out) / "tables" / f"time_loss_{cli.output_name(args, exp)}.md", text
+    )
     timed_out = [
         e for e in episodes if any(r["outcome"] == "timeout" for r in e["robots"].values())
     ]
@@ -263,7 +265,7 @@ def main(argv: list[str] | None = None) -> int:
             timed_out[:FIGURE_EPISODES],
             outcomes,
             f"{exp.name}: the first test episodes with a timeout",
-            Path(args.out) / "figures" / f"time_loss_{exp.name}.png",
+            Path(args.out) / "figures" / f"time_loss_{cli.output_name(args, exp)}.png",
         )
     print(text)
     return 0

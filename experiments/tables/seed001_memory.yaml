@@ -365,7 +365,13 @@ notes: >-
   48.75%, 46.25% and 48.25% of 200 validation episodes (make select-checkpoint), and its 7M one
   succeeds in 47.35% [44.6%, 50.1%] of the test episodes' cars, failing by wall hits (45.1%)
   rather than timeouts (4.65%): pooled over the 2 seeds the continued row misses 60%, so the
-  2-car target is met by one training seed only. The last row gives the best car agent of Table 6.4 (nav_car2_random_progress_1,
+  2-car target is met by one training seed only. By crossings (make time-loss and make
+  index-swap on the two chosen checkpoints, time_loss_ and
+  index_swap_nav_car2_random_index_penalty_continued_1 and _2.md, 200 test episodes): the cars
+  with no crossing succeed in 80.7% (seed 0) and 85.6% (seed 1), those whose straight paths
+  cross in 48.0% and 11.6%; seed 0's crossing cars time out (31.8%), seed 1's swerve into a
+  wall (74.2%). With the indices shifted, success falls from 258 to 93 cars (seed 0) and from
+  196 to 115 (seed 1): both use their index. The last row gives the best car agent of Table 6.4 (nav_car2_random_progress_1,
   12M agent-steps, 51.2%) each car's index by surgery (train --surgery, experiments/surgery.py:
   the weights that read the new entries start at zero, so the agent starts as it was; OpenAI
   Five's surgery, Berner et al. 2019) and trains 3M more with its own weights
