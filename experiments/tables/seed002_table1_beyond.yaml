@@ -73,6 +73,7 @@ rows:
     failure: 0.027
   paper_std:
     team_reward: 1180.0
+  trajectories: 0
 - row: '8. non-convex, DDQN: training seed 1'
   curve_label: ct_ddqn_nonconvex, seed 1
   experiment: ct_ddqn_nonconvex

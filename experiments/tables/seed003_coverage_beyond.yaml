@@ -58,6 +58,7 @@ rows:
     reward_C: 16.8
     completion: 0.915
   deterministic: false
+  trajectories: 0
 - row: 'test map 2: PPO + CNN, shared policy, trained on fig4'
   experiment: cov_fig4
   algo: ppo
@@ -72,6 +73,7 @@ rows:
     reward_C: 8.95
     completion: 0.906
   deterministic: false
+  trajectories: 0
 - row: 'test map 3: PPO + CNN, shared policy, trained on fig4'
   experiment: cov_fig4
   algo: ppo
@@ -86,6 +88,7 @@ rows:
     reward_C: 8.35
     completion: 0.84
   deterministic: false
+  trajectories: 0
 - row: 'test map 4: PPO + CNN, shared policy, trained on fig4'
   experiment: cov_fig4
   algo: ppo
@@ -100,6 +103,7 @@ rows:
     reward_C: 12.8
     completion: 0.773
   deterministic: false
+  trajectories: 0
 - row: 'test map 5: PPO + CNN, shared policy, trained on fig4'
   experiment: cov_fig4
   algo: ppo
@@ -114,6 +118,7 @@ rows:
     reward_C: 0.35
     completion: 0.754
   deterministic: false
+  trajectories: 0
 - row: 'test map 6: PPO + CNN, shared policy, trained on fig4'
   experiment: cov_fig4
   algo: ppo
@@ -128,6 +133,7 @@ rows:
     reward_C: 10.1
     completion: 0.847
   deterministic: false
+  trajectories: 0
 - row: 'test map 7: PPO + CNN, shared policy, trained on fig4'
   experiment: cov_fig4
   algo: ppo
@@ -142,6 +148,7 @@ rows:
     reward_C: 9.05
     completion: 0.832
   deterministic: false
+  trajectories: 0
 - row: 'test map 8: PPO + CNN, shared policy, trained on fig4'
   experiment: cov_fig4
   algo: ppo
@@ -151,6 +158,7 @@ rows:
   n_episodes: 100
   curve_label: PPO, fig4 (shared)
   deterministic: false
+  trajectories: 0
 - row: 'test map 9: PPO + CNN, shared policy, trained on fig4'
   experiment: cov_fig4
   algo: ppo
@@ -160,6 +168,7 @@ rows:
   n_episodes: 100
   curve_label: PPO, fig4 (shared)
   deterministic: false
+  trajectories: 0
 - row: 'all 9 test maps (the 100 episodes of each above): PPO, trained on fig4'
   experiment: cov_fig4
   algo: ppo
