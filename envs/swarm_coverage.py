@@ -27,7 +27,7 @@ Choices where the seed is silent (all in :class:`CoverageParams`):
   (the default, beyond the paper: issue 17) in a 25 x 25 window centred on the robot,
   cells beyond the grid marked as obstacles, so that one local pattern means one thing
   on every map (trained on fig4, 93-96% completion of the unseen test maps against the
-  absolute view's 27-65%: results/tables/seed003_coverage.md);
+  absolute view's 27-65%: results/tables/seed003_coverage_beyond.md);
 - an episode ends on full coverage (terminated) or after 500 steps (truncated).
 
 Maps: ``fig4`` (the training map), ``test1`` ... ``test9`` (random, drawn once from

@@ -45,7 +45,7 @@ nav_circle4_difficult: &difficult   # Fig. 6.6: four circle robots, narrow passa
 # passages). Here every robot starts anywhere free in the arena (the env's random_starts), so
 # that routes through a passage begin next to one. Result (seed 0, 2591 s beside three
 # trainings): training success 0.24 at 3M, about the share of robots whose goal is in the room
-# they start in; tested from the thesis's corners, 25.1% on 1000 episodes (results/tables/fig_6_6.md), the
+# they start in; tested from the thesis's corners, 25.1% on 1000 episodes (results/tables/fig_6_6_beyond.md), the
 # baseline's 25.0%. The second stage (resuming from the corners) was not run: a first stage
 # that learnt no passage leaves it nothing to carry over.
 nav_circle4_difficult_random_starts:

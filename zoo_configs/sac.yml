@@ -51,11 +51,11 @@ oa_sac_her_fixed_g98:
 # discount of 0.99 with the collision costing 150 (above never arriving's 1 / (1 - gamma) =
 # 100), and the recipe's 5e5 agent-steps on random pairs.
 # Result (seed 0, 8674 s beside other trainings): 97.8% of the random pairs (collisions 1.0%)
-# and 100% of the fixed ones, 500 test episodes each (results/tables/seed004_obstacle_avoidance.md).
+# and 100% of the fixed ones, 500 test episodes each (results/tables/seed004_obstacle_avoidance_beyond.md).
 # Training seed 1 (--seed 1) in two chunks: stopped at 267,656 agent-steps (3647 s beside one
 # other training; 82.8% of 500 random pairs there), then resumed with -i and its replay buffer
 # for the rest (2824 s): 92.0% of the random pairs and 91.6% of the fixed ones, 500 test
-# episodes each; seeds 0 and 1 pooled meet both HER targets (seed004_obstacle_avoidance's
+# episodes each; seeds 0 and 1 pooled meet both HER targets (seed004_obstacle_avoidance_beyond's
 # claims). Seed 2 (session 31; 265k agent-steps in 4459 s, the rest resumed with -i in 4219 s):
 # 92.0% of the random pairs, 73.6% of the fixed; the three seeds pooled meet both targets.
 oa_sac_her_random_recipe_long:

@@ -101,9 +101,9 @@ oa_td3_her_random_recipe: &oa_td3_her_recipe
   policy_kwargs: "dict(net_arch=[200, 100], features_extractor_class=GoalFrameExtractor)"
 
 # oa_td3_her_random_recipe with one change (issue 18): 2.5 times the budget, 5e5 agent-steps;
-# the recipe's training success was still rising at 2e5 (results/tables/seed004_obstacle_avoidance.md).
+# the recipe's training success was still rising at 2e5 (results/tables/seed004_obstacle_avoidance_beyond.md).
 # Result (seeds 0 / 1 / 2, 2113-2189 s): 97.0 / 81.0 / 92.6% of the random pairs, 97.8 / 84.2 /
-# 91.2% of the fixed ones (results/tables/seed004_obstacle_avoidance.md).
+# 91.2% of the fixed ones (results/tables/seed004_obstacle_avoidance_beyond.md).
 oa_td3_her_random_recipe_long:
   <<: *oa_td3_her_recipe
   n_timesteps: !!float 5e5

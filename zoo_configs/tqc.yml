@@ -64,7 +64,7 @@ oa_tqc_her_random_recipe_long: &oa_tqc_her_recipe
 # oa_tqc_her_random_recipe_long within a session (session 23): 3e5 agent-steps, 7.5e4 gradient
 # steps (SAC's recipe row had 0.89 training success at that many updates).
 # Result (seed 0, 6018 s beside three trainings): 81.4% of the random pairs (collisions 18.2%)
-# and 89.6% of the fixed ones, 500 test episodes each (results/tables/seed004_obstacle_avoidance.md).
+# and 89.6% of the fixed ones, 500 test episodes each (results/tables/seed004_obstacle_avoidance_beyond.md).
 oa_tqc_her_random_recipe_300k:
   <<: *oa_tqc_her_recipe
   n_timesteps: !!float 3e5
