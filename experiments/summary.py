@@ -21,11 +21,12 @@ from experiments.agents import write_text_atomic
 from experiments.metrics import lookup
 from experiments.paths import ROOT
 from experiments.table_spec import BOUND, TableSpec, load_specs
+from experiments.table_writers import COMMANDS
 from experiments.train_records import train_chain
 
 PART_HEADINGS = {
-    "paper": "**The published tables** (`make reproduce-table`)",
-    "beyond": "**Beyond the papers** (`make reproduce-beyond`): other learners, tries, checks",
+    "paper": f"**The published tables** (`{COMMANDS['paper']}`)",
+    "beyond": f"**Beyond the papers** (`{COMMANDS['beyond']}`): other learners, tries, checks",
 }
 MARKERS = {"results": ("<!-- results:begin -->", "<!-- results:end -->"),
            "bench": ("<!-- bench:begin -->", "<!-- bench:end -->")}  # fmt: skip

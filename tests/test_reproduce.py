@@ -62,8 +62,7 @@ def test_tiny_reproduce_fills_every_row_of_every_table(tiny_tables):
                 assert 0.0 <= value <= 1.0
                 assert float(r["ci_low"]) <= value <= float(r["ci_high"])
         md = (folder / f"{spec.table}.md").read_text()
-        target = {"paper": "make reproduce-table", "beyond": "make reproduce-beyond"}[spec.part]
-        assert target in md and "Environment parameters" in md
+        assert table_writers.COMMANDS[spec.part] in md and "Environment parameters" in md
         for row in spec.rows:
             count = spec.trajectories if row.trajectories is None else row.trajectories
             if count > 0 and not row.pool:
