@@ -95,7 +95,7 @@ def run_episodes(
     seed: int = TEST_SEED,
     n_parallel: int = 32,
     normalizer: VecNormalize | None = None,
-    record_trajectories: bool = False,
+    recorded: int = 0,
     deterministic: bool = True,
 ) -> list[dict]:
     """Play ``n_episodes`` seeded episodes; one entry per episode with each robot's final info.
@@ -109,14 +109,19 @@ def run_episodes(
         (a policy whose float arithmetic depends on its batch, as BLAS's may, can act
         differently in the last bits; scripted controllers here compute row by row).
     :param normalizer: the run's VecNormalize statistics when it trained with them.
-    :param record_trajectories: keep every robot's path and the arena in its info.
+    :param recorded: the first this many episodes keep every robot's path and the arena
+        in their infos (``n_episodes``: all; a trajectory figure needs only a few, and
+        recording costs memory).
     :param deterministic: the policy's deterministic actions; False samples them, from
         torch's generator seeded with ``seed`` (then the episodes are reproducible for the
         same ``n_parallel``, the batches' order being part of the draw).
     :return: ``[{"seed": s, "robots": {agent: final info}}, ...]`` in episode order.
     """
-    kwargs = {**env_kwargs, "record_trajectories": record_trajectories}
-    pool = [make_episode_env(env_id, kwargs) for _ in range(min(n_parallel, n_episodes))]
+    size = min(n_parallel, n_episodes)
+    recording = [j < recorded for j in range(size)]  # episode j < size starts on copy j
+    pool = [
+        make_episode_env(env_id, {**env_kwargs, "record_trajectories": rec}) for rec in recording
+    ]
     results: list[dict | None] = [None] * n_episodes
     slots: list[tuple[int, dict, dict] | None] = [None] * len(pool)  # (episode, obs, finals)
     next_episode = 0
@@ -124,6 +129,10 @@ def run_episodes(
     def start(j: int) -> None:
         nonlocal next_episode
         if next_episode < n_episodes:
+            if recording[j] and next_episode >= recorded:  # a fresh copy that does not record
+                pool[j].close()
+                pool[j] = make_episode_env(env_id, {**env_kwargs, "record_trajectories": False})
+                recording[j] = False
             obs, _ = pool[j].reset(seed=seed + next_episode)
             slots[j] = (next_episode, obs, {})
             next_episode += 1

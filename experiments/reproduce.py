@@ -53,10 +53,12 @@ def evaluate_row(
     n_episodes: int,
     n_parallel: int,
     max_steps: int | None = None,
-) -> tuple[RowResult, object, object]:
+    recorded: int = 0,
+) -> RowResult:
     """Evaluate one row's shipped agent on its test episodes (``n_parallel`` env copies
     stepped together: a spec of long episodes sets more, so that the policy sees fewer,
-    larger batches; ``max_steps`` caps every episode, for smoke runs)."""
+    larger batches; ``max_steps`` caps every episode, for smoke runs; the first
+    ``recorded`` episodes keep their paths, for the trajectory figure)."""
     exp = row_experiment(row, max_steps)
     agent = ROOT / row.agent
     model, normalizer = load_agent(
@@ -65,10 +67,10 @@ def evaluate_row(
     n = min(row.n_episodes or n_episodes, n_episodes)  # --n-episodes caps every row
     episodes = run_episodes(
         model, exp.env_id, exp.env_kwargs, n, TEST_SEED, n_parallel, normalizer=normalizer,
-        deterministic=row.deterministic,
+        recorded=recorded, deterministic=row.deterministic,
     )  # fmt: skip
     summaries = {name: summarize(exp.env_id, name, episodes) for name in metrics}
-    return RowResult(row, exp, summaries, n, train_chain(agent), episodes), model, normalizer
+    return RowResult(row, exp, summaries, n, train_chain(agent), episodes)
 
 
 def pooled_row(
@@ -81,19 +83,16 @@ def pooled_row(
     return RowResult(row, exp, summaries, len(episodes), parts[0].train_info, episodes, parts)
 
 
-def row_trajectories(spec: TableSpec, res: RowResult, model, normalizer, out: Path) -> list[Path]:
-    """The row's trajectory figure: its first test episodes (none for a pooled row)."""
+def row_trajectories(spec: TableSpec, res: RowResult, out: Path) -> list[Path]:
+    """The row's trajectory figure: its first test episodes, recorded as they were played
+    (none for a pooled row)."""
     count = spec.trajectories_of(res.spec)
-    if count < 1 or model is None:
+    if count < 1:
         return []
-    shown = run_episodes(
-        model, res.exp.env_id, res.exp.env_kwargs, count, TEST_SEED,
-        normalizer=normalizer, record_trajectories=True,
-        deterministic=res.spec.deterministic,
-    )  # fmt: skip
     figure = out / "figures" / f"{spec.table}_{res.spec.key}_trajectories.png"
     outcomes = envs.env_class(res.exp.env_id).outcomes
-    plot_trajectories(shown, outcomes, f"{res.spec.row} (first test seeds)", figure)
+    title = f"{res.spec.row} (first test seeds)"
+    plot_trajectories(res.episodes[:count], outcomes, title, figure)
     return [figure]
 
 
@@ -139,7 +138,8 @@ def _row_job(
     caller re-reads it."""
     start = time.perf_counter()
     (spec, row), *others = rows
-    res, model, normalizer = evaluate_row(row, spec.metrics, count, spec.n_parallel, max_steps)
+    recorded = max(s.trajectories_of(r) for s, r in rows)
+    res = evaluate_row(row, spec.metrics, count, spec.n_parallel, max_steps, recorded)
     results = [res]
     for other_spec, other in others:
         summaries = {m: summarize(res.exp.env_id, m, res.episodes) for m in other_spec.metrics}
@@ -147,7 +147,7 @@ def _row_job(
                                  res.episodes))  # fmt: skip
     figures = []
     for (row_spec, _), row_res in zip(rows, results, strict=True):
-        figures += row_trajectories(row_spec, row_res, model, normalizer, Path(out))
+        figures += row_trajectories(row_spec, row_res, Path(out))
     for row_res in results:
         row_res.exp = None
     seconds = time.perf_counter() - start

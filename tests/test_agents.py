@@ -189,6 +189,30 @@ def test_sampled_actions_are_reproducible_for_a_seed():
     assert key(a) == key(b) and key(a) != key(c)
 
 
+def test_recording_the_first_episodes_keeps_their_paths_and_changes_no_episode():
+    """A trajectory figure reads the test episodes themselves: the first ``recorded`` keep
+    their paths, the copies that played them record no later episode, and the sampled
+    actions (their draws depend on the batches) are those of an unrecorded run."""
+    from stable_baselines3 import PPO
+
+    from experiments.evaluate import run_episodes
+
+    model = PPO.load("results/trained_agents/ppo/cov_fig4_1/cov_fig4.zip", device="cpu")
+    kwargs = {"max_steps": 30, "view": "absolute"}
+
+    def run(recorded: int) -> list[dict]:
+        return run_episodes(model, "swarm_coverage_v0", kwargs, 6, 7, n_parallel=3,
+                            recorded=recorded, deterministic=False)  # fmt: skip
+
+    plain, recorded = run(0), run(2)
+    assert [e["robots"] for e in recorded][2:] == [e["robots"] for e in plain][2:]
+    rewards = [[r["episode_reward"] for r in e["robots"].values()] for e in recorded]
+    assert rewards == [[r["episode_reward"] for r in e["robots"].values()] for e in plain]
+    kept = [all("trajectory" in r for r in e["robots"].values()) for e in recorded]
+    assert kept == [True, True, False, False, False, False]
+    assert not any("trajectory" in r for e in plain for r in e["robots"].values())
+
+
 def test_evaluate_samples_the_actions_with_stochastic_and_repeats_for_a_seed(capsys):
     from experiments import evaluate
 

@@ -101,15 +101,16 @@ def test_reproduce_is_deterministic_in_one_process_or_several(tiny_tables, tmp_p
 def test_rows_of_two_tables_with_one_evaluation_play_it_once_and_write_the_same(
     tiny_tables, tmp_path
 ):
-    """optuna_fig6_1 shares two rows (agent, env, episodes) with table_6_2: in the tiny
-    tables they were played once for both, and the table alone writes the same bytes."""
-    specs = {s.table: s for s in load_specs(["optuna_fig6_1", "table_6_2"])}
+    """optuna_fig6_1 shares two rows (agent, env, episodes) with table_6_2_beyond: in the
+    tiny tables they were played once for both, and the table alone writes the same bytes."""
+    specs = {s.table: s for s in load_specs(["optuna_fig6_1", "table_6_2_beyond"])}
     keys = {
         table: {reproduce.evaluation_key(spec, row, 2, SMOKE_STEPS) for row in spec.rows}
         for table, spec in specs.items()
     }
-    assert len(keys["optuna_fig6_1"] & keys["table_6_2"]) == 2
-    assert len(keys["table_6_2"]) == len([r for r in specs["table_6_2"].rows if not r.pool])
+    assert len(keys["optuna_fig6_1"] & keys["table_6_2_beyond"]) == 2
+    beyond_rows = [r for r in specs["table_6_2_beyond"].rows if not r.pool]
+    assert len(keys["table_6_2_beyond"]) == len(beyond_rows)
     out = ["--n-episodes", "2", "--out", str(tmp_path), "--tables", "optuna_fig6_1", "-j", "1",
            "--max-steps", str(SMOKE_STEPS)]  # fmt: skip
     assert reproduce.main(out) == 0
@@ -120,7 +121,7 @@ def test_rows_of_two_tables_with_one_evaluation_play_it_once_and_write_the_same(
 
 def test_the_smoke_cap_ends_every_episode_and_the_tables_say_so(tiny_tables):
     row = load_specs(["seed002_recipe"])[0].rows[0]  # the env's own limit: 4500 ticks
-    res, _, _ = reproduce.evaluate_row(row, ["team_reward"], 2, 2, max_steps=40)
+    res = reproduce.evaluate_row(row, ["team_reward"], 2, 2, max_steps=40)
     assert [r["steps"] for e in res.episodes for r in e["robots"].values()] == [40] * 8
     assert res.exp.env_kwargs["max_steps"] == 40
     md = (tiny_tables / "tables" / "seed002_table1.md").read_text()

@@ -50,7 +50,7 @@ def measure(model, env_id: str, env_kwargs: dict, n_episodes: int, seed: int = T
     env = envs.make(env_id, **env_kwargs)
     free = free_cells(env)
     env.close()
-    episodes = run_episodes(model, env_id, env_kwargs, n_episodes, seed, record_trajectories=True)
+    episodes = run_episodes(model, env_id, env_kwargs, n_episodes, seed, recorded=n_episodes)
     visited = np.zeros_like(free)
     goals, reach, outcomes = [], [], []
     for episode in episodes:

@@ -250,7 +250,7 @@ def main(argv: list[str] | None = None) -> int:
     v_step = envs.make(exp.env_id, **exp.env_kwargs).robot.v_max * DT
     episodes = run_episodes(
         model, exp.env_id, exp.env_kwargs, args.n_episodes, args.seed,
-        normalizer=normalizer, record_trajectories=True,
+        normalizer=normalizer, recorded=args.n_episodes,
     )  # fmt: skip
     outcomes = envs.env_class(exp.env_id).outcomes
     text = report(measure(episodes, v_step, outcomes), exp.name, agent, args.n_episodes, v_step)

@@ -1,4 +1,5 @@
 table: optuna_fig6_1
+part: beyond
 folder: optuna
 title: "Optuna: tuned reward weights against Table 6.1's, three circle robots on the Fig. 6.1 map"
 source: "seed 001 (Bekbolinov 2024), Table 6.2 for the paper column; both agents: PPO, same seed, same budget"

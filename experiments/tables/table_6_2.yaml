@@ -36,100 +36,22 @@ rows:
   algo: ppo
   agent: results/trained_agents/ppo/nav_circle3_fig6_1_tuned_near_1/nav_circle3_fig6_1_tuned_near.zip
   paper: *id001
-- row: 3 circle robots, Fig. 6.1 map, the same resumed to 15.8M agent-steps
-  experiment: nav_circle3_fig6_1_tuned_near
-  algo: ppo
-  agent: results/trained_agents/ppo/nav_circle3_fig6_1_tuned_near_2/nav_circle3_fig6_1_tuned_near.zip
-  paper: *id001
-- row: 3 circle robots, Fig. 6.1 map, Optuna-tuned weights with no laser penalty (l_neg 0), resumed from
-    the l_neg 0.2 agent at 12.8M to 15.8M agent-steps
-  experiment: nav_circle3_fig6_1_tuned_nolaser
-  algo: ppo
-  agent: results/trained_agents/ppo/nav_circle3_fig6_1_tuned_nolaser_1/nav_circle3_fig6_1_tuned_nolaser.zip
-  paper: *id001
-- row: 3 circle robots, Fig. 6.1 map, Optuna-tuned weights with Table 6.1's laser penalty and direction
-    reward (l_neg 0.2, r_dir_max 1), resumed from the l_neg 0.2 agent at 12.8M to 15.8M agent-steps
-  experiment: nav_circle3_fig6_1_tuned_heading
-  algo: ppo
-  agent: results/trained_agents/ppo/nav_circle3_fig6_1_tuned_heading_1/nav_circle3_fig6_1_tuned_heading.zip
-  paper: *id001
-- row: 3 circle robots, Fig. 6.1 map (Table 6.1 weights, 6M agent-steps)
-  experiment: nav_circle3_fig6_1
-  algo: ppo
-  agent: results/trained_agents/ppo/nav_circle3_fig6_1_2/nav_circle3_fig6_1.zip
-  paper: *id001
-- row: 3 circle robots, Fig. 6.1 map, Optuna-tuned weights (3M agent-steps)
-  experiment: nav_circle3_fig6_1_tuned
-  config: results/optuna/nav_circle3_fig6_1_rewards_best.yml
-  algo: ppo
-  agent: results/trained_agents/ppo/nav_circle3_fig6_1_tuned_1/nav_circle3_fig6_1_tuned.zip
-  paper:
-    success: 0.78
-    collision_world: 0.0066
-    collision_agent: 0.04
-    timeout: 0.1733
-- row: 3 circle robots, Fig. 6.1 map, reward weights and PPO hyperparameters tuned together (--tune both,
-    3M agent-steps)
-  experiment: nav_circle3_fig6_1_both_tuned
-  config: results/optuna/nav_circle3_fig6_1_both_best.yml
-  algo: ppo
-  agent: results/trained_agents/ppo/nav_circle3_fig6_1_both_tuned_1/nav_circle3_fig6_1_both_tuned.zip
-  paper:
-    success: 0.78
-    collision_world: 0.0066
-    collision_agent: 0.04
-    timeout: 0.1733
-- row: 3 circle robots, Fig. 6.1 map, eq. 4.5 as printed (per-step distance reward)
-  experiment: nav_circle3_fig6_1_printed
-  algo: ppo
-  agent: results/trained_agents/ppo/nav_circle3_fig6_1_printed_1/nav_circle3_fig6_1_printed.zip
-  paper:
-    success: 0.78
-    collision_world: 0.0066
-    collision_agent: 0.04
-    timeout: 0.1733
-- row: 3 circle robots, Fig. 6.1 map, Table 6.1 weights, 3M agent-steps (PPO, the masked row's peer)
-  experiment: nav_circle3_fig6_1
-  algo: ppo
-  agent: results/trained_agents/ppo/nav_circle3_fig6_1_1/nav_circle3_fig6_1.zip
-  paper: *id001
-- row: 3 circle robots, Fig. 6.1 map, Table 6.1 weights, 3M agent-steps, finished robots' padding left
-    out of PPO's update
-  experiment: nav_circle3_fig6_1_masked
-  algo: masked_ppo
-  agent: results/trained_agents/masked_ppo/nav_circle3_fig6_1_masked_3/nav_circle3_fig6_1_masked.zip
-  paper: *id001
 notes: 'Map: the thesis''s Fig. 6.1 is not published in enough detail; ours is a corridor 300 px wide
-  (the thin part) opening into a room (the thick part), robots 90 px apart, goals in random order. With
-  eq. 4.5 as printed the robots learn to hover near the goal (last row). The first row trains with eq.
-  4.5''s step-to-step change for 3M agent-steps, then 3M more resumed from it (the thesis: 1300 epochs
-  x 20 envs x 126 steps x 3 robots, about 9.8M). The second row trains 3M agent-steps with the reward
-  weights of the best trial of the Optuna study in results/optuna/ (tuned at 200k agent-steps a trial).
-  What we tried: an earlier corridor 220 px wide (robots collided at the start; widened); wrapping eq.
-  3.7''s heading to [-pi, pi) instead of [0, 2 pi) (41% success after 1.1M steps either way, so not kept);
-  longer training; Optuna over Table 6.1''s weights. The --tune both study (results/optuna/nav_circle3_fig6_1_both.db:
-  24 trials of 200k agent-steps, reward weights and PPO''s learning rate, entropy, clipping, epochs, GAE
-  lambda, gamma and gradient clipping together) found a trial at 48.7% success against the reward study''s
-  best 30% at the same trial budget; its row trains that trial''s config for 3M agent-steps, beside the
-  reward-tuned row at 3M. Where the best row loses its time (make time-loss, results/tables/time_loss_nav_circle3_fig6_1_tuned.md):
-  every failure is a timeout, and the robot that times out is in most episodes the one with the farthest
-  goal; it drives at full speed and almost never stands, but its path is about a quarter longer than the
-  straight line (successful robots'': 5% longer): it does not stop to yield, it drives round the others.
-  Black-death padding: the zero observations and rewards of finished robots took 43-49% of PPO''s batches
-  in the first rollouts, 26% on average over the first 0.8M agent-steps and 9% over the remaining 2.2M
-  (rollout/padding_share in the masked run''s progress.csv). The last row drops them from PPO''s update
-  (experiments/algos/masked_ppo.py), trained from scratch with the same seed and budget as the row before
-  it: dropping them changed neither the final success nor the learning speed (mean evaluation reward during
-  training at 0.5M / 1M / 1.5M / 3M agent-steps: 59.7 / 77.5 / 83.1 / 87.0 masked against 69.1 / 78.7
-  / 83.9 / 84.1 unmasked, evaluations.npz of the two runs). An earlier masked run, resumed at 0.8M from
-  its checkpoint after a machine restart, had reached only 30.5%; this clean rerun replaces it. The tries
-  for the 90% target that followed, each a row: the timeouts are the robots whose straight start-goal
-  path crosses the others'' (make time-loss: none of the robots with no crossing times out, 48.5% of those
-  crossing both others do, 39.4% in the l_neg 0.2 row at 12.8M), driving round the pack in their lane;
-  the Optuna weights'' laser penalty (l_neg 1.93, ten times Table 6.1''s 0.2) punishes passing close to
-  another robot. Resumed from the 9.8M tuned agent for 3M agent-steps, the same weights with l_neg back
-  at 0.2 moved the number (the l_neg 0.2 row at 12.8M), while the same 3M with the Optuna weights unchanged
-  did not (the 12.8M control row): the laser penalty, not the budget. 3M more with l_neg 0.2 (15.8M) gave
-  nothing more; from the 12.8M l_neg 0.2 agent, dropping the laser penalty (l_neg 0) or restoring Table
-  6.1''s direction reward (r_dir_max 1) traded timeouts for robot-robot collisions and lost success: dead
-  ends. 90% is not reached; the crossing robots still time out.'
+  (the thin part) opening into a room (the thick part), robots 90 px apart, goals in random order. The
+  first row trains with eq. 4.5''s step-to-step change and Table 6.1''s weights, resumed in chunks to
+  the thesis''s budget (1300 epochs x 20 envs x 126 steps x 3 robots, about 9.8M agent-steps). The second
+  trains the same budget with the reward weights of the best trial of the Optuna study in results/optuna/
+  (tuned at 200k agent-steps a trial; results/optuna/optuna_fig6_1.md compares the two at 3M).
+  Where the tuned row loses its time (make time-loss, results/tables/time_loss_nav_circle3_fig6_1_tuned.md):
+  every failure is a timeout, and the robots that time out are the ones whose straight start-goal path
+  crosses the others'' (none of the robots with no crossing times out, 48.5% of those crossing both others
+  do), driving round the pack in their lane; the Optuna weights'' laser penalty (l_neg 1.93, ten times
+  Table 6.1''s 0.2) punishes passing close to another robot. Resumed from the 9.8M tuned agent for 3M
+  agent-steps, the same weights with l_neg back at 0.2 moved the number (last row; 39.4% of the robots
+  crossing both others time out), while the same 3M with the Optuna weights unchanged did not (the 12.8M
+  control row): the laser penalty, not the budget. The faithful row falls short of the thesis''s success
+  and the tuned rows pass it; the issue''s 90% is not reached. Every other try on this map (eq. 4.5 as printed, on which the robots hover near
+  the goal; the 3M and 6M rows; reward weights and PPO''s hyperparameters tuned together; finished robots''
+  padding left out of PPO''s update; 15.8M agent-steps; l_neg 0; Table 6.1''s direction reward) is a
+  row of table_6_2_beyond, and the recurrent and curriculum rows are in seed001_memory (both made by make
+  reproduce-beyond).'
