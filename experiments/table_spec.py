@@ -224,6 +224,14 @@ def parse_spec(data: dict, name: str = "?") -> TableSpec:
     return spec
 
 
+def _read_yaml(path: Path) -> dict:
+    """A spec file's YAML; a malformed one is an error naming the file."""
+    try:
+        return yaml.safe_load(path.read_text())
+    except yaml.YAMLError as exc:
+        raise ValueError(f"{path.name}: malformed YAML: {exc}") from None
+
+
 def load_specs(names: list[str] | None = None, part: str | None = None) -> list[TableSpec]:
     """The table specs, all or those named, of one :data:`PARTS` entry or of both;
     ``ValueError`` naming an unknown table or part."""
@@ -236,7 +244,7 @@ def load_specs(names: list[str] | None = None, part: str | None = None) -> list[
         if unknown:
             raise ValueError(f"unknown table(s) {unknown}; known: {sorted(known)}")
         paths = [known[n] for n in names]
-    specs = [parse_spec(yaml.safe_load(p.read_text()), p.stem) for p in paths]
+    specs = [parse_spec(_read_yaml(p), p.stem) for p in paths]
     if names and part is not None:
         other = [s.table for s in specs if s.part != part]
         if other:

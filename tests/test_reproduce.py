@@ -239,6 +239,27 @@ def test_a_malformed_spec_names_the_culprit(edit, named):
     assert "table_6_2" in str(info.value)
 
 
+def test_a_spec_file_of_malformed_yaml_is_an_error_naming_the_file(tmp_path, monkeypatch):
+    from experiments import table_spec
+
+    (tmp_path / "broken_table.yaml").write_text("table: broken_table\nnotes: 'it''s' fine'\n")
+    monkeypatch.setattr(table_spec, "TABLE_DIR", tmp_path)
+    with pytest.raises(ValueError, match="broken_table.yaml: malformed YAML"):
+        load_specs()
+
+
+def test_every_shipped_trajectory_figure_is_a_rows_and_every_row_has_its_own():
+    """No figure outlives its row (a row moved to another table, or dropped)."""
+    expected = {
+        f"{spec.table}_{row.key}_trajectories.png"
+        for spec in load_specs()
+        for row in spec.rows
+        if not row.pool and spec.trajectories_of(row) > 0
+    }
+    shipped = {p.name for p in (ROOT / "results" / "figures").glob("*_trajectories.png")}
+    assert shipped == expected, (sorted(shipped - expected), sorted(expected - shipped))
+
+
 def test_claims_are_checked_and_written_under_the_table():
     (spec,) = load_specs(["seed004_obstacle_avoidance"])
     exp = spec.rows[0].experiment_config()

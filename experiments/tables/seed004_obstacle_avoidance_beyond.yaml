@@ -35,7 +35,7 @@ curves:
   rows: [oa_ddpg_her_fixed, oa_ddpg_her_random, oa_td3_her_fixed, oa_td3_her_random,
     oa_td3_her_fixed_stop, oa_td3_her_fixed_terminal, oa_td3_her_random_frame,
     oa_td3_her_random_recipe, oa_td3_her_random_recipe_long, oa_sac_her_random_recipe_long,
-    oa_tqc_her_random_recipe_300k]
+    oa_tqc_her_random_recipe_300k, oa_tqc_her_random_recipe_long]
 rows:
 - row: TD3, the 15 fixed pairs
   experiment: oa_td3_fixed
@@ -328,6 +328,17 @@ rows:
   agent: results/trained_agents/tqc/oa_tqc_her_random_recipe_300k_1/oa_tqc_her_random_recipe_300k.zip
   env_kwargs: {pairs: fixed}
   trajectories: 0
+- row: 'beyond: TQC + HER (goal variant), random pairs, issue 18''s three findings together, 5e5 agent-steps'
+  experiment: oa_tqc_her_random_recipe_long
+  algo: tqc
+  agent: results/trained_agents/tqc/oa_tqc_her_random_recipe_long_1/oa_tqc_her_random_recipe_long.zip
+  trajectories: 0
+- row: 'beyond: the three-findings TQC + HER at 5e5 agent-steps (trained on random pairs) on the 15 fixed pairs'
+  experiment: oa_tqc_her_random_recipe_long
+  algo: tqc
+  agent: results/trained_agents/tqc/oa_tqc_her_random_recipe_long_1/oa_tqc_her_random_recipe_long.zip
+  env_kwargs: {pairs: fixed}
+  trajectories: 0
 - row: 'beyond: TD3 + HER (goal variant), the 15 fixed pairs, relabelled transitions ending where their new goal ends them (TerminalHerReplayBuffer)'
   experiment: oa_td3_her_fixed_terminal
   algo: td3
@@ -459,7 +470,13 @@ notes: 'Rows beyond the paper. The paper''s DDPG on the 15 fixed pairs, from 3 t
   0.37 at 41k) and then stayed between 0.67 and 0.93 to the end (over 100 training episodes); SAC''s recipe
   at 5e5 agent-steps and twice the gradient steps per env step is the better row. make her-goals: its
   episodes get a median 3.11 m from their start and visit 79.1% of the free cells. One seed, so no claim
-  compares it with SAC or TD3; the configured 5e5 row (oa_tqc_her_random_recipe_long) stays untrained.
+  compares it with SAC or TD3. The configured 5e5 row (oa_tqc_her_random_recipe_long, training seed
+  0, in three chunks resumed with -i and the saved replay buffer: 1701 s, 2001 s and 536 s, 4238 s in
+  all, mostly alone on one core; sessions 32-33) succeeds in 83.2% of the random pairs (collisions 16.4%)
+  and 80.2% of the fixed ones: 2.5x the gradient steps moved the random pairs within their interval of
+  the 3e5 row and lost 9 points on the fixed ones (collisions 16.8%, most within 0.7 m of the start).
+  Its training success stayed at 0.80-0.89 over the last 100 episodes of each chunk. On one training seed
+  it meets neither target with margin, and SAC''s recipe (3 seeds) remains the HER row that meets both.
 
   The rows of session 25 (issue 18). DDPG on the fixed pairs from 3 training seeds: oa_ddpg_fixed from
   seeds 1 and 2 (1928 and 3097 s on loaded cores) succeeds in 25.4% and 5.2%, beside seed 0''s 44.2%,
