@@ -135,7 +135,8 @@ her-goals: $(STAMP)
 	@for run in ddpg/oa_ddpg_her_fixed ddpg/oa_ddpg_her_random td3/oa_td3_her_fixed td3/oa_td3_her_random \
 	    td3/oa_td3_her_fixed_stop td3/oa_td3_her_fixed_terminal td3/oa_td3_her_random_frame \
 	    td3/oa_td3_her_random_recipe td3/oa_td3_her_random_recipe_long \
-	    sac/oa_sac_her_random_recipe_long tqc/oa_tqc_her_random_recipe_300k; do \
+	    sac/oa_sac_her_random_recipe_long tqc/oa_tqc_her_random_recipe_300k \
+	    tqc/oa_tqc_her_random_recipe_long; do \
 	  algo=$${run%%/*}; exp=$${run#*/}; \
 	  $(PY) -m experiments.analysis.her_goals --algo $$algo --env $$exp \
 	    --model results/trained_agents/$$algo/$${exp}_1/$$exp.zip $(ARGS) || exit 1; done

@@ -52,7 +52,12 @@ oa_tqc_her_random_stop:
 # TQC's buffer above), the goal's distance and bearing in the robot frame (GoalFrameExtractor),
 # a discount of 0.99 with the collision costing 150 (above never arriving's 100), 5e5
 # agent-steps on random pairs. One gradient step per env step of the 4 copies (half the rows
-# above): at the 96 ms measured under load, 1.25e5 steps are about 3.3 h of a core; untrained.
+# above). Trained in three chunks with --max-wall-time, each resumed with -i and its replay buffer:
+#   python -m experiments.train --algo tqc --env oa_tqc_her_random_recipe_long -f logs --seed 0 --save-freq 100000 --max-wall-time 1700
+#   python -m experiments.train ... -i logs/tqc/oa_tqc_her_random_recipe_long_1/oa_tqc_her_random_recipe_long.zip -n 252704
+#   python -m experiments.train ... -i logs/tqc/oa_tqc_her_random_recipe_long_2/oa_tqc_her_random_recipe_long.zip -n 42212
+# Result (seed 0, 4238 s in all): 83.2% of the random pairs and 80.2% of the fixed ones, 500
+# test episodes each (results/tables/seed004_obstacle_avoidance_beyond.md).
 oa_tqc_her_random_recipe_long: &oa_tqc_her_recipe
   <<: *oa_tqc_her
   env_kwargs: {pairs: random, c_collision: 150.0}

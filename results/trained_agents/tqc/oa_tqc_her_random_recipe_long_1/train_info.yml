@@ -1,0 +1,10 @@
+algo: tqc
+completed: true
+cpu: x86_64
+env: swarmzoo/ObstacleAvoidanceGoal-v0
+experiment: oa_tqc_her_random_recipe_long
+n_timesteps: 500000
+resumed_from: logs/tqc/oa_tqc_her_random_recipe_long_2/oa_tqc_her_random_recipe_long.zip
+seed: 0
+torch_threads: 1
+wall_time_s: 536.2
