@@ -300,22 +300,31 @@ def main(argv: list[str] | None = None) -> int:
             f"{row['ratio_to_peer_range'][0]}-{row['ratio_to_peer_range'][1]} x), raw scene "
             f"{row['raw_agent_steps_per_s']:,}; training {row['train']}"
         )
-    write_json_atomic(Path(args.out), merge_rows(Path(args.out), rows))
+    write_json_atomic(Path(args.out), merge_rows(Path(args.out), rows, partial=bool(args.envs)))
     return 0
 
 
-def merge_rows(out: Path, rows: list[dict]) -> list[dict]:
-    """The rows just measured, in place of the same envs' rows of an existing ``out``;
-    the other envs' rows (an ``--envs`` run measures only some) are kept, in file order.
+def merge_rows(out: Path, rows: list[dict], partial: bool = True) -> list[dict]:
+    """The rows just measured, in place of the same envs' rows of an existing ``out``.
+
+    A row keeps the old row's ``rllib`` entry: ``--rllib`` measures RLlib beside its own SB3
+    in a run of its own, so a new SB3 measurement leaves it valid.
 
     :param out: the bench file (may not exist yet).
     :param rows: the rows of this run.
+    :param partial: whether this run measured only some envs (``--envs``): the other envs'
+        rows are kept, in file order; a full run drops the rows of envs no longer benched.
     """
     if not out.exists():
         return rows
+    old = {row["env"]: row for row in json.loads(out.read_text())}
+    for row in rows:
+        if "rllib" in old.get(row["env"], {}) and "rllib" not in row:
+            row["rllib"] = old[row["env"]]["rllib"]
+    if not partial:
+        return rows
     new = {row["env"]: row for row in rows}
-    old = json.loads(out.read_text())
-    merged = [new.pop(row["env"], row) for row in old]
+    merged = [new.pop(env, row) for env, row in old.items()]
     return merged + list(new.values())
 
 

@@ -41,6 +41,13 @@ def test_a_partial_bench_run_replaces_its_envs_rows_and_keeps_the_others(tmp_pat
     assert merge_rows(tmp_path / "missing.json", [{"env": "c"}]) == [{"env": "c"}]
 
 
+def test_a_full_bench_run_drops_envs_no_longer_benched_and_keeps_rllibs_measurement(tmp_path):
+    out = tmp_path / "bench.json"
+    out.write_text(json.dumps([{"env": "a", "x": 1, "rllib": {"r": 5}}, {"env": "gone", "x": 2}]))
+    merged = merge_rows(out, [{"env": "a", "x": 3}, {"env": "c", "x": 4}], partial=False)
+    assert merged == [{"env": "a", "x": 3, "rllib": {"r": 5}}, {"env": "c", "x": 4}]
+
+
 def test_every_bench_job_resolves_and_is_compared_with_an_earlier_job():
     for entry in yaml.safe_load(BENCH_FILE.read_text()):
         keys = []
