@@ -200,6 +200,9 @@ nav_car2_random_index:
 # 9M 40.25%: the standing grows (test timeouts 22.9% at 7M, 47.2% at 9M). The 7M checkpoint,
 # chosen so, succeeds in 63.0% [60.7%, 65.2%] of the 1000 test episodes' cars (the final 9M
 # model 36.65%); shipped as nav_car2_random_index_penalty_continued_1 (best_model.zip).
+# Seed 2 (session 33), 6M agent-steps from scratch as seeds 0 and 1 (3045 s beside other work):
+#   python -m experiments.train --algo ppo --env nav_car2_random_index_penalty -f logs --seed 2 --save-freq 1000000
+# 46.55% of the 1000 test episodes' cars (wall hits 41.6%); shipped as nav_car2_random_index_penalty_3.
 nav_car2_random_index_penalty:
   <<: *thesis_ppo
   env_kwargs: {map_name: car2_random, distance_reward: progress, observe_index: true, c_agent: 10.0}

@@ -142,7 +142,12 @@ rows:
     algo: ppo
     agent: results/trained_agents/ppo/nav_car2_random_index_penalty_2/nav_car2_random_index_penalty.zip
     paper: *table_6_4
-  - row: "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, robot-robot penalty 10, 6M agent-steps from scratch: 2 training seeds"
+  - row: "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, robot-robot penalty 10, 6M agent-steps from scratch: training seed 2"
+    experiment: nav_car2_random_index_penalty
+    algo: ppo
+    agent: results/trained_agents/ppo/nav_car2_random_index_penalty_3/nav_car2_random_index_penalty.zip
+    paper: *table_6_4
+  - row: "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, robot-robot penalty 10, 6M agent-steps from scratch: 3 training seeds"
     experiment: nav_car2_random_index_penalty
     algo: ppo
     agent: results/trained_agents/ppo/nav_car2_random_index_penalty_1/nav_car2_random_index_penalty.zip
@@ -150,6 +155,7 @@ rows:
     pool:
     - "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, robot-robot penalty 10, 6M agent-steps from scratch"
     - "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, robot-robot penalty 10, 6M agent-steps from scratch: training seed 1"
+    - "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, robot-robot penalty 10, 6M agent-steps from scratch: training seed 2"
   - row: "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, robot-robot penalty 10, the 6M row continued to 9M agent-steps, its best checkpoint on validation episodes (7M)"
     experiment: nav_car2_random_index_penalty
     algo: ppo
@@ -187,14 +193,14 @@ claims:
   metric: success
   a: "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, Table 6.1 weights, 6M agent-steps from scratch: 2 training seeds"
   holds_if: a >= 0.6
-- claim: "beyond: with their index, a robot-robot penalty of 10 raises the cars' success over Table 6.1's 1.5 at 6M agent-steps (2 training seeds each)"
+- claim: "beyond: with their index, a robot-robot penalty of 10 raises the cars' success over Table 6.1's 1.5 at 6M agent-steps (3 training seeds against 2)"
   metric: success
-  a: "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, robot-robot penalty 10, 6M agent-steps from scratch: 2 training seeds"
+  a: "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, robot-robot penalty 10, 6M agent-steps from scratch: 3 training seeds"
   b: "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, Table 6.1 weights, 6M agent-steps from scratch: 2 training seeds"
   holds_if: a better than b
-- claim: "issue 18's target: the 2 cars with their index and the penalty of 10 succeed in at least 60% (2 training seeds pooled)"
+- claim: "issue 18's target: the 2 cars with their index and the penalty of 10 succeed in at least 60% (3 training seeds pooled)"
   metric: success
-  a: "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, robot-robot penalty 10, 6M agent-steps from scratch: 2 training seeds"
+  a: "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, robot-robot penalty 10, 6M agent-steps from scratch: 3 training seeds"
   holds_if: a >= 0.6
 - claim: "issue 18's target: the 2 cars with their index and the penalty of 10, continued to 9M and tested at their best checkpoint on validation episodes, succeed in at least 60% (one training seed)"
   metric: success
@@ -344,7 +350,11 @@ notes: >-
   (zoo_configs/ppo.yml's nav_car2_random_index_penalty; one change against the index rows, c_agent
   10 instead of 1.5; from scratch, 6M agent-steps, training seeds 0 and 1 in 3876 s and 4521 s beside
   two other trainings). Seed 0 succeeds in 54.2% of the 1000 test episodes' cars and seed 1 in 45.75%,
-  pooled 50.0%, against 42.4% for the index with 1.5 (its two seeds pooled): the claim that the penalty raises the index rows' success is checked below, on the two seeds each, and the pooled row misses 60%. By crossings
+  pooled 50.0%, against 42.4% for the index with 1.5 (its two seeds pooled). A third training seed
+  (session 33, seed 2, 3045 s beside other work on the second core) succeeds in 46.55% of the test
+  episodes' cars, failing mostly by wall hits (41.6%; the other car 9.15%, timeouts 2.7%): pooled over
+  the three seeds the row misses 60% by about 11 points, and the claim that the penalty raises the index
+  rows' success is checked below on its three seeds against the 1.5 rows' two. By crossings
   (make time-loss: results/tables/time_loss_nav_car2_random_index_penalty.md, seed 0, 200 test
   episodes) the cars that cross the other's path succeed in 36.9%, three times the index row's
   12.1%, and hit the other car in 10.1% instead of 67.7%; what they lose now is time: 28.8% of the
