@@ -203,6 +203,9 @@ nav_car2_random_index:
 # Seed 2 (session 33), 6M agent-steps from scratch as seeds 0 and 1 (3045 s beside other work):
 #   python -m experiments.train --algo ppo --env nav_car2_random_index_penalty -f logs --seed 2 --save-freq 1000000
 # 46.55% of the 1000 test episodes' cars (wall hits 41.6%); shipped as nav_car2_random_index_penalty_3.
+# Continued 3M more as seeds 0 and 1 (1449 s; -n 3000000 -i logs/ppo/nav_car2_random_index_penalty_5/...
+# --save-freq 1000000): checkpoints 34.0 / 46.25 / 42.0% at 7-9M (make select-checkpoint); the 8M one
+# succeeds in 44.85% of the 1000 test episodes' cars; shipped as nav_car2_random_index_penalty_continued_3.
 nav_car2_random_index_penalty:
   <<: *thesis_ppo
   env_kwargs: {map_name: car2_random, distance_reward: progress, observe_index: true, c_agent: 10.0}

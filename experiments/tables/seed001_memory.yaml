@@ -166,7 +166,12 @@ rows:
     algo: ppo
     agent: results/trained_agents/ppo/nav_car2_random_index_penalty_continued_2/best_model.zip
     paper: *table_6_4
-  - row: "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, robot-robot penalty 10, the 6M row continued to 9M agent-steps, its best checkpoint on validation episodes (7M): 2 training seeds"
+  - row: "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, robot-robot penalty 10, the 6M row continued to 9M agent-steps, its best checkpoint on validation episodes (8M): training seed 2"
+    experiment: nav_car2_random_index_penalty
+    algo: ppo
+    agent: results/trained_agents/ppo/nav_car2_random_index_penalty_continued_3/best_model.zip
+    paper: *table_6_4
+  - row: "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, robot-robot penalty 10, the 6M row continued to 9M agent-steps, its best checkpoint on validation episodes: 3 training seeds"
     experiment: nav_car2_random_index_penalty
     algo: ppo
     agent: results/trained_agents/ppo/nav_car2_random_index_penalty_continued_1/best_model.zip
@@ -174,6 +179,7 @@ rows:
     pool:
     - "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, robot-robot penalty 10, the 6M row continued to 9M agent-steps, its best checkpoint on validation episodes (7M)"
     - "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, robot-robot penalty 10, the 6M row continued to 9M agent-steps, its best checkpoint on validation episodes (7M): training seed 1"
+    - "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, robot-robot penalty 10, the 6M row continued to 9M agent-steps, its best checkpoint on validation episodes (8M): training seed 2"
   - row: "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, the best car agent of Table 6.4 (12M) given each car's one-hot index by surgery, 3M agent-steps more"
     experiment: nav_car2_random_index_best
     algo: ppo
@@ -206,9 +212,9 @@ claims:
   metric: success
   a: "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, robot-robot penalty 10, the 6M row continued to 9M agent-steps, its best checkpoint on validation episodes (7M)"
   holds_if: a >= 0.6
-- claim: "issue 18's target: the 2 cars with their index and the penalty of 10, continued to 9M and tested at their best checkpoint on validation episodes, succeed in at least 60% (2 training seeds pooled)"
+- claim: "issue 18's target: the 2 cars with their index and the penalty of 10, continued to 9M and tested at their best checkpoint on validation episodes, succeed in at least 60% (3 training seeds pooled)"
   metric: success
-  a: "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, robot-robot penalty 10, the 6M row continued to 9M agent-steps, its best checkpoint on validation episodes (7M): 2 training seeds"
+  a: "beyond: 2 cars, random maps of Fig. 6.9: PPO without memory, each car's one-hot index observed, robot-robot penalty 10, the 6M row continued to 9M agent-steps, its best checkpoint on validation episodes: 3 training seeds"
   holds_if: a >= 0.6
 notes: >-
   Issue 18: every failure of the best feed-forward row is a timeout, and the robots that time out
@@ -374,8 +380,10 @@ notes: >-
   resumed from its 6M row, 1601 s alone on one core) scores its 7M, 8M and 9M checkpoints at
   48.75%, 46.25% and 48.25% of 200 validation episodes (make select-checkpoint), and its 7M one
   succeeds in 47.35% [44.6%, 50.1%] of the test episodes' cars, failing by wall hits (45.1%)
-  rather than timeouts (4.65%): pooled over the 2 seeds the continued row misses 60%, so the
-  2-car target is met by one training seed only. By crossings (make time-loss and make
+  rather than timeouts (4.65%). Training seed 2 continued the same way (session 33, 1449 s beside
+  other work) scores 34.0%, 46.25% and 42.0% at 7M, 8M and 9M, and its 8M checkpoint succeeds in
+  44.85% [42.2%, 47.5%] of the test episodes' cars (wall hits 40.8%, timeouts 9.55%): pooled over the
+  3 seeds the continued row misses 60%, so the 2-car target is met by one training seed only. By crossings (make time-loss and make
   index-swap on the two chosen checkpoints, time_loss_ and
   index_swap_nav_car2_random_index_penalty_continued_1 and _2.md, 200 test episodes): the cars
   with no crossing succeed in 80.7% (seed 0) and 85.6% (seed 1), those whose straight paths

@@ -1,0 +1,10 @@
+algo: ppo
+completed: true
+cpu: x86_64
+env: multi_robot_navigation_v0
+experiment: nav_car2_random_index_penalty
+n_timesteps: 9000960
+resumed_from: logs/ppo/nav_car2_random_index_penalty_5/nav_car2_random_index_penalty.zip
+seed: 2
+torch_threads: 1
+wall_time_s: 1448.5
